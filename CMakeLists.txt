@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(raycaster VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RAYCASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RAYCASTER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RAYCASTER_BUILD_VIEWER "Build the GLFW viewer (otherwise --headless only)" ON)
+
+find_package(OpenCL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+if(RAYCASTER_BUILD_VIEWER)
+  find_package(glfw3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+# ---- kernels, embedded into the library -------------------------------------------
+set(KERNEL_SOURCES
+  ${CMAKE_SOURCE_DIR}/kernels/raycaster_types.h
+  ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
+  ${CMAKE_SOURCE_DIR}/kernels/camera.cl
+  ${CMAKE_SOURCE_DIR}/kernels/intersection.cl
+  ${CMAKE_SOURCE_DIR}/kernels/shading.cl
+  ${CMAKE_SOURCE_DIR}/kernels/frame.cl)
+set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
+add_custom_command(
+  OUTPUT ${KERNEL_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${KERNEL_SOURCES}" -DOUTPUT=${KERNEL_EMBEDDED}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  DEPENDS ${KERNEL_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  COMMENT "Embedding the OpenCL kernels"
+  VERBATIM)
+
+# ---- host library -----------------------------------------------------------------
+add_library(raycaster_host STATIC
+  host/command_line.cpp
+  host/device.cpp
+  host/frame_timer.cpp
+  host/headless_run.cpp
+  host/image.cpp
+  host/opencl_errors.cpp
+  host/program.cpp
+  host/reference.cpp
+  host/renderer.cpp
+  host/scene.cpp
+  host/scene_layout.cpp
+  ${KERNEL_EMBEDDED})
+target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads)
+# stb's implementation lives in image.cpp; its own code is not ours to warn about.
+set_source_files_properties(host/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
+
+# ---- the program --------------------------------------------------------------------
+if(RAYCASTER_BUILD_VIEWER)
+  add_library(raycaster_viewer STATIC viewer/viewer.cpp)
+  target_link_libraries(raycaster_viewer PUBLIC raycaster_host glfw OpenGL::GL PkgConfig::EPOXY)
+  set(VIEWER_LIB raycaster_viewer)
+else()
+  add_library(raycaster_viewer STATIC viewer/viewer_unavailable.cpp)
+  target_link_libraries(raycaster_viewer PUBLIC raycaster_host)
+endif()
+add_executable(raycaster app/main.cpp)
+target_link_libraries(raycaster PRIVATE raycaster_viewer)
+
+# ---- tests and benchmarks -----------------------------------------------------------
+if(RAYCASTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RAYCASTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,42 @@
+// raycaster: parse the command line, run the window or the headless renderer, and turn
+// every failure into one message and an exit status. The only catch site.
+#include "host/command_line.h"
+#include "host/device.h"
+#include "host/errors.h"
+#include "host/headless_run.h"
+#include "host/opencl.h"
+#include "viewer/viewer.h"
+
+#include <iostream>
+#include <new>
+
+int main(int argc, char** argv)
+{
+    try {
+        const rc::ParsedCommandLine parsed = rc::parseCommandLine(argc, argv, std::cout);
+        if (parsed.exit_now)
+            return *parsed.exit_now;
+        const rc::CommandLine& options = parsed.options;
+        if (options.list_devices) {
+            std::cout << rc::listDevices();
+            return rc::kExitOk;
+        }
+        if (options.headless)
+            rc::runHeadless(options, std::cout, std::cerr);
+        else
+            rc::runViewer(options, std::cout, std::cerr);
+        return rc::kExitOk;
+    } catch (const rc::UsageError& e) {
+        std::cerr << "raycaster: error: " << e.what() << "\nRun with --help for more information.\n";
+        return rc::kExitUsage;
+    } catch (const rc::RuntimeFailure& e) {
+        std::cerr << "raycaster: error: " << e.what() << "\n";
+    } catch (const cl::Error& e) {
+        std::cerr << "raycaster: error: " << rc::describeClError(e) << "\n";
+    } catch (const std::bad_alloc&) {
+        std::cerr << "raycaster: error: out of host memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "raycaster: error: " << e.what() << "\n";
+    }
+    return rc::kExitRuntimeFailure;
+}

@@ -1,0 +1,117 @@
+#include "host/command_line.h"
+
+#include "host/errors.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+namespace rc {
+
+namespace {
+
+// CLI11's Range lets NaN through (every comparison with NaN is false), so finite
+// numbers get a validator of their own.
+CLI::Validator finiteWithin(double low, double high, const std::string& allowed)
+{
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double value = 0;
+            if (!CLI::detail::lexical_cast(text, value))
+                return "value " + text + " is not a number; allowed: " + allowed;
+            if (!std::isfinite(value) || value < low || value > high)
+                return "value " + text + " is out of range; allowed: " + allowed;
+            return {};
+        },
+        allowed);
+}
+
+CLI::Validator intWithin(long low, long high)
+{
+    const std::string allowed = "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            long value = 0;
+            if (!CLI::detail::lexical_cast(text, value) || value < low || value > high)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            return {};
+        },
+        allowed);
+}
+
+const std::map<std::string, DeviceKind> kDeviceKinds{
+    {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
+
+const std::map<std::string, Precision> kPrecisions{{"precise", Precision::Precise},
+                                                    {"double", Precision::Double}};
+
+void addOptions(CLI::App& app, CommandLine& o, std::optional<unsigned>& platform,
+                std::optional<unsigned>& device, std::optional<DeviceKind>& kind)
+{
+    app.add_flag("--headless", o.headless, "render without a window and write an image file");
+    app.add_option("-o,--output", o.output,
+                   "image to write with --headless (.bmp or .png); default raycaster-NNNN.bmp, "
+                   "the first free number");
+    app.add_option("--width", o.width, "image width in pixels")
+        ->check(intWithin(1, kMaxImageSide))->capture_default_str();
+    app.add_option("--height", o.height, "image height in pixels")
+        ->check(intWithin(1, kMaxImageSide))->capture_default_str();
+    app.add_option("--ksm", o.ksm, "sphere 1's metalness (default: the scene's, 1)")
+        ->check(finiteWithin(0, 1, "a finite number in [0, 1]"));
+    app.add_option("--ksp", o.ksp, "sphere 1's Phong exponent (default: the scene's, 150)")
+        ->check(finiteWithin(0, HUGE_VAL, "a finite number >= 0"));
+    app.add_option("--frames", o.frames,
+                   "render N times (kernel + read-back each), write the last, print the median "
+                   "ms per frame")
+        ->check(intWithin(1, kMaxFrames))->capture_default_str();
+    app.add_option("--precision", o.precision, "precise (float) or double (needs fp64)")
+        ->transform(CLI::CheckedTransformer(kPrecisions, CLI::ignore_case))
+        ->default_str("precise");
+    app.add_option("--lanes", o.lanes, "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
+                                       "preferred vector width")
+        ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u}))->capture_default_str();
+    app.add_option("-p,--platform", platform, "OpenCL platform index (see --list-devices)")
+        ->check(intWithin(0, 1000));
+    app.add_option("-d,--device", device, "device index within the platform, among devices of -t")
+        ->check(intWithin(0, 1000));
+    app.add_option("-t,--type", kind, "device type: cpu, gpu or all (default: first GPU, else CPU)")
+        ->transform(CLI::CheckedTransformer(kDeviceKinds, CLI::ignore_case));
+    app.add_flag("--list-devices", o.list_devices, "list OpenCL platforms and devices, then exit");
+    app.set_version_flag("--version", std::string("raycaster ") + kVersion);
+}
+
+} // namespace
+
+ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostream& out)
+{
+    ParsedCommandLine parsed;
+    CommandLine& o = parsed.options;
+    CLI::App app{"raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
+                 "Window: right-drag changes sphere 1 (x: ksm, y: ksp), s saves a BMP, Esc/q quit.",
+                 "raycaster"};
+    std::optional<unsigned> platform, device;
+    std::optional<DeviceKind> kind;
+    addOptions(app, o, platform, device, kind);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) { // --help, --version
+        std::ostringstream err;
+        parsed.exit_now = app.exit(e, out, err);
+        return parsed;
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(e.what());
+    }
+    o.device.platform = platform;
+    o.device.device = device;
+    o.device.kind = kind.value_or(DeviceKind::Default);
+    if (o.output && !o.headless)
+        throw UsageError("--output needs --headless (in the window, press s to save)");
+    if (o.frames != 1 && !o.headless)
+        throw UsageError("--frames needs --headless");
+    return parsed;
+}
+
+} // namespace rc

@@ -1,0 +1,40 @@
+// The raycaster's command line: flags, their ranges and defaults.
+#pragma once
+
+#include "host/device.h"
+#include "host/precision.h"
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace rc {
+
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr int kMaxFrames = 100000;
+inline constexpr const char* kVersion = "0.1.0";
+
+struct CommandLine {
+    bool headless = false;
+    std::optional<std::filesystem::path> output; // headless: default raycaster-NNNN.bmp
+    int width = 512;
+    int height = 512;
+    std::optional<double> ksm; // sphere 1's, overriding the scene's
+    std::optional<double> ksp;
+    int frames = 1;
+    Precision precision = Precision::Precise;
+    unsigned lanes = 0; // 0: the device's preferred vector width
+    DeviceRequest device;
+    bool list_devices = false;
+};
+
+struct ParsedCommandLine {
+    CommandLine options;
+    std::optional<int> exit_now; // set after --help / --version have been printed
+};
+
+// Throws UsageError naming the flag, the value and the allowed range.
+ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostream& out);
+
+} // namespace rc

@@ -1,0 +1,86 @@
+#include "host/headless_run.h"
+
+#include "host/device.h"
+#include "host/errors.h"
+#include "host/frame_timer.h"
+#include "host/image.h"
+#include "host/renderer.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <unistd.h>
+
+namespace rc {
+
+namespace {
+
+constexpr const char* kFramePrefix = "raycaster";
+
+// Fails before any rendering when the output cannot possibly be written.
+void checkWritableFolder(const std::filesystem::path& file)
+{
+    const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        throw RuntimeFailure("cannot write " + file.string() + ": folder " + folder.string() +
+                             " does not exist");
+    if (::access(folder.c_str(), W_OK) != 0)
+        throw RuntimeFailure("cannot write " + file.string() + ": folder " + folder.string() +
+                             " is not writable");
+    if (std::filesystem::is_directory(file, ec))
+        throw RuntimeFailure("cannot write " + file.string() + ": it is a folder");
+}
+
+} // namespace
+
+Scene sceneFor(const CommandLine& options)
+{
+    Scene scene = as4Scene();
+    Material& first = scene.spheres.front().material;
+    first.ksm = options.ksm.value_or(first.ksm);
+    first.ksp = options.ksp.value_or(first.ksp);
+    validateScene(scene, "the built-in AS4 scene");
+    return scene;
+}
+
+void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& log)
+{
+    const Scene scene = sceneFor(options);
+    if (options.output) {
+        imageFormatFor(*options.output); // a bad extension is a usage error, found first
+        checkWritableFolder(*options.output);
+    } else {
+        checkWritableFolder(std::filesystem::path(".") / kFramePrefix);
+    }
+
+    const DeviceChoice choice = selectDevice(options.device);
+    log << "raycaster: device: " << describeChoice(choice) << "\n";
+    Renderer renderer(choice.device, scene, {options.precision, options.lanes});
+
+    Image image;
+    FrameTimes times;
+    for (int f = 0; f < options.frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(options.width, options.height, image);
+        times.add(std::chrono::steady_clock::now() - start);
+    }
+    if (options.frames > 1) {
+        const double ms = times.medianMilliseconds();
+        const double mrays = double(options.width) * options.height / (ms * 1e3);
+        log << "raycaster: " << options.width << "x" << options.height << ", " << options.frames
+            << " frames, median " << std::fixed << std::setprecision(3) << ms << " ms/frame ("
+            << std::setprecision(1) << mrays << " Mrays/s)\n";
+    }
+
+    std::filesystem::path written;
+    if (options.output) {
+        writeImage(*options.output, image);
+        written = *options.output;
+    } else {
+        written = writeNumberedImage(".", kFramePrefix, image);
+    }
+    out << written.string() << "\n";
+}
+
+} // namespace rc

@@ -1,0 +1,108 @@
+#include "host/renderer.h"
+
+#include "host/errors.h"
+#include "host/scene_layout.h"
+#include "kernels/raycaster_types.h"
+
+#include <cmath>
+
+namespace rc {
+
+namespace {
+
+enum KernelArg : cl_uint {
+    kArgCamera,
+    kArgSpheres,
+    kArgLights,
+    kArgFirstKsm,
+    kArgFirstKsp,
+    kArgWidth,
+    kArgHeight,
+    kArgRowPitch,
+    kArgPixels,
+};
+
+template <class T>
+cl::Buffer constantBuffer(const cl::Context& context, const std::vector<T>& items)
+{
+    // OpenCL has no empty buffers: a scene without lights of a kind still gets one slot.
+    std::vector<T> data = items.empty() ? std::vector<T>(1) : items;
+    return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * data.size(),
+                      data.data());
+}
+
+unsigned roundUp(unsigned value, unsigned multiple) { return (value + multiple - 1) / multiple * multiple; }
+
+} // namespace
+
+Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
+    : device_(device), context_(device), queue_(context_, device)
+{
+    config_ = configureProgram(scene, device, options.precision, options.lanes);
+    program_ = buildProgram(context_, device_, config_);
+    kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
+
+    DeviceScene laid_out = layOutScene(scene);
+    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(rc_camera),
+                         &laid_out.camera);
+    spheres_ = constantBuffer(context_, laid_out.spheres);
+    lights_ = constantBuffer(context_, laid_out.lights);
+    kernel_.setArg(kArgCamera, camera_);
+    kernel_.setArg(kArgSpheres, spheres_);
+    kernel_.setArg(kArgLights, lights_);
+    setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
+}
+
+void Renderer::setFirstSphereMaterial(double ksm, double ksp)
+{
+    if (!(ksm >= 0 && ksm <= 1))
+        throw UsageError("ksm " + std::to_string(ksm) + "; allowed: [0, 1]");
+    if (!(std::isfinite(ksp) && ksp >= 0))
+        throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
+    kernel_.setArg(kArgFirstKsm, float(ksm));
+    kernel_.setArg(kArgFirstKsp, float(ksp));
+}
+
+void Renderer::allocateFor(int width, int height)
+{
+    const unsigned pitch = roundUp(unsigned(width), config_.lanes);
+    const std::size_t bytes = std::size_t(pitch) * std::size_t(height) * kBytesPerPixel;
+    const auto max_alloc = device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+    if (bytes > max_alloc)
+        throw RuntimeFailure("a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " frame needs " + std::to_string(bytes >> 20) +
+                             " MiB, more than this device allocates at once (" +
+                             std::to_string(max_alloc >> 20) + " MiB)");
+    pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
+    width_ = width;
+    height_ = height;
+    row_pitch_ = pitch;
+    kernel_.setArg(kArgWidth, cl_uint(width));
+    kernel_.setArg(kArgHeight, cl_uint(height));
+    kernel_.setArg(kArgRowPitch, cl_uint(pitch));
+    kernel_.setArg(kArgPixels, pixels_);
+}
+
+void Renderer::render(int width, int height, Image& out)
+{
+    if (width != width_ || height != height_)
+        allocateFor(width, height);
+    if (out.width != width || out.height != height)
+        out = Image(width, height);
+
+    const cl::NDRange global(row_pitch_ / config_.lanes, std::size_t(height));
+    queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, global, cl::NullRange);
+
+    const std::size_t row_bytes = std::size_t(width) * kBytesPerPixel;
+    if (row_pitch_ == unsigned(width)) {
+        queue_.enqueueReadBuffer(pixels_, CL_TRUE, 0, row_bytes * height, out.rgba.data());
+    } else {
+        const std::array<cl::size_type, 3> origin{0, 0, 0};
+        const std::array<cl::size_type, 3> region{row_bytes, cl::size_type(height), 1};
+        queue_.enqueueReadBufferRect(pixels_, CL_TRUE, origin, origin, region,
+                                     std::size_t(row_pitch_) * kBytesPerPixel, 0, row_bytes, 0,
+                                     out.rgba.data());
+    }
+}
+
+} // namespace rc

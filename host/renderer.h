@@ -1,0 +1,48 @@
+// Runs the frame kernel: one program per scene structure and device, buffers per image
+// size, and per frame only sphere 1's ksm/ksp and the output.
+#pragma once
+
+#include "host/device.h"
+#include "host/image.h"
+#include "host/opencl.h"
+#include "host/program.h"
+#include "host/scene.h"
+
+#include <string>
+
+namespace rc {
+
+struct RendererOptions {
+    Precision precision = Precision::Precise;
+    unsigned lanes = 0; // 0: the device's preferred float vector width
+};
+
+class Renderer {
+public:
+    Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options = {});
+
+    // Sphere 1's metalness and Phong exponent for the frames that follow; no rebuild.
+    void setFirstSphereMaterial(double ksm, double ksp);
+
+    // Renders a width x height frame into `out` (resized as needed) and waits for it.
+    void render(int width, int height, Image& out);
+
+    const ProgramConfig& config() const { return config_; }
+    const cl::Device& device() const { return device_; }
+
+private:
+    void allocateFor(int width, int height);
+
+    cl::Device device_;
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    ProgramConfig config_;
+    cl::Program program_;
+    cl::Kernel kernel_;
+    cl::Buffer camera_, spheres_, lights_;
+    cl::Buffer pixels_;
+    int width_ = 0, height_ = 0;
+    unsigned row_pitch_ = 0; // pixels per row in the device buffer, a multiple of the lanes
+};
+
+} // namespace rc

@@ -1,0 +1,28 @@
+/* Camera: the primary ray through each lane's pixel centre (spec-notes, "Camera and
+ * sampling"): u = (i + 0.5) / W, v = (j + 0.5) / H, P(u,v) bilinear over the viewport,
+ * direction P - e. A work-item's lanes share a row, so v and everything that depends
+ * only on v is computed once per work-item. */
+
+/* Unit direction of the ray from the eye through pixel columns `column` (one per lane)
+ * of pixel row `row` (0 = bottom) of a width x height image. */
+lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint row,
+                           uint width, uint height)
+{
+    const real_t v = ((real_t)row + (real_t)0.5) / (real_t)height;
+    const vreal u = (column + (real_t)0.5) / (real_t)width;
+
+    const uvec3 eye = uvec3_load(cam->eye);
+    const uvec3 p00 = uvec3_load(cam->p00);
+    const uvec3 pu = uvec3_load(cam->pu);
+    const uvec3 pv = uvec3_load(cam->pv);
+    const uvec3 puv = uvec3_load(cam->puv);
+
+    /* P(u,v) - e = (p00 + v pv - e) + u (pu + v puv) */
+    const uvec3 row_start = {p00.x + v * pv.x - eye.x, p00.y + v * pv.y - eye.y,
+                             p00.z + v * pv.z - eye.z};
+    const uvec3 row_step = {pu.x + v * puv.x, pu.y + v * puv.y, pu.z + v * puv.z};
+
+    lvec3 d = {row_start.x + u * row_step.x, row_start.y + u * row_step.y,
+               row_start.z + u * row_step.z};
+    return lvec3_normalize(d);
+}

@@ -1,0 +1,67 @@
+/* Ray/sphere intersection in the better-conditioned form of Haines, Guenther and
+ * Akenine-Moeller ("Precision Improvements for Ray/Sphere Intersection", Ray Tracing
+ * Gems, 2019), which is algebraically the spec's quadratic with the corrected
+ * discriminant:
+ *   f = e - c, d unit, b = -f.d, l = f + b d (centre to the ray's closest point)
+ *   discriminant  r^2 - |l|^2        (instead of b^2 - (f.f - r^2), which cancels)
+ *   roots         b -/+ sqrt(disc), the smaller one as (f.f - r^2) / q, q = b + sign(b) sqrt
+ * and the hit point is kept relative to the centre, l -/+ sqrt(disc) d, so the normal
+ * does not inherit the rounding error of a large t. */
+
+/* What the nearest hit so far looks like, one value per lane. */
+typedef struct {
+    vreal t;      /* ray parameter of the hit; RC_NO_HIT where none */
+    lvec3 normal; /* unit outward normal at the hit */
+    lvec3 point;  /* the hit point, centre + (hit - centre) */
+    vmask sphere; /* index of the sphere hit, -1 where none */
+} nearest_hit;
+
+#define RC_NO_HIT INFINITY
+
+nearest_hit nearest_hit_none(void)
+{
+    nearest_hit h;
+    h.t = (vreal)(RC_NO_HIT);
+    h.normal.x = h.normal.y = h.normal.z = (vreal)(0);
+    h.point = h.normal;
+    h.sphere = (vmask)(-1);
+    return h;
+}
+
+/* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. */
+void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, lvec3 dir,
+                      nearest_hit* best)
+{
+    const uvec3 center = uvec3_load(s->center);
+    const uvec3 f = uvec3_sub(eye, center);
+    const real_t radius = (real_t)s->radius;
+    const real_t r2 = radius * radius;
+    const real_t c = uvec3_dot(f, f) - r2; /* < 0: the eye is inside */
+
+    const vreal b = -lvec3_dot_uniform(dir, f);
+    const lvec3 closest = {f.x + b * dir.x, f.y + b * dir.y, f.z + b * dir.z};
+    const vreal disc = r2 - lvec3_dot(closest, closest);
+    const vmask crosses = disc >= (real_t)0;
+    const vreal root = sqrt(fmax(disc, (vreal)(0)));
+
+    const vreal q = b + copysign(root, b);
+    const vreal t_a = q;
+    const vreal t_b = c / q; /* q == 0 only when b == 0 == root: then c >= 0 is a miss */
+    const vreal t_near = fmin(t_a, t_b);
+    const vreal t_far = fmax(t_a, t_b);
+    const vmask use_near = t_near > (real_t)0;
+    const vreal t = select(t_far, t_near, use_near);
+
+    const vmask nearer = crosses & (t > (real_t)0) & (t < best->t);
+
+    /* hit - centre: the near root lies `root` before the closest point, the far one after */
+    const vreal along = select(root, -root, use_near);
+    const lvec3 from_center = lvec3_madd(closest, along, dir);
+    const lvec3 normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
+    const lvec3 point = {center.x + from_center.x, center.y + from_center.y, center.z + from_center.z};
+
+    best->t = select(best->t, t, nearer);
+    best->normal = lvec3_select(best->normal, normal, nearer);
+    best->point = lvec3_select(best->point, point, nearer);
+    best->sphere = select(best->sphere, (vmask)(index), nearer);
+}

@@ -1,0 +1,102 @@
+/* Lane types: each work-item shades RC_LANES neighbouring pixels of one row at once,
+ * so the arithmetic below is explicit SIMD that PoCL maps straight onto vector
+ * registers (its implicit work-item vectoriser gives up on this kernel's control flow).
+ * With RC_LANES == 1 the same code is plain scalar code, which is what GPUs want.
+ *
+ * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1.
+ */
+#if RC_USE_DOUBLE
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+#define RC_REAL double
+#define RC_MASK long
+#else
+#define RC_REAL float
+#define RC_MASK int
+#endif
+
+#define RC_CAT_(a, b) a##b
+#define RC_CAT(a, b) RC_CAT_(a, b)
+
+#if RC_LANES == 1
+#define RC_VTYPE(t) t
+#else
+#define RC_VTYPE(t) RC_CAT(t, RC_LANES)
+#endif
+
+typedef RC_REAL real_t;
+typedef RC_VTYPE(RC_REAL) vreal;
+typedef RC_VTYPE(RC_MASK) vmask;
+typedef RC_VTYPE(uint) vuint;
+
+#define to_vreal RC_CAT(convert_, RC_VTYPE(RC_REAL))
+#define to_vuint RC_CAT(convert_, RC_VTYPE(uint))
+
+/* Lane k holds k: the column offset of each lane within the work-item's run. */
+#if RC_LANES == 1
+#define RC_LANE_INDEX ((vmask)(0))
+#define RC_STORE(value, ptr) (*(ptr) = (value))
+#elif RC_LANES == 2
+#define RC_LANE_INDEX ((vmask)(0, 1))
+#elif RC_LANES == 4
+#define RC_LANE_INDEX ((vmask)(0, 1, 2, 3))
+#elif RC_LANES == 8
+#define RC_LANE_INDEX ((vmask)(0, 1, 2, 3, 4, 5, 6, 7))
+#elif RC_LANES == 16
+#define RC_LANE_INDEX ((vmask)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#else
+#error "RC_LANES must be 1, 2, 4, 8 or 16"
+#endif
+#if RC_LANES > 1
+#define RC_STORE(value, ptr) RC_CAT(vstore, RC_LANES)((value), 0, (ptr))
+#endif
+
+/* A 3-vector that is the same for every lane (eye, sphere centre, light) ... */
+typedef struct {
+    real_t x, y, z;
+} uvec3;
+
+/* ... and a 3-vector with one value per lane (ray direction, normal), kept as three
+ * registers rather than a float3 so that every operation is a full-width vector op. */
+typedef struct {
+    vreal x, y, z;
+} lvec3;
+
+uvec3 uvec3_load(__constant const float* v)
+{
+    uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
+    return r;
+}
+
+uvec3 uvec3_sub(uvec3 a, uvec3 b)
+{
+    uvec3 r = {a.x - b.x, a.y - b.y, a.z - b.z};
+    return r;
+}
+
+real_t uvec3_dot(uvec3 a, uvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+vreal lvec3_dot(lvec3 a, lvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+vreal lvec3_dot_uniform(lvec3 a, uvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+/* a + s * b */
+lvec3 lvec3_madd(lvec3 a, vreal s, lvec3 b)
+{
+    lvec3 r = {a.x + s * b.x, a.y + s * b.y, a.z + s * b.z};
+    return r;
+}
+
+lvec3 lvec3_scale(lvec3 a, vreal s)
+{
+    lvec3 r = {a.x * s, a.y * s, a.z * s};
+    return r;
+}
+
+lvec3 lvec3_select(lvec3 keep, lvec3 take, vmask where)
+{
+    lvec3 r = {select(keep.x, take.x, where), select(keep.y, take.y, where),
+               select(keep.z, take.z, where)};
+    return r;
+}
+
+lvec3 lvec3_normalize(lvec3 a) { return lvec3_scale(a, rsqrt(lvec3_dot(a, a))); }

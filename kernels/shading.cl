@@ -1,0 +1,107 @@
+/* Phong shading exactly as spec-notes has it (linear colour, no gamma):
+ *   rho = ka C A + sum_lights [ kd C I max(l.n, 0) + ks S I max(r.v, 0)^ksp ]
+ *   S = ksm C + (1 - ksm)(1,1,1),  r = -l + 2 (l.n) n,  v = -d (towards the eye)
+ * The specular term is not switched off where l.n <= 0 (the assignment's literal
+ * formula). Since r.v = 2 (l.n)(n.v) - l.v, r itself is never formed.
+ * Summing the lights first, rho = C (ka A + kd sum I max(l.n,0)) + ks S sum I spec. */
+
+/* The material of the sphere each lane hit; lanes that missed keep zeros. */
+typedef struct {
+    lvec3 color;
+    vreal ka, kd, ks, ksp, ksm;
+} lane_material;
+
+lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere,
+                              real_t first_ksm, real_t first_ksp)
+{
+    lane_material m;
+    m.color.x = m.color.y = m.color.z = (vreal)(0);
+    m.ka = m.kd = m.ks = m.ksp = m.ksm = (vreal)(0);
+    for (int k = 0; k < RC_SPHERE_COUNT; ++k) {
+        __constant const rc_sphere* s = &spheres[k];
+        const vmask here = sphere == (vmask)(k);
+        const real_t ksm = (k == 0) ? first_ksm : (real_t)s->ksm;
+        const real_t ksp = (k == 0) ? first_ksp : (real_t)s->ksp;
+        m.color.x = select(m.color.x, (vreal)((real_t)s->color[0]), here);
+        m.color.y = select(m.color.y, (vreal)((real_t)s->color[1]), here);
+        m.color.z = select(m.color.z, (vreal)((real_t)s->color[2]), here);
+        m.ka = select(m.ka, (vreal)((real_t)s->ka), here);
+        m.kd = select(m.kd, (vreal)((real_t)s->kd), here);
+        m.ks = select(m.ks, (vreal)((real_t)s->ks), here);
+        m.ksp = select(m.ksp, (vreal)(ksp), here);
+        m.ksm = select(m.ksm, (vreal)(ksm), here);
+    }
+    return m;
+}
+
+/* max(x, 0)^k with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
+ * exp2(k log2 x) is pow for x >= 0; log2(0) = -inf gives exp2(-inf) = 0 for k > 0. */
+vreal specular_power(vreal cos_angle, vreal k)
+{
+    const vreal x = fmax(cos_angle, (vreal)(0));
+    return select(exp2(k * log2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
+}
+
+/* Light arriving at a lane, summed over lights, split into what the diffuse and what
+ * the specular term will scale. */
+typedef struct {
+    lvec3 diffuse;
+    lvec3 specular;
+} light_sums;
+
+/* One light seen from the hit: unit vector `l` towards it, its colour `I`. */
+void add_light(light_sums* sums, lvec3 l, uvec3 intensity, lvec3 n, vreal n_dot_v, lvec3 v,
+               vreal ksp)
+{
+    const vreal l_dot_n = lvec3_dot(l, n);
+    const vreal r_dot_v = (real_t)2 * l_dot_n * n_dot_v - lvec3_dot(l, v);
+    const vreal lambert = fmax(l_dot_n, (vreal)(0));
+    const vreal spec = specular_power(r_dot_v, ksp);
+    sums->diffuse.x += lambert * intensity.x;
+    sums->diffuse.y += lambert * intensity.y;
+    sums->diffuse.z += lambert * intensity.z;
+    sums->specular.x += spec * intensity.x;
+    sums->specular.y += spec * intensity.y;
+    sums->specular.z += spec * intensity.z;
+}
+
+lvec3 lvec3_uniform(uvec3 a)
+{
+    lvec3 r = {(vreal)(a.x), (vreal)(a.y), (vreal)(a.z)};
+    return r;
+}
+
+/* Linear colour of each lane's hit, before clamping. */
+lvec3 shade(__constant const rc_camera* cam, __constant const rc_light* lights,
+            const nearest_hit* hit, const lane_material* m, lvec3 dir)
+{
+    const lvec3 n = hit->normal;
+    const lvec3 v = {-dir.x, -dir.y, -dir.z};
+    const vreal n_dot_v = lvec3_dot(n, v);
+
+    light_sums sums;
+    sums.diffuse.x = sums.diffuse.y = sums.diffuse.z = (vreal)(0);
+    sums.specular = sums.diffuse;
+
+    for (int k = 0; k < RC_DIRECTIONAL_COUNT; ++k) {
+        const lvec3 l = lvec3_uniform(uvec3_load(lights[k].vec));
+        add_light(&sums, l, uvec3_load(lights[k].color), n, n_dot_v, v, m->ksp);
+    }
+    for (int k = RC_DIRECTIONAL_COUNT; k < RC_DIRECTIONAL_COUNT + RC_POINT_COUNT; ++k) {
+        const uvec3 q = uvec3_load(lights[k].vec);
+        const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+        add_light(&sums, lvec3_normalize(to_light), uvec3_load(lights[k].color), n, n_dot_v,
+                  v, m->ksp);
+    }
+
+    const uvec3 ambient = uvec3_load(cam->ambient);
+    const vreal white_share = (real_t)1 - m->ksm;
+    lvec3 rho;
+    rho.x = m->color.x * (m->ka * ambient.x + m->kd * sums.diffuse.x) +
+            m->ks * (m->ksm * m->color.x + white_share) * sums.specular.x;
+    rho.y = m->color.y * (m->ka * ambient.y + m->kd * sums.diffuse.y) +
+            m->ks * (m->ksm * m->color.y + white_share) * sums.specular.y;
+    rho.z = m->color.z * (m->ka * ambient.z + m->kd * sums.diffuse.z) +
+            m->ks * (m->ksm * m->color.z + white_share) * sums.specular.z;
+    return rho;
+}
