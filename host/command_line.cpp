@@ -42,14 +42,38 @@ CLI::Validator intWithin(long low, long high)
         allowed);
 }
 
+// A word from `names` (any case); the message lists them all.
+template <class T>
+CLI::Validator oneOf(const std::map<std::string, T>& names)
+{
+    std::string allowed;
+    for (const auto& [name, value] : names)
+        allowed += (allowed.empty() ? "" : ", ") + name;
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            std::string lower = CLI::detail::to_lower(text);
+            if (names.count(lower) == 0)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            text = lower;
+            return {};
+        },
+        allowed);
+}
+
 const std::map<std::string, DeviceKind> kDeviceKinds{
     {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
 
 const std::map<std::string, Precision> kPrecisions{{"precise", Precision::Precise},
                                                     {"double", Precision::Double}};
 
-void addOptions(CLI::App& app, CommandLine& o, std::optional<unsigned>& platform,
-                std::optional<unsigned>& device, std::optional<DeviceKind>& kind)
+// What CLI11 fills in before it is turned into a CommandLine.
+struct RawWords {
+    std::optional<unsigned> platform, device;
+    std::optional<std::string> kind;
+    std::string precision = "precise";
+};
+
+void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
 {
     app.add_flag("--headless", o.headless, "render without a window and write an image file");
     app.add_option("-o,--output", o.output,
@@ -67,18 +91,17 @@ void addOptions(CLI::App& app, CommandLine& o, std::optional<unsigned>& platform
                    "render N times (kernel + read-back each), write the last, print the median "
                    "ms per frame")
         ->check(intWithin(1, kMaxFrames))->capture_default_str();
-    app.add_option("--precision", o.precision, "precise (float) or double (needs fp64)")
-        ->transform(CLI::CheckedTransformer(kPrecisions, CLI::ignore_case))
-        ->default_str("precise");
+    app.add_option("--precision", raw.precision, "precise (float) or double (needs fp64)")
+        ->transform(oneOf(kPrecisions))->capture_default_str();
     app.add_option("--lanes", o.lanes, "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
                                        "preferred vector width")
         ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u}))->capture_default_str();
-    app.add_option("-p,--platform", platform, "OpenCL platform index (see --list-devices)")
+    app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->check(intWithin(0, 1000));
-    app.add_option("-d,--device", device, "device index within the platform, among devices of -t")
+    app.add_option("-d,--device", raw.device, "device index within the platform, among devices of -t")
         ->check(intWithin(0, 1000));
-    app.add_option("-t,--type", kind, "device type: cpu, gpu or all (default: first GPU, else CPU)")
-        ->transform(CLI::CheckedTransformer(kDeviceKinds, CLI::ignore_case));
+    app.add_option("-t,--type", raw.kind, "device type: cpu, gpu or all (default: first GPU, else CPU)")
+        ->transform(oneOf(kDeviceKinds));
     app.add_flag("--list-devices", o.list_devices, "list OpenCL platforms and devices, then exit");
     app.set_version_flag("--version", std::string("raycaster ") + kVersion);
 }
@@ -92,9 +115,8 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
     CLI::App app{"raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
                  "Window: right-drag changes sphere 1 (x: ksm, y: ksp), s saves a BMP, Esc/q quit.",
                  "raycaster"};
-    std::optional<unsigned> platform, device;
-    std::optional<DeviceKind> kind;
-    addOptions(app, o, platform, device, kind);
+    RawWords raw;
+    addOptions(app, o, raw);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) { // --help, --version
@@ -104,9 +126,10 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
     } catch (const CLI::ParseError& e) {
         throw UsageError(e.what());
     }
-    o.device.platform = platform;
-    o.device.device = device;
-    o.device.kind = kind.value_or(DeviceKind::Default);
+    o.device.platform = raw.platform;
+    o.device.device = raw.device;
+    o.device.kind = raw.kind ? kDeviceKinds.at(*raw.kind) : DeviceKind::Default;
+    o.precision = kPrecisions.at(raw.precision);
     if (o.output && !o.headless)
         throw UsageError("--output needs --headless (in the window, press s to save)");
     if (o.frames != 1 && !o.headless)

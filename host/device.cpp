@@ -146,8 +146,12 @@ std::string describeChoice(const DeviceChoice& choice)
 
 bool deviceHasExtension(const cl::Device& device, const std::string& extension)
 {
-    const std::string all = " " + device.getInfo<CL_DEVICE_EXTENSIONS>() + " ";
-    return all.find(" " + extension + " ") != std::string::npos;
+    std::istringstream names(device.getInfo<CL_DEVICE_EXTENSIONS>());
+    std::string name;
+    while (names >> name)
+        if (name == extension)
+            return true;
+    return false;
 }
 
 bool deviceSupportsDouble(const cl::Device& device)

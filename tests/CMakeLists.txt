@@ -1,1 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(raycaster_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE raycaster_host GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # PoCL's first kernel build is slow; give discovery and each test room.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+raycaster_gtest(kernel_vs_reference_test kernel_vs_reference_test.cpp)
+raycaster_gtest(reference_test reference_test.cpp)
+raycaster_gtest(image_test image_test.cpp)
+raycaster_gtest(scene_test scene_test.cpp)
+raycaster_gtest(command_line_test command_line_test.cpp)
+target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>")
+add_dependencies(command_line_test raycaster)

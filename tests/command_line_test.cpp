@@ -1,0 +1,215 @@
+// The raycaster program as a user runs it: exit statuses, messages, files on disk.
+// Exit 0 done, 2 bad arguments (message names flag, value, allowed range), 1 runtime
+// failure with one line of explanation; never a file left behind on failure.
+#include "host/image.h"
+#include "host/reference.h"
+#include "host/scene.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+namespace {
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class RaycasterProgram : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        folder_ = fs::temp_directory_path() /
+                  ("raycaster-cli-test-" + std::to_string(::getpid()) + "-" +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(folder_);
+        fs::create_directories(folder_ / "work");
+    }
+    void TearDown() override { fs::remove_all(folder_); }
+
+    // Runs `env raycaster args` in folder_/work; `env` is a prefix like "VAR=x".
+    Outcome run(const std::string& args, const std::string& env = "") const
+    {
+        const fs::path out = folder_ / "stdout.txt", err = folder_ / "stderr.txt";
+        const std::string command = "cd '" + (folder_ / "work").string() + "' && " + env +
+                                    " timeout 120 '" RAYCASTER_EXE "' " + args + " >'" +
+                                    out.string() + "' 2>'" + err.string() + "' </dev/null";
+        const int raw = std::system(command.c_str());
+        Outcome o;
+        o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        o.out = slurp(out);
+        o.err = slurp(err);
+        return o;
+    }
+
+    std::vector<fs::path> workFiles() const
+    {
+        std::vector<fs::path> names;
+        for (const auto& e : fs::directory_iterator(folder_ / "work"))
+            names.push_back(e.path().filename());
+        return names;
+    }
+
+    void expectUsageError(const std::string& args, const std::vector<std::string>& mentions)
+    {
+        const Outcome o = run(args);
+        EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
+        for (const auto& m : mentions)
+            EXPECT_NE(o.err.find(m), std::string::npos)
+                << "'" << args << "': message lacks '" << m << "':\n" << o.err;
+        EXPECT_TRUE(workFiles().empty()) << args << " left a file";
+    }
+
+    fs::path folder_;
+};
+
+TEST_F(RaycasterProgram, HelpAndVersionExitZero)
+{
+    const Outcome help = run("--help");
+    EXPECT_EQ(help.status, 0);
+    for (const char* flag : {"--headless", "--output", "--width", "--height", "--ksm", "--ksp",
+                             "--frames", "--platform", "--device", "--type", "--list-devices"})
+        EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+    const Outcome version = run("--version");
+    EXPECT_EQ(version.status, 0);
+    EXPECT_NE(version.out.find("raycaster"), std::string::npos);
+}
+
+TEST_F(RaycasterProgram, BadSizesAreRefusedWithTheRange)
+{
+    expectUsageError("--headless --output a.bmp --width 0", {"--width", "0", "16384"});
+    expectUsageError("--headless --output a.bmp --height 16385", {"--height", "16385", "16384"});
+    expectUsageError("--headless --output a.bmp --width -3", {"--width"});
+    expectUsageError("--headless --output a.bmp --width abc", {"--width", "abc"});
+    expectUsageError("--headless --output a.bmp --width 1e3", {"--width", "1e3"});
+    expectUsageError("--headless --output a.bmp --height 99999999999999999999", {"--height"});
+}
+
+TEST_F(RaycasterProgram, BadMaterialValuesAreRefusedWithTheRange)
+{
+    expectUsageError("--headless --output a.bmp --ksm 1.5", {"--ksm", "1.5", "[0, 1]"});
+    expectUsageError("--headless --output a.bmp --ksm -0.1", {"--ksm", "-0.1"});
+    expectUsageError("--headless --output a.bmp --ksm nan", {"--ksm", "nan", "finite"});
+    expectUsageError("--headless --output a.bmp --ksp inf", {"--ksp", "inf", "finite"});
+    expectUsageError("--headless --output a.bmp --ksp -1", {"--ksp", "-1", ">= 0"});
+    expectUsageError("--headless --output a.bmp --ksp NaN", {"--ksp", "NaN"});
+}
+
+TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
+{
+    expectUsageError("--headless --output a.bmp --no-such-flag", {"--no-such-flag"});
+    expectUsageError("--headless --output a.bmp --frames 0", {"--frames", "0"});
+    expectUsageError("--headless --output a.bmp -t fpga", {"fpga", "cpu"});
+    expectUsageError("--headless --output a.jpg", {"a.jpg", ".bmp", ".png"});
+    expectUsageError("--headless --output a.bmp --precision half", {"--precision", "half"});
+    expectUsageError("--output a.bmp", {"--output", "--headless"});
+    expectUsageError("--headless --output a.bmp extra", {"extra"});
+}
+
+TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
+{
+    fs::create_directories(folder_ / "no-vendors");
+    const std::string env = "OCL_ICD_VENDORS='" + (folder_ / "no-vendors").string() + "'";
+    const Outcome o = run("--headless --output a.bmp", env);
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL platform"), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+    EXPECT_EQ(run("--list-devices", env).status, 1);
+}
+
+TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
+{
+    { std::ofstream(folder_ / "work" / "file") << "x"; }
+    for (const char* target : {"missing-folder/a.bmp", "file/a.bmp", "/proc/a.bmp"}) {
+        const Outcome o = run(std::string("--headless --output ") + target);
+        EXPECT_EQ(o.status, 1) << target << "\n" << o.err;
+        EXPECT_NE(o.err.find(target), std::string::npos) << o.err;
+    }
+    EXPECT_EQ(workFiles(), std::vector<fs::path>{"file"});
+}
+
+TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    Outcome o = run("--headless --output a.bmp -p 99");
+    EXPECT_EQ(o.status, 1);
+    EXPECT_NE(o.err.find("platform index 99"), std::string::npos) << o.err;
+    o = run("--headless --output a.bmp -p 0 -d 99");
+    EXPECT_EQ(o.status, 1);
+    EXPECT_NE(o.err.find("device index 99"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+TEST_F(RaycasterProgram, HeadlessRenderMatchesReferenceAndReportsDevice)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --output frame.bmp --width 40 --height 30 --ksm 0.3 --ksp 7");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("raycaster: device: "), std::string::npos) << o.err;
+    EXPECT_EQ(o.out, "frame.bmp\n");
+    EXPECT_EQ(workFiles(), std::vector<fs::path>{"frame.bmp"});
+
+    Scene scene = as4Scene();
+    scene.spheres[0].material.ksm = 0.3;
+    scene.spheres[0].material.ksp = 7;
+    const Image written = readImage(folder_ / "work" / "frame.bmp");
+    const auto cmp = test::compareImages(written, renderReference(scene, 40, 30), 1);
+    EXPECT_LE(cmp.max_delta, 1);
+}
+
+TEST_F(RaycasterProgram, DefaultOutputIsTheFirstFreeNumberedBmp)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    { std::ofstream(folder_ / "work" / "raycaster-0001.bmp") << "keep me"; }
+    const Outcome o = run("--headless --width 8 --height 8");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(o.out, "./raycaster-0002.bmp\n");
+    EXPECT_EQ(slurp(folder_ / "work" / "raycaster-0001.bmp"), "keep me");
+    EXPECT_EQ(readImage(folder_ / "work" / "raycaster-0002.bmp").width, 8);
+}
+
+TEST_F(RaycasterProgram, FramesReportsTheMedian)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --output f.png --width 64 --height 64 --frames 5");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("5 frames, median "), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find(" ms/frame"), std::string::npos) << o.err;
+    EXPECT_EQ(readImage(folder_ / "work" / "f.png").height, 64);
+}
+
+TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Outcome o = run("--list-devices");
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.out.find("platform 0: "), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find(device.getInfo<CL_DEVICE_NAME>()), std::string::npos) << o.out;
+}
+
+} // namespace
+} // namespace rc

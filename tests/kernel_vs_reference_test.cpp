@@ -1,0 +1,161 @@
+// The kernel on the OpenCL device against the double-precision scalar reference.
+//
+// Tolerance: every channel of every pixel within 1/255. The kernel computes in float,
+// so a channel whose exact value lies within ~1e-6 of a rounding boundary (k + 0.5)/255
+// may round the other way: that is the 1/255. The one allowed exception is a pixel whose
+// ray grazes a silhouette so closely that float and double disagree about hit or miss;
+// such a pixel is only accepted when the reference itself says it is ambiguous (its
+// discriminant is within kGrazingMargin of zero, relative to b^2), and the test prints
+// each one.
+#include "host/reference.h"
+#include "host/renderer.h"
+#include "host/scene.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+namespace rc {
+namespace {
+
+constexpr int kTolerance = 1;
+constexpr double kGrazingMargin = 1e-5;
+
+// Whether the reference's ray for pixel (i, j) passes within kGrazingMargin of some
+// sphere's silhouette, where float and double may disagree about the hit.
+bool isGrazing(const Scene& scene, int width, int height, int i, int j)
+{
+    const Vec3 e = scene.camera.eye;
+    const Vec3 d = referenceViewportPoint(scene.camera, width, height, i, j) - e;
+    for (const Sphere& s : scene.spheres) {
+        const Vec3 ec = e - s.center;
+        const double b = dot(d, ec);
+        const double disc = b * b - dot(d, d) * (dot(ec, ec) - s.radius * s.radius);
+        if (std::abs(disc) <= kGrazingMargin * b * b)
+            return true;
+    }
+    return false;
+}
+
+void expectMatchesReference(const cl::Device& device, const Scene& scene, int width, int height)
+{
+    Renderer renderer(device, scene);
+    Image kernel_image;
+    renderer.render(width, height, kernel_image);
+    const Image reference = renderReference(scene, width, height);
+    const auto cmp = test::compareImages(kernel_image, reference, kTolerance);
+    int grazing = 0;
+    for (const auto& d : cmp.beyond) {
+        if (isGrazing(scene, width, height, d.i, d.j)) {
+            ++grazing;
+            std::cout << "  grazing pixel " << test::describe(d) << " accepted\n";
+            continue;
+        }
+        ADD_FAILURE() << width << "x" << height << ": pixel " << test::describe(d);
+    }
+    EXPECT_LE(grazing, width * height / 1000 + 1) << "too many grazing pixels";
+}
+
+struct Size {
+    int width, height;
+};
+
+struct Sphere1Material {
+    double ksm, ksp;
+};
+
+class KernelMatchesReference
+    : public ::testing::TestWithParam<std::tuple<Size, Sphere1Material>> {};
+
+TEST_P(KernelMatchesReference, EveryPixelWithinOneLevel)
+{
+    RC_REQUIRE_DEVICE(device);
+    const auto [size, material] = GetParam();
+    Scene scene = as4Scene();
+    scene.spheres[0].material.ksm = material.ksm;
+    scene.spheres[0].material.ksp = material.ksp;
+    expectMatchesReference(device, scene, size.width, size.height);
+}
+
+std::string paramName(const ::testing::TestParamInfo<KernelMatchesReference::ParamType>& info)
+{
+    const auto [size, m] = info.param;
+    auto number = [](double v) {
+        std::string s = std::to_string(v);
+        s.erase(s.find_last_not_of('0') + 1);
+        if (s.back() == '.')
+            s.pop_back();
+        for (auto& ch : s)
+            if (ch == '.')
+                ch = 'p';
+        return s;
+    };
+    return std::to_string(size.width) + "x" + std::to_string(size.height) + "_ksm" +
+           number(m.ksm) + "_ksp" + number(m.ksp);
+}
+
+// The AS4 values, then the edges spec-notes names: ksm 0 and 1, ksp 0, 1 and 1000.
+INSTANTIATE_TEST_SUITE_P(
+    DefaultScene, KernelMatchesReference,
+    ::testing::Combine(::testing::Values(Size{1, 1}, Size{17, 13}, Size{512, 512}, Size{640, 480}),
+                       ::testing::Values(Sphere1Material{1, 150}, Sphere1Material{0, 150},
+                                         Sphere1Material{0.5, 0}, Sphere1Material{1, 1},
+                                         Sphere1Material{0, 1000})),
+    paramName);
+
+INSTANTIATE_TEST_SUITE_P(FullHd, KernelMatchesReference,
+                         ::testing::Combine(::testing::Values(Size{1920, 1080}),
+                                            ::testing::Values(Sphere1Material{1, 150},
+                                                              Sphere1Material{0.25, 3})),
+                         paramName);
+
+// Every lane count gives the same pixels: the vector width is a speed choice only.
+TEST(KernelLanes, EveryWidthAgrees)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = as4Scene();
+    constexpr int kWidth = 37, kHeight = 11; // not a multiple of any lane count
+    Image scalar;
+    Renderer(device, scene, {Precision::Precise, 1}).render(kWidth, kHeight, scalar);
+    for (unsigned lanes : {2u, 4u, 8u, 16u}) {
+        Image vector;
+        Renderer(device, scene, {Precision::Precise, lanes}).render(kWidth, kHeight, vector);
+        EXPECT_LE(test::compareImages(scalar, vector, 0).max_delta, kTolerance)
+            << "lanes " << lanes;
+    }
+}
+
+// Changing sphere 1's material between frames takes effect without a new Renderer, and
+// a later frame at another size reallocates correctly.
+TEST(KernelFrames, MaterialAndSizeChangeBetweenFrames)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = as4Scene();
+    Renderer renderer(device, scene);
+    Image image;
+    renderer.render(64, 64, image);
+    renderer.setFirstSphereMaterial(0.0, 5.0);
+    renderer.render(96, 80, image);
+    scene.spheres[0].material.ksm = 0.0;
+    scene.spheres[0].material.ksp = 5.0;
+    const Image reference = renderReference(scene, 96, 80);
+    EXPECT_LE(test::compareImages(image, reference, kTolerance).max_delta, kTolerance);
+}
+
+TEST(KernelDouble, MatchesReferenceWhereFp64Exists)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (!deviceSupportsDouble(device))
+        GTEST_SKIP() << "device has no fp64";
+    const Scene scene = as4Scene();
+    Image image;
+    Renderer(device, scene, {Precision::Double, 0}).render(128, 128, image);
+    EXPECT_LE(test::compareImages(image, renderReference(scene, 128, 128), kTolerance).max_delta,
+              kTolerance);
+}
+
+} // namespace
+} // namespace rc
