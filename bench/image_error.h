@@ -1,0 +1,16 @@
+// How far a rendered frame is from the double-precision reference.
+#pragma once
+
+#include "host/image.h"
+
+namespace rc::bench {
+
+struct ImageError {
+    int max_abs = 0;              // largest channel difference, in 1/255 steps
+    double share_off_by_more = 0; // share of pixels with some channel off by more than 1/255
+    double psnr_db = 0;           // over R, G, B; +inf for identical images (reported as 999)
+};
+
+ImageError measureError(const Image& image, const Image& reference);
+
+} // namespace rc::bench

@@ -1,0 +1,146 @@
+// Speed against error: the kernel (each precision, each device) against the OpenMP + SIMD
+// C++ baseline and the scalar double reference, at the sizes the viewer and users use.
+// Each benchmark's time is one frame (kernel + read-back to host memory for the kernel).
+// Counters: Mrays/s, and the error against the double reference.
+//
+//   build/bench/render_bench --benchmark_format=json --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
+#include "bench/image_error.h"
+#include "bench/openmp_baseline.h"
+#include "host/device.h"
+#include "host/reference.h"
+#include "host/renderer.h"
+#include "host/scene.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace rc::bench {
+namespace {
+
+struct Size {
+    int width, height;
+    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
+};
+
+const Size kSizes[] = {{512, 512}, {1920, 1080}, {3840, 2160}};
+
+// The double reference at each size, rendered once (it takes seconds at 4K).
+const Image& referenceFor(const Scene& scene, Size size)
+{
+    static std::map<std::pair<int, int>, Image> cache; // bench-local memo, not program state
+    auto key = std::make_pair(size.width, size.height);
+    auto it = cache.find(key);
+    if (it == cache.end())
+        it = cache.emplace(key, renderReference(scene, size.width, size.height)).first;
+    return it->second;
+}
+
+void reportFrame(benchmark::State& state, Size size, const Image& image, const Scene& scene)
+{
+    const double rays = double(size.width) * size.height;
+    state.counters["Mrays_per_s"] =
+        benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    const ImageError e = measureError(image, referenceFor(scene, size));
+    state.counters["max_abs_err"] = e.max_abs;
+    state.counters["share_off_gt1"] = e.share_off_by_more;
+    state.counters["psnr_db"] = e.psnr_db;
+}
+
+void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Size size)
+{
+    const Scene scene = as4Scene();
+    Image image;
+    renderer->render(size.width, size.height, image); // warm-up: allocation, first run
+    for (auto _ : state) {
+        renderer->render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    reportFrame(state, size, image, scene);
+}
+
+void openMpFrame(benchmark::State& state, Size size)
+{
+    const Scene scene = as4Scene();
+    const OpenMpBaseline baseline(scene);
+    Image image;
+    baseline.render(size.width, size.height, image);
+    for (auto _ : state) {
+        baseline.render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    reportFrame(state, size, image, scene);
+}
+
+void referenceFrame(benchmark::State& state, Size size)
+{
+    const Scene scene = as4Scene();
+    Image image;
+    for (auto _ : state) {
+        image = renderReference(scene, size.width, size.height);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    reportFrame(state, size, image, scene);
+}
+
+struct Variant {
+    std::string name;
+    RendererOptions options;
+};
+
+void registerKernels()
+{
+    const auto platforms = findPlatforms();
+    for (unsigned p = 0; p < platforms.size(); ++p) {
+        std::vector<cl::Device> devices;
+        platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
+        for (unsigned d = 0; d < devices.size(); ++d) {
+            const std::string device_name =
+                deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) + std::to_string(p) + "." +
+                std::to_string(d);
+            std::vector<Variant> variants{{"precise", {Precision::Precise, 0}},
+                                          {"precise_scalar", {Precision::Precise, 1}}};
+            if (deviceSupportsDouble(devices[d]))
+                variants.push_back({"double", {Precision::Double, 0}});
+            for (const auto& v : variants) {
+                auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
+                for (const Size& s : kSizes)
+                    benchmark::RegisterBenchmark(
+                        ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
+                        [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); })
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+            }
+        }
+    }
+}
+
+void registerBaselines()
+{
+    for (const Size& s : kSizes)
+        benchmark::RegisterBenchmark(("openmp_simd/" + s.name()).c_str(),
+                                     [s](benchmark::State& st) { openMpFrame(st, s); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    const Size small{512, 512};
+    benchmark::RegisterBenchmark(("reference_double/" + small.name()).c_str(),
+                                 [small](benchmark::State& st) { referenceFrame(st, small); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
+} // namespace
+} // namespace rc::bench
+
+int main(int argc, char** argv)
+{
+    benchmark::Initialize(&argc, argv);
+    rc::bench::registerBaselines();
+    rc::bench::registerKernels();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
