@@ -33,7 +33,7 @@ OpenMpBaseline::OpenMpBaseline(const Scene& scene)
     store(pu_, c.lower_right - c.lower_left);
     store(pv_, c.upper_left - c.lower_left);
     Rgb ambient;
-    for (const auto& a : scene.ambient_lights)
+    for (const auto& a : lightsOf<AmbientLight>(scene))
         ambient = ambient + a.color;
     store(ambient_, ambient);
     for (const auto& s : scene.spheres)
@@ -42,12 +42,12 @@ OpenMpBaseline::OpenMpBaseline(const Scene& scene)
                             float(s.color.y), float(s.color.z), float(s.material.ka),
                             float(s.material.kd), float(s.material.ks), float(s.material.ksp),
                             float(s.material.ksm)});
-    for (const auto& l : scene.directional_lights) {
+    for (const auto& l : lightsOf<DirectionalLight>(scene)) {
         const Vec3 toward = -normalize(l.direction);
         directional_.push_back({float(toward.x), float(toward.y), float(toward.z),
                                 float(l.color.x), float(l.color.y), float(l.color.z)});
     }
-    for (const auto& l : scene.point_lights)
+    for (const auto& l : lightsOf<PointLight>(scene))
         point_.push_back({float(l.position.x), float(l.position.y), float(l.position.z),
                           float(l.color.x), float(l.color.y), float(l.color.z)});
 }

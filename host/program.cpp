@@ -50,8 +50,8 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
         throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
     c.lanes = lanes;
     c.sphere_count = unsigned(scene.spheres.size());
-    c.directional_count = unsigned(scene.directional_lights.size());
-    c.point_count = unsigned(scene.point_lights.size());
+    c.directional_count = unsigned(lightsOf<DirectionalLight>(scene).size());
+    c.point_count = unsigned(lightsOf<PointLight>(scene).size());
     return c;
 }
 

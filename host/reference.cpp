@@ -65,12 +65,14 @@ Rgb referenceColor(const Scene& scene, int width, int height, int i, int j)
     const Vec3 v = normalize(e - p);
 
     Rgb rho;
-    for (const auto& a : scene.ambient_lights)
-        rho = rho + s.material.ka * (s.color * a.color);
-    for (const auto& l : scene.directional_lights)
-        rho = rho + phongLight(s, n, v, normalize(-l.direction), l.color);
-    for (const auto& l : scene.point_lights)
-        rho = rho + phongLight(s, n, v, normalize(l.position - p), l.color);
+    for (const Light& light : scene.lights) {
+        if (const auto* a = std::get_if<AmbientLight>(&light))
+            rho = rho + s.material.ka * (s.color * a->color);
+        if (const auto* d = std::get_if<DirectionalLight>(&light))
+            rho = rho + phongLight(s, n, v, normalize(-d->direction), d->color);
+        if (const auto* q = std::get_if<PointLight>(&light))
+            rho = rho + phongLight(s, n, v, normalize(q->position - p), q->color);
+    }
     return rho;
 }
 

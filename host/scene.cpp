@@ -22,9 +22,9 @@ Scene as4Scene()
     s.spheres.push_back({{0.0, 4.0, -25.0}, 2.5, {0.9, 0.4, 0.5}, {0.4, 0.2, 0.5, 20.0, 0.0}});
     s.spheres.push_back({{1.5, -1.5, -10.0}, 1.0, {0.5, 0.9, 0.4}, {0.5, 0.5, 0.3, 4.0, 0.5}});
 
-    s.ambient_lights.push_back({{0.5, 0.2, 0.2}});
-    s.directional_lights.push_back({{0.5, 0.5, -0.5}, {0.4, 0.8, 1.2}});
-    s.point_lights.push_back({{0.0, 0.0, -14.0}, {1.39, 0.2, 0.2}});
+    s.lights.push_back(AmbientLight{{0.5, 0.2, 0.2}});
+    s.lights.push_back(DirectionalLight{{0.5, 0.5, -0.5}, {0.4, 0.8, 1.2}});
+    s.lights.push_back(PointLight{{0.0, 0.0, -14.0}, {1.39, 0.2, 0.2}});
     return s;
 }
 
@@ -144,6 +144,15 @@ void checkSphere(const SceneChecker& check, const std::string& path, const Spher
     check.within(path + ".material.ksm", s.material.ksm, 0, 1);
 }
 
+void checkLight(const SceneChecker& check, const std::string& path, const Light& light)
+{
+    if (const auto* d = std::get_if<DirectionalLight>(&light))
+        check.nonZero(path + ".direction", d->direction);
+    if (const auto* p = std::get_if<PointLight>(&light))
+        check.finite(path + ".position", p->position);
+    std::visit([&](const auto& l) { check.colour(path + ".color", l.color); }, light);
+}
+
 } // namespace
 
 void validateScene(const Scene& scene, const std::string& origin)
@@ -155,18 +164,8 @@ void validateScene(const Scene& scene, const std::string& origin)
         check.fail("spheres", "is empty; allowed: at least one sphere");
     for (std::size_t i = 0; i < scene.spheres.size(); ++i)
         checkSphere(check, indexed("spheres", i), scene.spheres[i]);
-    for (std::size_t i = 0; i < scene.ambient_lights.size(); ++i)
-        check.colour(indexed("ambient_lights", i) + ".color", scene.ambient_lights[i].color);
-    for (std::size_t i = 0; i < scene.directional_lights.size(); ++i) {
-        const auto path = indexed("directional_lights", i);
-        check.nonZero(path + ".direction", scene.directional_lights[i].direction);
-        check.colour(path + ".color", scene.directional_lights[i].color);
-    }
-    for (std::size_t i = 0; i < scene.point_lights.size(); ++i) {
-        const auto path = indexed("point_lights", i);
-        check.finite(path + ".position", scene.point_lights[i].position);
-        check.colour(path + ".color", scene.point_lights[i].color);
-    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        checkLight(check, indexed("lights", i), scene.lights[i]);
 }
 
 } // namespace rc

@@ -4,6 +4,7 @@
 #include "host/vec3.h"
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace rc {
@@ -42,6 +43,8 @@ struct PointLight {
 };
 
 // The eye and the four viewport corners of the assignment's formula (4).
+using Light = std::variant<AmbientLight, DirectionalLight, PointLight>;
+
 struct Camera {
     Vec3 eye;
     Vec3 lower_left, upper_left, lower_right, upper_right;
@@ -51,10 +54,19 @@ struct Scene {
     Camera camera;
     Rgb background; // what a ray that hits nothing shows
     std::vector<Sphere> spheres; // spheres[0] is "sphere 1", the one the viewer's drag edits
-    std::vector<AmbientLight> ambient_lights;
-    std::vector<DirectionalLight> directional_lights;
-    std::vector<PointLight> point_lights;
+    std::vector<Light> lights; // in the order the scene lists them
 };
+
+// The scene's lights of one kind, in order.
+template <class Kind>
+std::vector<Kind> lightsOf(const Scene& scene)
+{
+    std::vector<Kind> out;
+    for (const Light& l : scene.lights)
+        if (const Kind* k = std::get_if<Kind>(&l))
+            out.push_back(*k);
+    return out;
+}
 
 // The AS4 scene of spec-notes' "The default scene".
 Scene as4Scene();

@@ -35,7 +35,7 @@ DeviceScene layOutScene(const Scene& scene)
     store(out.camera.pv, c.upper_left - c.lower_left);
     store(out.camera.puv, c.lower_left - c.lower_right - c.upper_left + c.upper_right);
     Rgb ambient;
-    for (const auto& a : scene.ambient_lights)
+    for (const auto& a : lightsOf<AmbientLight>(scene))
         ambient = ambient + a.color;
     store(out.camera.ambient, ambient);
     store(out.camera.background, scene.background);
@@ -52,9 +52,9 @@ DeviceScene layOutScene(const Scene& scene)
         d.ksm = float(s.material.ksm);
         out.spheres.push_back(d);
     }
-    for (const auto& l : scene.directional_lights)
+    for (const auto& l : lightsOf<DirectionalLight>(scene))
         out.lights.push_back(packLight(-normalize(l.direction), l.color));
-    for (const auto& l : scene.point_lights)
+    for (const auto& l : lightsOf<PointLight>(scene))
         out.lights.push_back(packLight(l.position, l.color));
     return out;
 }

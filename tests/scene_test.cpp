@@ -24,11 +24,10 @@ TEST(As4Scene, MatchesSpecNotesTable)
     EXPECT_EQ(s.spheres[1].material.ka, 0.4);
     EXPECT_EQ(s.spheres[2].color.y, 0.9);
     EXPECT_EQ(s.spheres[2].material.ksm, 0.5);
-    ASSERT_EQ(s.ambient_lights.size(), 1u);
-    ASSERT_EQ(s.directional_lights.size(), 1u);
-    ASSERT_EQ(s.point_lights.size(), 1u);
-    EXPECT_EQ(s.directional_lights[0].direction.z, -0.5);
-    EXPECT_EQ(s.point_lights[0].color.x, 1.39);
+    ASSERT_EQ(s.lights.size(), 3u);
+    EXPECT_EQ(std::get<AmbientLight>(s.lights[0]).color.x, 0.5);
+    EXPECT_EQ(std::get<DirectionalLight>(s.lights[1]).direction.z, -0.5);
+    EXPECT_EQ(std::get<PointLight>(s.lights[2]).color.x, 1.39);
     EXPECT_EQ(s.camera.upper_right.z, -3.0);
     EXPECT_NO_THROW(validateScene(s, "as4"));
 }
@@ -65,8 +64,8 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
 {
     EXPECT_NE(validationMessage([](Scene& s) { s.spheres.clear(); }).find("at least one sphere"),
               std::string::npos);
-    EXPECT_NE(validationMessage([](Scene& s) { s.directional_lights[0].direction = {0, 0, 0}; })
-                  .find("directional_lights[0].direction"),
+    EXPECT_NE(validationMessage([](Scene& s) { std::get<DirectionalLight>(s.lights[1]).direction = {0, 0, 0}; })
+                  .find("lights[1].direction is [0, 0, 0]"),
               std::string::npos);
     EXPECT_NE(validationMessage([](Scene& s) { s.camera.upper_left = s.camera.lower_left; })
                   .find("degenerate"),
