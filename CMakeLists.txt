@@ -14,6 +14,7 @@ option(RAYCASTER_BUILD_VIEWER "Build the GLFW viewer (otherwise --headless only)
 
 find_package(OpenCL REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 if(RAYCASTER_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
@@ -23,6 +24,11 @@ if(RAYCASTER_BUILD_VIEWER)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict fires inside libstdc++ on `"literal" + std::string` at -O2/-O3
+# (GCC bug 105651), not on our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 # ---- kernels, embedded into the library -------------------------------------------
 set(KERNEL_SOURCES
@@ -53,10 +59,12 @@ add_library(raycaster_host STATIC
   host/reference.cpp
   host/renderer.cpp
   host/scene.cpp
+  host/scene_file.cpp
   host/scene_layout.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads)
+target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)
 # stb's implementation lives in image.cpp; its own code is not ours to warn about.
 set_source_files_properties(host/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
 

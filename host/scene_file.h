@@ -1,0 +1,26 @@
+// Scene files: the JSON schema of issue 4, read strictly (unknown keys are errors,
+// every number finite) with messages that name the file, the JSON path, the value
+// and what is allowed.
+#pragma once
+
+#include "host/scene.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace rc {
+
+struct SceneFile {
+    Scene scene;
+    std::optional<int> width, height; // the file's "image", if it has one
+};
+
+// Parses `text` as the content of a file called `origin`. Throws UsageError.
+SceneFile parseSceneFile(const std::string& text, const std::string& origin);
+
+// Reads and parses `path`; a missing or unreadable file is a UsageError too (the user
+// named it).
+SceneFile loadSceneFile(const std::filesystem::path& path);
+
+} // namespace rc

@@ -1,0 +1,149 @@
+// Scene files: the shipped AS4 file equals the built-in scene, and malformed files are
+// refused with one message naming the file, the JSON path, the value and what is allowed.
+#include "host/errors.h"
+#include "host/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+namespace rc {
+namespace {
+
+using Json = nlohmann::json;
+
+const char* const kMinimal = R"({
+  "camera": {"eye": [0,0,0], "viewport": {"ll": [-1,-1,-3], "ul": [-1,1,-3], "lr": [1,-1,-3], "ur": [1,1,-3]}},
+  "spheres": [{"center": [0,0,-10], "radius": 1, "color": [1,1,1],
+               "material": {"ka": 0.1, "kd": 0.5, "ks": 0.5, "ksp": 10, "ksm": 0}}],
+  "lights": [{"type": "directional", "direction": [0,0,-1], "color": [1,1,1]}]
+})";
+
+bool sameVec(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+TEST(SceneFile, ShippedAs4FileIsTheBuiltInScene)
+{
+    const SceneFile f = loadSceneFile(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+    const Scene built_in = as4Scene();
+    EXPECT_EQ(f.width, 512);
+    EXPECT_EQ(f.height, 512);
+    ASSERT_EQ(f.scene.spheres.size(), built_in.spheres.size());
+    for (std::size_t i = 0; i < built_in.spheres.size(); ++i) {
+        const Sphere &a = f.scene.spheres[i], &b = built_in.spheres[i];
+        EXPECT_TRUE(sameVec(a.center, b.center) && a.radius == b.radius && sameVec(a.color, b.color));
+        EXPECT_TRUE(a.material.ka == b.material.ka && a.material.kd == b.material.kd &&
+                    a.material.ks == b.material.ks && a.material.ksp == b.material.ksp &&
+                    a.material.ksm == b.material.ksm)
+            << "sphere " << i;
+    }
+    ASSERT_EQ(f.scene.lights.size(), built_in.lights.size());
+    for (std::size_t i = 0; i < built_in.lights.size(); ++i)
+        EXPECT_EQ(f.scene.lights[i].index(), built_in.lights[i].index()) << "light " << i;
+    EXPECT_TRUE(sameVec(std::get<PointLight>(f.scene.lights[2]).position,
+                        std::get<PointLight>(built_in.lights[2]).position));
+    EXPECT_TRUE(sameVec(f.scene.camera.upper_right, built_in.camera.upper_right));
+}
+
+TEST(SceneFile, OptionalPartsTakeTheirDefaults)
+{
+    const SceneFile f = parseSceneFile(kMinimal, "min.json");
+    EXPECT_FALSE(f.width.has_value());
+    EXPECT_TRUE(sameVec(f.scene.background, {0, 0, 0}));
+    EXPECT_EQ(f.scene.lights.size(), 1u);
+}
+
+// The message for `kMinimal` with `edit` applied.
+std::string refusal(const std::function<void(Json&)>& edit)
+{
+    Json j = Json::parse(kMinimal);
+    edit(j);
+    try {
+        parseSceneFile(j.dump(), "bad.json");
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+TEST(SceneFile, RefusalsNameFilePathValueAndAllowed)
+{
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["radius"] = -2; }),
+              "bad.json: spheres[0].radius is -2; allowed: > 0");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["radius"] = "big"; }),
+              "bad.json: spheres[0].radius is a string (\"big\"); allowed: a number");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["ksm"] = 2; }),
+              "bad.json: spheres[0].material.ksm is 2; allowed: in [0, 1]");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["colour"] = {1, 1, 1}; }),
+              "bad.json: spheres[0] has unknown key \"colour\"; allowed keys: center, color, "
+              "material, radius");
+    EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["type"] = "spot"; }),
+              "bad.json: lights[0].type is \"spot\"; allowed: \"ambient\", \"directional\" or "
+              "\"point\"");
+    EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["direction"] = {0, 0, 0}; }),
+              "bad.json: lights[0].direction is [0, 0, 0]; allowed: a non-zero vector");
+    EXPECT_EQ(refusal([](Json& j) { j["camera"]["eye"] = {0, 0}; }),
+              "bad.json: camera.eye is [0,0]; allowed: an array of 3 numbers");
+    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 0}, {"height", 10}}; }),
+              "bad.json: image.width is 0; allowed: an integer in [1, 16384]");
+    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 10.5}, {"height", 10}}; }),
+              "bad.json: image.width is 10.5; allowed: an integer in [1, 16384]");
+    EXPECT_EQ(refusal([](Json& j) { j.erase("camera"); }),
+              "bad.json: the document has no \"camera\"; it is required");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"] = Json::array(); }),
+              "bad.json: spheres is empty; allowed: at least one sphere");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"] = 3; }),
+              "bad.json: spheres is a number; allowed: an array");
+    EXPECT_EQ(refusal([](Json& j) { j = Json::array(); }),
+              "bad.json: the document is an array ([]); allowed: an object");
+    EXPECT_NE(refusal([](Json& j) {
+                  j["camera"]["viewport"]["ul"] = {1, -1, -3}; // = lr: flat
+              }).find("camera.viewport is degenerate"),
+              std::string::npos);
+}
+
+TEST(SceneFile, NonFiniteNumbersAreRefused)
+{
+    // JSON has no NaN or infinity literals; a number too large for a double is refused
+    // while parsing, before any path is known, so the message names the number.
+    std::string text = kMinimal;
+    text.replace(text.find("\"radius\": 1"), 11, "\"radius\": 1e999");
+    try {
+        parseSceneFile(text, "huge.json");
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("huge.json: number overflow parsing '1e999'"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(parseSceneFile(R"({"spheres": [NaN]})", "nan.json"), UsageError);
+}
+
+TEST(SceneFile, SyntaxErrorsGiveLineAndColumn)
+{
+    try {
+        parseSceneFile("{\n  \"camera\": {\n    \"eye\": [0, 0,, 0]\n", "broken.json");
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(m.rfind("broken.json: not valid JSON: ", 0), 0u) << m;
+        EXPECT_NE(m.find("line 3, column 18"), std::string::npos) << m; // the second comma
+    }
+    EXPECT_THROW(parseSceneFile("", "empty.json"), UsageError);
+    std::string truncated = kMinimal;
+    truncated.resize(truncated.size() / 2);
+    EXPECT_THROW(parseSceneFile(truncated, "half.json"), UsageError);
+}
+
+TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
+{
+    try {
+        loadSceneFile("/no/such/scene.json");
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("/no/such/scene.json"), std::string::npos);
+    }
+}
+
+} // namespace
+} // namespace rc
