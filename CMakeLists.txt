@@ -70,7 +70,7 @@ set_source_files_properties(host/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-miss
 
 # ---- the program --------------------------------------------------------------------
 if(RAYCASTER_BUILD_VIEWER)
-  add_library(raycaster_viewer STATIC viewer/viewer.cpp)
+  add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/window_title.cpp)
   target_link_libraries(raycaster_viewer PUBLIC raycaster_host glfw OpenGL::GL PkgConfig::EPOXY)
   set(VIEWER_LIB raycaster_viewer)
 else()

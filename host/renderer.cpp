@@ -43,8 +43,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
 
     DeviceScene laid_out = layOutScene(scene);
+    camera_data_ = laid_out.camera;
     camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(rc_camera),
-                         &laid_out.camera);
+                         &camera_data_);
     spheres_ = constantBuffer(context_, laid_out.spheres);
     lights_ = constantBuffer(context_, laid_out.lights);
     kernel_.setArg(kArgCamera, camera_);
@@ -61,6 +62,12 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
         throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
     kernel_.setArg(kArgFirstKsm, float(ksm));
     kernel_.setArg(kArgFirstKsp, float(ksp));
+}
+
+void Renderer::setCamera(const Camera& camera)
+{
+    layOutCamera(camera, camera_data_);
+    queue_.enqueueWriteBuffer(camera_, CL_TRUE, 0, sizeof(rc_camera), &camera_data_);
 }
 
 void Renderer::allocateFor(int width, int height)

@@ -7,6 +7,7 @@
 #include "host/opencl.h"
 #include "host/program.h"
 #include "host/scene.h"
+#include "kernels/raycaster_types.h"
 
 #include <string>
 
@@ -24,6 +25,10 @@ public:
     // Sphere 1's metalness and Phong exponent for the frames that follow; no rebuild.
     void setFirstSphereMaterial(double ksm, double ksp);
 
+    // The eye and viewport for the frames that follow (the viewer fits the viewport to the
+    // window's shape); a small buffer write, no rebuild.
+    void setCamera(const Camera& camera);
+
     // Renders a width x height frame into `out` (resized as needed) and waits for it.
     void render(int width, int height, Image& out);
 
@@ -39,6 +44,7 @@ private:
     ProgramConfig config_;
     cl::Program program_;
     cl::Kernel kernel_;
+    rc_camera camera_data_{};
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer pixels_;
     int width_ = 0, height_ = 0;

@@ -25,15 +25,19 @@ rc_light packLight(Vec3 vec, Rgb color)
 
 } // namespace
 
+void layOutCamera(const Camera& c, rc_camera& out)
+{
+    store(out.eye, c.eye);
+    store(out.p00, c.lower_left);
+    store(out.pu, c.lower_right - c.lower_left);
+    store(out.pv, c.upper_left - c.lower_left);
+    store(out.puv, c.lower_left - c.lower_right - c.upper_left + c.upper_right);
+}
+
 DeviceScene layOutScene(const Scene& scene)
 {
     DeviceScene out;
-    const Camera& c = scene.camera;
-    store(out.camera.eye, c.eye);
-    store(out.camera.p00, c.lower_left);
-    store(out.camera.pu, c.lower_right - c.lower_left);
-    store(out.camera.pv, c.upper_left - c.lower_left);
-    store(out.camera.puv, c.lower_left - c.lower_right - c.upper_left + c.upper_right);
+    layOutCamera(scene.camera, out.camera);
     Rgb ambient;
     for (const auto& a : lightsOf<AmbientLight>(scene))
         ambient = ambient + a.color;

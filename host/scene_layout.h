@@ -18,4 +18,7 @@ struct DeviceScene {
 // the summed ambient light, the unit incidence vector -d/|d| of each directional light.
 DeviceScene layOutScene(const Scene& scene);
 
+// Just the eye and viewport part of `out` (the rest, ambient and background, is kept).
+void layOutCamera(const Camera& camera, rc_camera& out);
+
 } // namespace rc

@@ -1,13 +1,173 @@
-// Built with RAYCASTER_BUILD_VIEWER=OFF: the window is not there.
+// The interactive window: the kernel's frame on screen, right-drag edits sphere 1, s saves.
+//
+// One loop iteration: wait for events (GLFW runs the callbacks, which only record what
+// happened in ViewerInput), then render at most one frame for everything that came in, show it,
+// and save it if asked. So a burst of cursor motion costs one kernel run, not one per event.
 #include "viewer/viewer.h"
 
-#include "host/errors.h"
+#include "host/device.h"
+#include "host/frame_timer.h"
+#include "host/headless_run.h"
+#include "host/image.h"
+#include "viewer/fitted_renderer.h"
+#include "viewer/frame_saving.h"
+#include "viewer/glfw_window.h"
+#include "viewer/texture_presenter.h"
+#include "viewer/viewer_input.h"
+#include "viewer/window_title.h"
+
+#include <chrono>
+#include <iomanip>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
 
 namespace rc {
 
-void runViewer(const CommandLine&, std::ostream&, std::ostream&)
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsBetween(Clock::time_point from, Clock::time_point to)
 {
-    throw RuntimeFailure("this raycaster was built without the viewer; use --headless");
+    return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+MaterialValues firstSphereMaterial(const Scene& scene)
+{
+    const Material& m = scene.spheres.front().material;
+    return {m.ksm, m.ksp};
+}
+
+// What the loop owns besides the window: the frame, what it showed, and the timings it logs.
+class ViewerLoop {
+public:
+    ViewerLoop(Window& window, FittedRenderer& renderer, ViewerInput& input,
+               std::string device_name, Clock::time_point started, std::ostream& out,
+               std::ostream& log)
+        : window_(window), renderer_(renderer), input_(input),
+          device_name_(std::move(device_name)), started_(started), out_(out), log_(log)
+    {
+    }
+
+    void run()
+    {
+        step(); // the first frame, before any event
+        while (!window_.shouldClose()) {
+            glfwWaitEvents();
+            step();
+        }
+        logDragLatency();
+    }
+
+private:
+    void step()
+    {
+        const Size size = window_.framebufferSize();
+        takeMaterialChange();
+        const bool resized = Size{image_.width, image_.height} != size;
+        if ((stale_ || resized) && !size.empty())
+            renderFrame(size);
+        if (shown_ != frames_ || input_.needs_redraw)
+            present(size);
+        saveRequested();
+    }
+
+    void takeMaterialChange()
+    {
+        if (!input_.material_changed)
+            return;
+        renderer_.setFirstSphereMaterial(input_.drag.values());
+        input_.material_changed = false;
+        if (input_.changed_at && !change_in_flight_)
+            change_in_flight_ = input_.changed_at;
+        input_.changed_at.reset();
+        stale_ = true;
+    }
+
+    // Kernel plus upload: what the title reports.
+    void renderFrame(Size size)
+    {
+        const Clock::time_point start = Clock::now();
+        renderer_.render(size, image_);
+        presenter_.upload(image_);
+        last_frame_ms_ = millisecondsBetween(start, Clock::now());
+        stale_ = false;
+        ++frames_;
+        window_.setTitle(windowTitle(device_name_, last_frame_ms_, input_.drag.values()));
+    }
+
+    void present(Size size)
+    {
+        presenter_.draw(size);
+        window_.swapBuffers();
+        input_.needs_redraw = false;
+        const Clock::time_point now = Clock::now();
+        if (shown_ == 0 && frames_ > 0)
+            log_ << "raycaster: first frame after " << std::fixed << std::setprecision(0)
+                 << millisecondsBetween(started_, now) << " ms" << std::endl;
+        if (change_in_flight_ && frames_ != shown_) {
+            drag_to_frame_.add(now - *change_in_flight_);
+            change_in_flight_.reset();
+        }
+        shown_ = frames_;
+    }
+
+    void saveRequested()
+    {
+        if (image_.rgba.empty())
+            return; // nothing rendered yet (a minimised window): keep the request
+        for (; input_.saves_requested > 0; --input_.saves_requested)
+            saveFrame(image_, out_, log_);
+    }
+
+    void logDragLatency() const
+    {
+        if (drag_to_frame_.count() == 0)
+            return;
+        log_ << "raycaster: drag-to-frame median " << std::fixed << std::setprecision(2)
+             << drag_to_frame_.medianMilliseconds() << " ms over " << drag_to_frame_.count()
+             << " updates" << std::endl;
+    }
+
+    Window& window_;
+    FittedRenderer& renderer_;
+    ViewerInput& input_;
+    TexturePresenter presenter_; // needs the window's context, made current before
+    std::string device_name_;
+    Clock::time_point started_;
+    std::ostream& out_;
+    std::ostream& log_;
+
+    Image image_;
+    bool stale_ = true;    // the frame does not show the current material yet
+    unsigned frames_ = 0;  // frames rendered
+    unsigned shown_ = 0;   // frames_ when the window was last drawn
+    double last_frame_ms_ = 0;
+    std::optional<Clock::time_point> change_in_flight_; // oldest drag change not on screen yet
+    FrameTimes drag_to_frame_;
+};
+
+} // namespace
+
+void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
+{
+    const Clock::time_point started = Clock::now();
+    const Scene scene = sceneFor(options);
+    const DeviceChoice choice = selectDevice(options.device);
+    log << "raycaster: device: " << describeChoice(choice) << std::endl;
+    const std::string device_name = choice.device.getInfo<CL_DEVICE_NAME>();
+
+    // The window first, so a missing display fails before the program build.
+    const Size reference{options.width, options.height};
+    GlfwLibrary glfw;
+    Window window(glfw, reference, startingWindowTitle(device_name));
+    ViewerInput input(firstSphereMaterial(scene));
+    attachInput(window.handle(), input);
+
+    FittedRenderer renderer(choice.device, scene, {options.precision, options.lanes}, reference);
+    ViewerLoop(window, renderer, input, device_name, started, out, log).run();
 }
 
 } // namespace rc

@@ -1,0 +1,16 @@
+# The viewer's tests, for include() from tests/CMakeLists.txt after find_package(GTest) and
+# include(GoogleTest). Only when the real viewer is built (RAYCASTER_BUILD_VIEWER).
+if(RAYCASTER_BUILD_VIEWER)
+  # Pure parts: drag mapping, aspect-ratio camera, title. No window, no OpenCL device.
+  add_executable(viewer_unit_test
+    ${CMAKE_CURRENT_LIST_DIR}/drag_mapping_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/aspect_camera_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/window_title_test.cpp)
+  target_link_libraries(viewer_unit_test PRIVATE raycaster_viewer GTest::gtest_main)
+  gtest_discover_tests(viewer_unit_test)
+
+  # The real window under Xvfb; exits 77 (skipped) when Xvfb, xdotool or python3 is missing.
+  add_test(NAME viewer_xvfb
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_xvfb_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_xvfb PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

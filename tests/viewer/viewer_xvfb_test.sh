@@ -1,0 +1,192 @@
+#!/usr/bin/env bash
+# The viewer in a real X window (Xvfb): the first frame equals --headless's, a right-drag
+# changes only sphere 1, s saves numbered BMPs without overwriting, a resize keeps the spheres
+# round, Escape exits 0, and no display means exit 1 pointing at --headless.
+# Usage: viewer_xvfb_test.sh RAYCASTER_BINARY        (needs Xvfb, xdotool, python3)
+set -euo pipefail
+
+readonly STEP_TIMEOUT_S=20  # any single wait; the whole script stays well under 60 s
+readonly FRAME_S=0.2        # about a frame, between input steps
+readonly SIZE=512           # the window's starting size, the default --width/--height
+
+fail() { echo "viewer_xvfb_test: FAIL: $*" >&2; exit 1; }
+note() { echo "viewer_xvfb_test: $*"; }
+
+[[ $# -eq 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
+binary=$(realpath "$1")
+[[ -x $binary ]] || fail "$binary is not an executable"
+readonly SKIP=77 # ctest's SKIP_RETURN_CODE
+for tool in Xvfb xdotool python3; do
+    if ! command -v "$tool" >/dev/null; then
+        echo "viewer_xvfb_test: SKIP: $tool is not installed"
+        exit "$SKIP"
+    fi
+done
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/viewer_xvfb_test.XXXXXX")
+xvfb_pid=""
+viewer_pid=""
+cleanup() {
+    local status=$?
+    if [[ -n $viewer_pid ]]; then kill "$viewer_pid" 2>/dev/null || true; fi
+    if [[ -n $xvfb_pid ]]; then kill "$xvfb_pid" 2>/dev/null || true; fi
+    wait 2>/dev/null || true
+    if [[ $status -eq 0 ]]; then
+        rm -rf "$work"
+    else
+        echo "viewer_xvfb_test: files kept in $work" >&2
+        [[ -f $work/viewer.log ]] && sed 's/^/  viewer log: /' "$work/viewer.log" >&2
+    fi
+}
+trap cleanup EXIT
+cd "$work"
+
+# wait_for DESCRIPTION COMMAND...: retries COMMAND until it succeeds or the step times out.
+wait_for() {
+    local what=$1
+    shift
+    local deadline=$((SECONDS + STEP_TIMEOUT_S))
+    until "$@"; do
+        ((SECONDS < deadline)) || fail "timed out after ${STEP_TIMEOUT_S}s waiting for $what"
+        sleep 0.05
+    done
+}
+
+viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died early"; }
+saved() { viewer_alive && [[ -f $1 ]]; }
+title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
+exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
+
+# ---- no display: exit 1 with a message that points at --headless ----------------------
+set +e
+DISPLAY=:999 WAYLAND_DISPLAY='' timeout "$STEP_TIMEOUT_S" "$binary" >nodisplay.out 2>nodisplay.err
+status=$?
+set -e
+[[ $status -eq 1 ]] || fail "without a display the viewer exited $status, not 1"
+grep -q -- '--headless' nodisplay.err ||
+    fail "the no-display message lacks --headless: $(cat nodisplay.err)"
+note "no display: exit 1, $(grep error nodisplay.err)"
+
+# ---- the reference frame ---------------------------------------------------------------
+timeout "$STEP_TIMEOUT_S" "$binary" --headless --output ref.bmp >/dev/null 2>ref.log ||
+    fail "--headless failed: $(cat ref.log)"
+
+# ---- a display -------------------------------------------------------------------------
+Xvfb -displayfd 3 -nolisten tcp -screen 0 1024x768x24 3>display.txt >xvfb.log 2>&1 &
+xvfb_pid=$!
+wait_for "Xvfb to report its display" test -s display.txt
+DISPLAY=":$(head -n1 display.txt)"
+export DISPLAY
+unset WAYLAND_DISPLAY
+
+"$binary" >viewer.out 2>viewer.log &
+viewer_pid=$!
+wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
+    fail "no window titled raycaster within ${STEP_TIMEOUT_S}s"
+[[ -n $wid ]] || fail "no window titled raycaster"
+wait_for "the first frame (a time in the title)" title_has " ms "
+timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
+sleep "$FRAME_S"
+
+# ---- s saves the first frame, equal to --headless's ------------------------------------
+xdotool key s
+wait_for "raycaster-0001.bmp" saved raycaster-0001.bmp
+cmp -s ref.bmp raycaster-0001.bmp || fail "the first saved frame differs from --headless's"
+first_sum=$(cksum <raycaster-0001.bmp)
+note "first frame equals --headless output"
+
+# ---- right-drag left and up: ksm 1 -> 0.70, ksp 150 -> 319 -----------------------------
+xdotool mousemove --window "$wid" 256 256
+sleep "$FRAME_S"
+xdotool mousedown 3
+sleep "$FRAME_S"
+for x in 230 200 170 140 120 100; do
+    xdotool mousemove --window "$wid" "$x" $((256 - (256 - x) * 56 / 156))
+    sleep 0.05
+done
+xdotool mousemove --window "$wid" 100 200
+sleep 0.3
+xdotool mouseup 3
+wait_for "the dragged values in the title" title_has "ksm 0.70 ksp 319"
+xdotool key s
+wait_for "raycaster-0002.bmp" saved raycaster-0002.bmp
+[[ $(cksum <raycaster-0001.bmp) == "$first_sum" ]] || fail "raycaster-0001.bmp was overwritten"
+
+check_images() {
+    python3 - "$@" <<'PY'
+import struct, sys
+
+def load(path):
+    data = open(path, "rb").read()
+    offset, = struct.unpack_from("<I", data, 10)
+    width, height = struct.unpack_from("<ii", data, 18)
+    bpp, = struct.unpack_from("<H", data, 28)
+    assert data[:2] == b"BM" and bpp == 24 and height > 0, path + ": not a 24-bit bottom-up BMP"
+    stride = (width * 3 + 3) // 4 * 4
+    rows = [data[offset + j * stride: offset + j * stride + width * 3] for j in range(height)]
+    return width, height, rows  # rows[0] is the bottom row
+
+def pixel(rows, i, j):
+    return rows[j][3 * i: 3 * i + 3]
+
+def only_sphere1(ref, dragged):
+    w, h, a = load(ref)
+    w2, h2, b = load(dragged)
+    assert (w, h) == (w2, h2), "sizes differ"
+    # Sphere 1, centre (-2.5, -1.5, -17) radius 2, seen through the z = -3 viewport [-1, 1]^2:
+    # centre at u = 0.5 + 0.5 * (-2.5 * 3 / 17), v = 0.5 + 0.5 * (-1.5 * 3 / 17), silhouette
+    # radius about 0.175 of the width; 0.22 is generous and still clear of sphere 3.
+    cu, cv, radius = 0.5 - 0.5 * 7.5 / 17, 0.5 - 0.5 * 4.5 / 17, 0.22
+    changed = outside = 0
+    for j in range(h):
+        for i in range(w):
+            if pixel(a, i, j) != pixel(b, i, j):
+                changed += 1
+                du, dv = (i + 0.5) / w - cu, (j + 0.5) / h - cv
+                outside += du * du + dv * dv > radius * radius
+    assert changed > 0, "the drag changed no pixel"
+    assert outside == 0, f"{outside} of {changed} changed pixels lie outside sphere 1"
+    print(f"{changed} pixels changed, all on sphere 1")
+
+def widened(ref, wide):
+    # Same vertical extent, horizontal widened about the centre: the wide frame's middle
+    # columns are the reference frame (up to float rounding at silhouettes).
+    w, h, a = load(ref)
+    w2, h2, b = load(wide)
+    assert h2 == h and w2 > w, f"wide frame is {w2}x{h2}"
+    left = (w2 - w) // 2
+    differ = sum(pixel(a, i, j) != pixel(b, i + left, j) for j in range(h) for i in range(w))
+    assert differ <= w * h // 200, f"{differ} pixels differ from the reference: distorted?"
+    print(f"wide frame's middle matches the reference but for {differ} pixels")
+
+{"only_sphere1": only_sphere1, "widened": widened}[sys.argv[1]](*sys.argv[2:])
+PY
+}
+result=$(check_images only_sphere1 raycaster-0001.bmp raycaster-0002.bmp) || fail "drag check"
+note "drag: $result"
+
+# ---- resize to 768x512: rendered at the new size, spheres not stretched -----------------
+xdotool mousemove --window "$wid" 100 200 mousedown 3 mousemove --window "$wid" 256 256
+sleep "$FRAME_S"
+xdotool mouseup 3
+wait_for "the values back at the start" title_has "ksm 1.00 ksp 150"
+timeout "$STEP_TIMEOUT_S" xdotool windowsize --sync "$wid" $((SIZE * 3 / 2)) "$SIZE" ||
+    fail "cannot resize the window"
+sleep "$FRAME_S"
+xdotool key s
+wait_for "raycaster-0003.bmp" saved raycaster-0003.bmp
+result=$(check_images widened ref.bmp raycaster-0003.bmp) || fail "resize check"
+note "resize: $result"
+
+# ---- Escape quits with status 0 --------------------------------------------------------
+xdotool key Escape
+wait_for "the viewer to exit after Escape" exited
+set +e
+wait "$viewer_pid"
+status=$?
+set -e
+viewer_pid=""
+[[ $status -eq 0 ]] || fail "the viewer exited $status after Escape"
+[[ $(wc -l <viewer.out) -eq 3 ]] || fail "expected three saved paths on stdout: $(cat viewer.out)"
+note "$(grep -E 'first frame|drag-to-frame' viewer.log | tr '\n' ';')"
+note "PASS"

@@ -1,0 +1,30 @@
+#include "viewer/window_title.h"
+
+#include <gtest/gtest.h>
+
+namespace rc {
+namespace {
+
+TEST(WindowTitle, NamesDeviceTimeAndMaterial)
+{
+    EXPECT_EQ(windowTitle("pthread", 3.214, {1.0, 150.0}),
+              "raycaster \u2014 pthread \u2014 3.21 ms \u2014 ksm 1.00 ksp 150");
+}
+
+TEST(WindowTitle, StartsWithRaycaster)
+{
+    EXPECT_EQ(startingWindowTitle("gpu").rfind("raycaster", 0), 0u);
+    EXPECT_EQ(windowTitle("gpu", 0, {}).rfind("raycaster", 0), 0u);
+}
+
+TEST(WindowTitle, KspDecimalsFollowItsSize)
+{
+    EXPECT_EQ(formatKsp(1000), "1000");
+    EXPECT_EQ(formatKsp(319.3), "319");
+    EXPECT_EQ(formatKsp(20.54), "20.5");
+    EXPECT_EQ(formatKsp(1.234), "1.23");
+    EXPECT_EQ(formatKsp(0), "0.00");
+}
+
+} // namespace
+} // namespace rc

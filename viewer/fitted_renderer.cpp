@@ -1,0 +1,33 @@
+#include "viewer/fitted_renderer.h"
+
+#include "viewer/aspect_camera.h"
+
+namespace rc {
+
+FittedRenderer::FittedRenderer(const cl::Device& device, const Scene& scene,
+                               const RendererOptions& options, Size reference)
+    : scene_(scene), reference_(reference), fitted_(reference), renderer_(device, scene, options)
+{
+}
+
+void FittedRenderer::setFirstSphereMaterial(MaterialValues material)
+{
+    renderer_.setFirstSphereMaterial(material.ksm, material.ksp);
+}
+
+void FittedRenderer::fitTo(Size size)
+{
+    if (sameAspect(size.width, size.height, fitted_.width, fitted_.height))
+        return;
+    renderer_.setCamera(cameraForAspect(scene_.camera, reference_.width, reference_.height,
+                                        size.width, size.height));
+    fitted_ = size;
+}
+
+void FittedRenderer::render(Size size, Image& out)
+{
+    fitTo(size);
+    renderer_.render(size.width, size.height, out);
+}
+
+} // namespace rc

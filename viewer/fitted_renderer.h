@@ -1,0 +1,36 @@
+// The kernel's frames at whatever size the window has, without stretching the spheres.
+//
+// A window whose aspect ratio differs from the reference size gets the widened or narrowed
+// camera (viewer/aspect_camera.h) through Renderer::setCamera: one small buffer write, no
+// rebuild, and only when the aspect ratio changes.
+#pragma once
+
+#include "host/device.h"
+#include "host/image.h"
+#include "host/renderer.h"
+#include "host/scene.h"
+#include "viewer/drag_mapping.h"
+#include "viewer/frame_size.h"
+
+
+namespace rc {
+
+class FittedRenderer {
+public:
+    // `reference` is the size at which the scene's own viewport is used.
+    FittedRenderer(const cl::Device& device, const Scene& scene, const RendererOptions& options,
+                   Size reference);
+
+    void setFirstSphereMaterial(MaterialValues material);
+    void render(Size size, Image& out);
+
+private:
+    void fitTo(Size size);
+
+    Scene scene_;
+    Size reference_;
+    Size fitted_; // the size whose aspect ratio the renderer's camera has
+    Renderer renderer_;
+};
+
+} // namespace rc

@@ -1,0 +1,32 @@
+// What the user did since the last loop iteration, collected by GLFW's callbacks: the window
+// holds a pointer to this object (glfwSetWindowUserPointer), so no state is global.
+#pragma once
+
+#include "viewer/drag_mapping.h"
+#include "viewer/gl.h"
+
+#include <array>
+#include <chrono>
+#include <optional>
+
+namespace rc {
+
+struct ViewerInput {
+    explicit ViewerInput(MaterialValues start) : drag(start) {}
+
+    MaterialDrag drag;
+    // The cursor as the last motion event had it: a button press is placed there, in event
+    // order, rather than where the pointer is by the time the press is processed.
+    std::optional<std::array<double, 2>> cursor;
+    bool material_changed = false; // since the last frame was rendered
+    // When the first not yet rendered drag change came in: for the drag-to-frame latency.
+    std::optional<std::chrono::steady_clock::time_point> changed_at;
+    int saves_requested = 0;
+    bool needs_redraw = false; // the window system lost the window's content
+};
+
+// Points `window`'s callbacks at `input`, which must outlive the window's event processing.
+// Right button: drag; s: save; Esc or q: close. Keys are GLFW's (US-layout) key codes.
+void attachInput(GLFWwindow* window, ViewerInput& input);
+
+} // namespace rc
