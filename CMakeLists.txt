@@ -50,6 +50,7 @@ add_custom_command(
 # ---- host library -----------------------------------------------------------------
 add_library(raycaster_host STATIC
   host/command_line.cpp
+  host/conditioning.cpp
   host/device.cpp
   host/frame_timer.cpp
   host/headless_run.cpp
@@ -57,6 +58,7 @@ add_library(raycaster_host STATIC
   host/opencl_errors.cpp
   host/program.cpp
   host/reference.cpp
+  host/render_setup.cpp
   host/renderer.cpp
   host/scene.cpp
   host/scene_file.cpp

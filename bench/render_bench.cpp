@@ -101,10 +101,11 @@ void registerKernels()
             const std::string device_name =
                 deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) + std::to_string(p) + "." +
                 std::to_string(d);
-            std::vector<Variant> variants{{"precise", {Precision::Precise, 0}},
-                                          {"precise_scalar", {Precision::Precise, 1}}};
+            std::vector<Variant> variants{{"precise", {KernelArithmetic::Float, 0}},
+                                          {"precise_scalar", {KernelArithmetic::Float, 1}},
+                                          {"fast", {KernelArithmetic::FastFloat, 0}}};
             if (deviceSupportsDouble(devices[d]))
-                variants.push_back({"double", {Precision::Double, 0}});
+                variants.push_back({"double", {KernelArithmetic::Double, 0}});
             for (const auto& v : variants) {
                 auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
                 for (const Size& s : kSizes)

@@ -63,8 +63,8 @@ CLI::Validator oneOf(const std::map<std::string, T>& names)
 const std::map<std::string, DeviceKind> kDeviceKinds{
     {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
 
-const std::map<std::string, Precision> kPrecisions{{"precise", Precision::Precise},
-                                                    {"double", Precision::Double}};
+const std::map<std::string, Precision> kPrecisions{
+    {"precise", Precision::Precise}, {"fast", Precision::Fast}, {"double", Precision::Double}};
 
 // What CLI11 fills in before it is turned into a CommandLine.
 struct RawWords {
@@ -79,10 +79,12 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("-o,--output", o.output,
                    "image to write with --headless (.bmp or .png); default raycaster-NNNN.bmp, "
                    "the first free number");
-    app.add_option("--width", o.width, "image width in pixels")
-        ->check(intWithin(1, kMaxImageSide))->capture_default_str();
-    app.add_option("--height", o.height, "image height in pixels")
-        ->check(intWithin(1, kMaxImageSide))->capture_default_str();
+    app.add_option("--scene", o.scene, "scene file (JSON, see scenes/as4.json); default: the "
+                                       "built-in AS4 scene");
+    app.add_option("--width", o.width, "image width in pixels (default: the scene's, 512)")
+        ->check(intWithin(1, kMaxImageSide));
+    app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
+        ->check(intWithin(1, kMaxImageSide));
     app.add_option("--ksm", o.ksm, "sphere 1's metalness (default: the scene's, 1)")
         ->check(finiteWithin(0, 1, "a finite number in [0, 1]"));
     app.add_option("--ksp", o.ksp, "sphere 1's Phong exponent (default: the scene's, 150)")
@@ -91,7 +93,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
                    "render N times (kernel + read-back each), write the last, print the median "
                    "ms per frame")
         ->check(intWithin(1, kMaxFrames))->capture_default_str();
-    app.add_option("--precision", raw.precision, "precise (float) or double (needs fp64)")
+    app.add_option("--precision", raw.precision,
+                   "precise: float, and fp64 where the scene is beyond float; fast: native "
+                   "functions and textbook roots; double: fp64 throughout")
         ->transform(oneOf(kPrecisions))->capture_default_str();
     app.add_option("--lanes", o.lanes, "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
                                        "preferred vector width")

@@ -2,8 +2,10 @@
 
 #include "host/device.h"
 #include "host/errors.h"
+#include "host/conditioning.h"
 #include "host/frame_timer.h"
 #include "host/image.h"
+#include "host/render_setup.h"
 #include "host/renderer.h"
 
 #include <filesystem>
@@ -34,19 +36,10 @@ void checkWritableFolder(const std::filesystem::path& file)
 
 } // namespace
 
-Scene sceneFor(const CommandLine& options)
-{
-    Scene scene = as4Scene();
-    Material& first = scene.spheres.front().material;
-    first.ksm = options.ksm.value_or(first.ksm);
-    first.ksp = options.ksp.value_or(first.ksp);
-    validateScene(scene, "the built-in AS4 scene");
-    return scene;
-}
-
 void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& log)
 {
-    const Scene scene = sceneFor(options);
+    const RenderSetup setup = renderSetupFor(options);
+    const int width = setup.width, height = setup.height;
     if (options.output) {
         imageFormatFor(*options.output); // a bad extension is a usage error, found first
         checkWritableFolder(*options.output);
@@ -56,19 +49,23 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
 
     const DeviceChoice choice = selectDevice(options.device);
     log << "raycaster: device: " << describeChoice(choice) << "\n";
-    Renderer renderer(choice.device, scene, {options.precision, options.lanes});
+    const ArithmeticChoice arithmetic =
+        chooseArithmetic(options.precision, setup.scene, width, height, choice.device);
+    if (!arithmetic.note.empty())
+        log << "raycaster: " << arithmetic.note << "\n";
+    Renderer renderer(choice.device, setup.scene, {arithmetic.arithmetic, options.lanes});
 
     Image image;
     FrameTimes times;
     for (int f = 0; f < options.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
-        renderer.render(options.width, options.height, image);
+        renderer.render(width, height, image);
         times.add(std::chrono::steady_clock::now() - start);
     }
     if (options.frames > 1) {
         const double ms = times.medianMilliseconds();
-        const double mrays = double(options.width) * options.height / (ms * 1e3);
-        log << "raycaster: " << options.width << "x" << options.height << ", " << options.frames
+        const double mrays = double(width) * height / (ms * 1e3);
+        log << "raycaster: " << width << "x" << height << ", " << options.frames
             << " frames, median " << std::fixed << std::setprecision(3) << ms << " ms/frame ("
             << std::setprecision(1) << mrays << " Mrays/s)\n";
     }

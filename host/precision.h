@@ -1,15 +1,26 @@
-// How the kernel computes.
+// How the kernel computes: what the user asks for (--precision) and what the kernel is
+// built with.
 #pragma once
 
 #include <string>
 
 namespace rc {
 
+// --precision
 enum class Precision {
-    Precise, // float, the well-conditioned intersection; passes every accuracy test
+    Precise, // float with the well-conditioned forms; fp64 where the scene is beyond float
+    Fast,    // every shortcut: native functions, textbook roots, -cl-fast-relaxed-math
     Double,  // fp64 throughout, where the device has it
 };
 
+// What a program is built with.
+enum class KernelArithmetic {
+    Float,
+    FastFloat,
+    Double,
+};
+
 std::string precisionName(Precision p);
+std::string arithmeticName(KernelArithmetic a);
 
 } // namespace rc

@@ -10,7 +10,28 @@ namespace rc {
 
 std::string precisionName(Precision p)
 {
-    return p == Precision::Double ? "double" : "precise";
+    switch (p) {
+    case Precision::Fast:
+        return "fast";
+    case Precision::Double:
+        return "double";
+    case Precision::Precise:
+        break;
+    }
+    return "precise";
+}
+
+std::string arithmeticName(KernelArithmetic a)
+{
+    switch (a) {
+    case KernelArithmetic::FastFloat:
+        return "fast float";
+    case KernelArithmetic::Double:
+        return "fp64";
+    case KernelArithmetic::Float:
+        break;
+    }
+    return "float";
 }
 
 namespace {
@@ -32,16 +53,16 @@ unsigned laneCountFor(cl_uint preferred)
 } // namespace
 
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
-                               Precision precision, unsigned lanes)
+                               KernelArithmetic arithmetic, unsigned lanes)
 {
-    if (precision == Precision::Double && !deviceSupportsDouble(device))
-        throw RuntimeFailure("--precision double needs fp64, which " +
-                             device.getInfo<CL_DEVICE_NAME>() + " does not have");
+    if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
+        throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
+                             " does not have it");
     ProgramConfig c;
-    c.precision = precision;
+    c.arithmetic = arithmetic;
     if (lanes == 0) {
         // GPUs report 1 and are fastest scalar; CPUs report their SIMD width.
-        const cl_uint preferred = precision == Precision::Double
+        const cl_uint preferred = arithmetic == KernelArithmetic::Double
                                       ? device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE>()
                                       : device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>();
         lanes = laneCountFor(preferred);
@@ -59,10 +80,13 @@ std::string buildOptions(const ProgramConfig& config)
 {
     std::ostringstream o;
     o << "-DRC_LANES=" << config.lanes
-      << " -DRC_USE_DOUBLE=" << (config.precision == Precision::Double ? 1 : 0)
+      << " -DRC_USE_DOUBLE=" << (config.arithmetic == KernelArithmetic::Double ? 1 : 0)
+      << " -DRC_FAST=" << (config.arithmetic == KernelArithmetic::FastFloat ? 1 : 0)
       << " -DRC_SPHERE_COUNT=" << config.sphere_count
       << " -DRC_DIRECTIONAL_COUNT=" << config.directional_count
       << " -DRC_POINT_COUNT=" << config.point_count;
+    if (config.arithmetic == KernelArithmetic::FastFloat)
+        o << " -cl-fast-relaxed-math";
     return o.str();
 }
 

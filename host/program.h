@@ -13,7 +13,7 @@ namespace rc {
 // image size) are kernel arguments instead, so changing them never rebuilds.
 struct ProgramConfig {
     unsigned lanes = 1; // pixels per work-item, 1/2/4/8/16
-    Precision precision = Precision::Precise;
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned sphere_count = 1;
     unsigned directional_count = 0;
     unsigned point_count = 0;
@@ -26,9 +26,9 @@ inline constexpr unsigned kMaxLanes = 16;
 // The configuration for `scene` on `device`. `lanes` 0 picks the device's preferred
 // vector width; Double throws RuntimeFailure where the device has no fp64.
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
-                               Precision precision, unsigned lanes);
+                               KernelArithmetic arithmetic, unsigned lanes);
 
-// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ..."
+// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ..." (plus -cl-fast-relaxed-math for FastFloat)
 std::string buildOptions(const ProgramConfig& config);
 
 // Builds the kernels for `device`. On failure throws RuntimeFailure whose message holds

@@ -2,7 +2,6 @@
 
 #include "host/errors.h"
 #include "host/scene_layout.h"
-#include "kernels/raycaster_types.h"
 
 #include <cmath>
 
@@ -36,18 +35,16 @@ unsigned roundUp(unsigned value, unsigned multiple) { return (value + multiple -
 } // namespace
 
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
-    : device_(device), context_(device), queue_(context_, device)
+    : device_(device), context_(device), queue_(context_, device), scene_(scene)
 {
-    config_ = configureProgram(scene, device, options.precision, options.lanes);
+    config_ = configureProgram(scene, device, options.arithmetic, options.lanes);
     program_ = buildProgram(context_, device_, config_);
     kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
 
-    DeviceScene laid_out = layOutScene(scene);
-    camera_data_ = laid_out.camera;
-    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(rc_camera),
-                         &camera_data_);
-    spheres_ = constantBuffer(context_, laid_out.spheres);
-    lights_ = constantBuffer(context_, laid_out.lights);
+    if (config_.arithmetic == KernelArithmetic::Double)
+        uploadScene<double>();
+    else
+        uploadScene<float>();
     kernel_.setArg(kArgCamera, camera_);
     kernel_.setArg(kArgSpheres, spheres_);
     kernel_.setArg(kArgLights, lights_);
@@ -64,10 +61,31 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
     kernel_.setArg(kArgFirstKsp, float(ksp));
 }
 
+template <class Real>
+void Renderer::uploadScene()
+{
+    DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
+    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                         sizeof(laid_out.camera), &laid_out.camera);
+    spheres_ = constantBuffer(context_, laid_out.spheres);
+    lights_ = constantBuffer(context_, laid_out.lights);
+}
+
+void Renderer::uploadCamera()
+{
+    auto write = [this](const auto& camera) {
+        queue_.enqueueWriteBuffer(camera_, CL_TRUE, 0, sizeof(camera), &camera);
+    };
+    if (config_.arithmetic == KernelArithmetic::Double)
+        write(layOutCamera<double>(scene_));
+    else
+        write(layOutCamera<float>(scene_));
+}
+
 void Renderer::setCamera(const Camera& camera)
 {
-    layOutCamera(camera, camera_data_);
-    queue_.enqueueWriteBuffer(camera_, CL_TRUE, 0, sizeof(rc_camera), &camera_data_);
+    scene_.camera = camera;
+    uploadCamera();
 }
 
 void Renderer::allocateFor(int width, int height)

@@ -7,14 +7,13 @@
 #include "host/opencl.h"
 #include "host/program.h"
 #include "host/scene.h"
-#include "kernels/raycaster_types.h"
 
 #include <string>
 
 namespace rc {
 
 struct RendererOptions {
-    Precision precision = Precision::Precise;
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned lanes = 0; // 0: the device's preferred float vector width
 };
 
@@ -44,7 +43,11 @@ private:
     ProgramConfig config_;
     cl::Program program_;
     cl::Kernel kernel_;
-    rc_camera camera_data_{};
+    template <class Real>
+    void uploadScene();
+    void uploadCamera();
+
+    Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer pixels_;
     int width_ = 0, height_ = 0;

@@ -1,4 +1,5 @@
-// The scene in the kernels' memory layout (kernels/raycaster_types.h).
+// The scene in the kernels' memory layout (kernels/raycaster_types.h), in float for the
+// float kernels and in double for the fp64 one.
 #pragma once
 
 #include "host/scene.h"
@@ -8,17 +9,37 @@
 
 namespace rc {
 
+template <class Real>
+struct SceneLayout;
+
+template <>
+struct SceneLayout<float> {
+    using Camera = rc_camera_f32;
+    using Sphere = rc_sphere_f32;
+    using Light = rc_light_f32;
+};
+
+template <>
+struct SceneLayout<double> {
+    using Camera = rc_camera_f64;
+    using Sphere = rc_sphere_f64;
+    using Light = rc_light_f64;
+};
+
+template <class Real>
 struct DeviceScene {
-    rc_camera camera{};
-    std::vector<rc_sphere> spheres;
-    std::vector<rc_light> lights; // directional lights first, then point lights
+    typename SceneLayout<Real>::Camera camera{};
+    std::vector<typename SceneLayout<Real>::Sphere> spheres;
+    std::vector<typename SceneLayout<Real>::Light> lights; // directional first, then point
 };
 
 // Precomputes what is the same for every pixel: the viewport's bilinear coefficients,
 // the summed ambient light, the unit incidence vector -d/|d| of each directional light.
-DeviceScene layOutScene(const Scene& scene);
+template <class Real>
+DeviceScene<Real> layOutScene(const Scene& scene);
 
-// Just the eye and viewport part of `out` (the rest, ambient and background, is kept).
-void layOutCamera(const Camera& camera, rc_camera& out);
+// Just the camera block: eye, viewport, ambient, background.
+template <class Real>
+typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene);
 
 } // namespace rc

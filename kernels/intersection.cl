@@ -39,24 +39,38 @@ void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, l
     const real_t c = uvec3_dot(f, f) - r2; /* < 0: the eye is inside */
 
     const vreal b = -lvec3_dot_uniform(dir, f);
+#if RC_TEXTBOOK_ROOTS
+    /* The assignment's form (fast mode): t = b -/+ sqrt(b^2 - c), hit - centre = f + t d.
+     * Cheaper, and wrong by whole pixels once |f| is large next to the radius. */
+    const vreal disc = b * b - c;
+    const vmask crosses = disc >= (real_t)0;
+    const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
+    const vreal t_near = b - root;
+    const vmask use_near = t_near > (real_t)0;
+    const vreal t = select(b + root, t_near, use_near);
+    const lvec3 f_lanes = {(vreal)(f.x), (vreal)(f.y), (vreal)(f.z)};
+    const lvec3 from_center = lvec3_madd(f_lanes, t, dir);
+#else
     const lvec3 closest = {f.x + b * dir.x, f.y + b * dir.y, f.z + b * dir.z};
     const vreal disc = r2 - lvec3_dot(closest, closest);
     const vmask crosses = disc >= (real_t)0;
-    const vreal root = sqrt(fmax(disc, (vreal)(0)));
+    const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
 
     const vreal q = b + copysign(root, b);
     const vreal t_a = q;
-    const vreal t_b = c / q; /* q == 0 only when b == 0 == root: then c >= 0 is a miss */
+    const vreal t_b = RC_DIVIDE(c, q); /* q == 0 only when b == 0 == root: c >= 0, a miss */
     const vreal t_near = fmin(t_a, t_b);
     const vreal t_far = fmax(t_a, t_b);
     const vmask use_near = t_near > (real_t)0;
     const vreal t = select(t_far, t_near, use_near);
 
-    const vmask nearer = crosses & (t > (real_t)0) & (t < best->t);
-
     /* hit - centre: the near root lies `root` before the closest point, the far one after */
     const vreal along = select(root, -root, use_near);
     const lvec3 from_center = lvec3_madd(closest, along, dir);
+#endif
+
+    const vmask nearer = crosses & (t > (real_t)0) & (t < best->t);
+
     const lvec3 normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
     const lvec3 point = {center.x + from_center.x, center.y + from_center.y, center.z + from_center.z};
 

@@ -3,15 +3,38 @@
  * registers (its implicit work-item vectoriser gives up on this kernel's control flow).
  * With RC_LANES == 1 the same code is plain scalar code, which is what GPUs want.
  *
- * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1.
+ * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1;
+ * RC_FAST 0|1 (native functions and the textbook roots, with -cl-fast-relaxed-math).
  */
 #if RC_USE_DOUBLE
-#pragma OPENCL EXTENSION cl_khr_fp64 : enable
 #define RC_REAL double
 #define RC_MASK long
+typedef rc_camera_f64 rc_camera;
+typedef rc_sphere_f64 rc_sphere;
+typedef rc_light_f64 rc_light;
 #else
 #define RC_REAL float
 #define RC_MASK int
+typedef rc_camera_f32 rc_camera;
+typedef rc_sphere_f32 rc_sphere;
+typedef rc_light_f32 rc_light;
+#endif
+
+/* The few functions fast mode trades for their native (implementation-precision) forms. */
+#if RC_FAST
+#define RC_SQRT native_sqrt
+#define RC_RSQRT native_rsqrt
+#define RC_EXP2 native_exp2
+#define RC_LOG2 native_log2
+#define RC_DIVIDE native_divide
+#define RC_TEXTBOOK_ROOTS 1
+#else
+#define RC_SQRT sqrt
+#define RC_RSQRT rsqrt
+#define RC_EXP2 exp2
+#define RC_LOG2 log2
+#define RC_DIVIDE(a, b) ((a) / (b))
+#define RC_TEXTBOOK_ROOTS 0
 #endif
 
 #define RC_CAT_(a, b) a##b
@@ -61,7 +84,8 @@ typedef struct {
     vreal x, y, z;
 } lvec3;
 
-uvec3 uvec3_load(__constant const float* v)
+/* The scene's data is in RC_REAL already (see raycaster_types.h). */
+uvec3 uvec3_load(__constant const RC_REAL* v)
 {
     uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
     return r;
@@ -99,4 +123,4 @@ lvec3 lvec3_select(lvec3 keep, lvec3 take, vmask where)
     return r;
 }
 
-lvec3 lvec3_normalize(lvec3 a) { return lvec3_scale(a, rsqrt(lvec3_dot(a, a))); }
+lvec3 lvec3_normalize(lvec3 a) { return lvec3_scale(a, RC_RSQRT(lvec3_dot(a, a))); }

@@ -1,8 +1,8 @@
 /* Plain structs and constants shared by the host (C++) and the kernels (OpenCL C).
  *
- * Everything is built from scalar floats and unsigned ints so that the layout is
- * identical on both sides: no float3 (16 bytes in OpenCL C), no pointers, no padding
- * that one compiler would add and the other would not. The host static_asserts sizes.
+ * Everything is built from scalars and arrays of them so that the layout is identical
+ * on both sides: no float3 (16 bytes in OpenCL C), no pointers, no padding that one
+ * compiler would add and the other would not. The host static_asserts the sizes.
  */
 #ifndef RAYCASTER_TYPES_H
 #define RAYCASTER_TYPES_H
@@ -14,35 +14,46 @@ typedef std::uint32_t rc_uint;
 typedef uint rc_uint;
 #endif
 
-/* Camera: the eye and the bilinear viewport P(u,v) = p00 + u*pu + v*pv + u*v*puv,
- * which is the assignment's formula (4) with the corners multiplied out on the host. */
-typedef struct rc_camera {
-    float eye[4];
-    float p00[4]; /* LL */
-    float pu[4];  /* LR - LL */
-    float pv[4];  /* UL - LL */
-    float puv[4]; /* LL - LR - UL + UR (zero for a parallelogram) */
-    float ambient[4];    /* sum of the scene's ambient lights */
-    float background[4]; /* colour of a ray that hits nothing */
-} rc_camera;
+/* The scene's layout, declared once for float and once for double scene data (the fp64
+ * kernel needs its inputs in fp64 too: a viewport 1e-5 wide at distance 1 does not
+ * survive being rounded to float). Suffix _f32 or _f64.
+ *
+ * Camera: the eye and the bilinear viewport P(u,v) = p00 + u*pu + v*pv + u*v*puv, which
+ * is the assignment's formula (4) with the corners multiplied out on the host.
+ * A directional light stores the unit vector towards the light (-d/|d|); a point light
+ * stores its position. Directional lights come first in the buffer. */
+#define RC_SCENE_TYPES(real, suffix)                                                       \
+    typedef struct rc_camera##suffix {                                                     \
+        real eye[4];                                                                       \
+        real p00[4]; /* LL */                                                              \
+        real pu[4];  /* LR - LL */                                                         \
+        real pv[4];  /* UL - LL */                                                         \
+        real puv[4]; /* LL - LR - UL + UR (zero for a parallelogram) */                    \
+        real ambient[4];    /* sum of the scene's ambient lights */                        \
+        real background[4]; /* colour of a ray that hits nothing */                        \
+    } rc_camera##suffix;                                                                   \
+    typedef struct rc_sphere##suffix {                                                     \
+        real center[3];                                                                    \
+        real radius;                                                                       \
+        real color[3];                                                                     \
+        real ka;                                                                           \
+        real kd;                                                                           \
+        real ks;                                                                           \
+        real ksp;                                                                          \
+        real ksm;                                                                          \
+    } rc_sphere##suffix;                                                                   \
+    typedef struct rc_light##suffix {                                                      \
+        real vec[4];                                                                       \
+        real color[4];                                                                     \
+    } rc_light##suffix;
 
-typedef struct rc_sphere {
-    float center[3];
-    float radius;
-    float color[3];
-    float ka;
-    float kd;
-    float ks;
-    float ksp;
-    float ksm;
-} rc_sphere;
-
-/* A directional light stores the unit vector towards the light (-d/|d|);
- * a point light stores its position. Directional lights come first in the buffer. */
-typedef struct rc_light {
-    float vec[4];
-    float color[4];
-} rc_light;
+RC_SCENE_TYPES(float, _f32)
+#if !defined(__OPENCL_VERSION__)
+RC_SCENE_TYPES(double, _f64)
+#elif RC_USE_DOUBLE
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+RC_SCENE_TYPES(double, _f64)
+#endif
 
 /* Output pixels are RGBA8 packed little-endian into one uint: r | g<<8 | b<<16 | a<<24. */
 #define RC_ALPHA_OPAQUE 255u

@@ -39,7 +39,7 @@ lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere,
 vreal specular_power(vreal cos_angle, vreal k)
 {
     const vreal x = fmax(cos_angle, (vreal)(0));
-    return select(exp2(k * log2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
+    return select(RC_EXP2(k * RC_LOG2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
 }
 
 /* Light arriving at a lane, summed over lights, split into what the diffuse and what

@@ -18,3 +18,6 @@ target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FIL
 add_dependencies(command_line_test raycaster)
 raycaster_gtest(scene_file_test scene_file_test.cpp)
 target_compile_definitions(scene_file_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+raycaster_gtest(hard_cases_test hard_cases_test.cpp)
+target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+include(viewer/viewer_tests.cmake)

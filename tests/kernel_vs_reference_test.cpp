@@ -119,10 +119,10 @@ TEST(KernelLanes, EveryWidthAgrees)
     const Scene scene = as4Scene();
     constexpr int kWidth = 37, kHeight = 11; // not a multiple of any lane count
     Image scalar;
-    Renderer(device, scene, {Precision::Precise, 1}).render(kWidth, kHeight, scalar);
+    Renderer(device, scene, {KernelArithmetic::Float, 1}).render(kWidth, kHeight, scalar);
     for (unsigned lanes : {2u, 4u, 8u, 16u}) {
         Image vector;
-        Renderer(device, scene, {Precision::Precise, lanes}).render(kWidth, kHeight, vector);
+        Renderer(device, scene, {KernelArithmetic::Float, lanes}).render(kWidth, kHeight, vector);
         EXPECT_LE(test::compareImages(scalar, vector, 0).max_delta, kTolerance)
             << "lanes " << lanes;
     }
@@ -152,7 +152,7 @@ TEST(KernelDouble, MatchesReferenceWhereFp64Exists)
         GTEST_SKIP() << "device has no fp64";
     const Scene scene = as4Scene();
     Image image;
-    Renderer(device, scene, {Precision::Double, 0}).render(128, 128, image);
+    Renderer(device, scene, {KernelArithmetic::Double, 0}).render(128, 128, image);
     EXPECT_LE(test::compareImages(image, renderReference(scene, 128, 128), kTolerance).max_delta,
               kTolerance);
 }

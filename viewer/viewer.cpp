@@ -7,7 +7,8 @@
 
 #include "host/device.h"
 #include "host/frame_timer.h"
-#include "host/headless_run.h"
+#include "host/conditioning.h"
+#include "host/render_setup.h"
 #include "host/image.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
@@ -154,19 +155,24 @@ private:
 void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
 {
     const Clock::time_point started = Clock::now();
-    const Scene scene = sceneFor(options);
+    const RenderSetup setup = renderSetupFor(options);
+    const Scene& scene = setup.scene;
     const DeviceChoice choice = selectDevice(options.device);
     log << "raycaster: device: " << describeChoice(choice) << std::endl;
+    const ArithmeticChoice arithmetic =
+        chooseArithmetic(options.precision, scene, setup.width, setup.height, choice.device);
+    if (!arithmetic.note.empty())
+        log << "raycaster: " << arithmetic.note << std::endl;
     const std::string device_name = choice.device.getInfo<CL_DEVICE_NAME>();
 
     // The window first, so a missing display fails before the program build.
-    const Size reference{options.width, options.height};
+    const Size reference{setup.width, setup.height};
     GlfwLibrary glfw;
     Window window(glfw, reference, startingWindowTitle(device_name));
     ViewerInput input(firstSphereMaterial(scene));
     attachInput(window.handle(), input);
 
-    FittedRenderer renderer(choice.device, scene, {options.precision, options.lanes}, reference);
+    FittedRenderer renderer(choice.device, scene, {arithmetic.arithmetic, options.lanes}, reference);
     ViewerLoop(window, renderer, input, device_name, started, out, log).run();
 }
 

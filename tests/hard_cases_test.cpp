@@ -1,0 +1,114 @@
+// Numerical stability: the hard-case scenes of spec-notes (tests/scenes/*.json, made by
+// make_hard_scenes.py), rendered by the kernel and by the double reference.
+//
+// Tolerance: at most kMaxShareOff of the pixels may differ by more than 2/255. The
+// acceptance bound is 0.5%; we hold the default mode to a tenth of it.
+//
+// The tests also show that they can tell a good kernel from a bad one: the textbook
+// quadratic in float (fast mode) fails them, and so does plain float on the scenes the
+// conditioning model sends to fp64.
+#include "host/conditioning.h"
+#include "host/reference.h"
+#include "host/renderer.h"
+#include "host/scene_file.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace rc {
+namespace {
+
+constexpr int kLevels = 2;
+constexpr double kMaxShareOff = 0.0005;
+
+SceneFile hardScene(const std::string& name)
+{
+    return loadSceneFile(std::string(RAYCASTER_SOURCE_DIR "/tests/scenes/") + name + ".json");
+}
+
+// Share of pixels off by more than kLevels/255, and the largest difference.
+struct Outcome {
+    double share_off = 0;
+    int max_delta = 0;
+};
+
+Outcome renderAndCompare(const cl::Device& device, const SceneFile& f, KernelArithmetic arithmetic)
+{
+    const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
+    Image image;
+    Renderer(device, f.scene, {arithmetic, 0}).render(w, h, image);
+    const auto cmp = test::compareImages(image, renderReference(f.scene, w, h), kLevels);
+    return {double(cmp.beyond.size()) / (double(w) * h), cmp.max_delta};
+}
+
+std::ostream& operator<<(std::ostream& out, const Outcome& o)
+{
+    return out << o.share_off * 100 << "% of pixels off by more than " << kLevels << "/255, max "
+               << o.max_delta << "/255";
+}
+
+const char* const kScenes[] = {"far_sphere_1e3",      "far_sphere_1e4_oblique",
+                               "far_sphere_1e5_oblique", "grazing_silhouette",
+                               "tiny_sphere",         "huge_sphere_horizon", "huge_sphere_eye_grazing",
+                               "eye_inside_sphere",   "light_inside_and_on_sphere",
+                               "extreme_materials",   "parallel_light_and_behind_eye"};
+
+class HardCase : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HardCase, DefaultModeMatchesDoubleReference)
+{
+    RC_REQUIRE_DEVICE(device);
+    const SceneFile f = hardScene(GetParam());
+    const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
+    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, f.scene, w, h, device);
+    const Outcome o = renderAndCompare(device, f, choice.arithmetic);
+    std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << "): " << o
+              << "\n";
+    EXPECT_LE(o.share_off, kMaxShareOff) << o;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HardCase, ::testing::ValuesIn(kScenes));
+
+// Where the model says float is enough, float alone must pass; where it says fp64, float
+// alone must visibly fail on at least the farthest sphere (else the model wastes speed).
+TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (const char* name : kScenes) {
+        const SceneFile f = hardScene(name);
+        const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
+        const FloatConditioning c = assessFloatConditioning(f.scene, w, h);
+        const Outcome plain = renderAndCompare(device, f, KernelArithmetic::Float);
+        std::cout << "  " << name << ": beyond float " << c.beyond_float << " (normal "
+                  << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
+                  << c.clearance_error << "); float: "
+                  << plain << "\n";
+        if (!c.beyond_float)
+            EXPECT_LE(plain.share_off, kMaxShareOff) << name << " passes as float only narrowly";
+    }
+    const SceneFile farthest = hardScene("far_sphere_1e5_oblique");
+    EXPECT_GT(renderAndCompare(device, farthest, KernelArithmetic::Float).share_off, 10 * kMaxShareOff)
+        << "float passes the farthest sphere: the test no longer tells";
+}
+
+TEST(HardCaseConditioning, As4SceneStaysInFloat)
+{
+    EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160).beyond_float);
+}
+
+// Discrimination: the textbook quadratic in float (fast mode) fails the far spheres.
+TEST(HardCaseDiscrimination, TextbookFloatRootsFailTheFarSpheres)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (const char* name : {"far_sphere_1e3", "far_sphere_1e4_oblique", "far_sphere_1e5_oblique"}) {
+        const Outcome o = renderAndCompare(device, hardScene(name), KernelArithmetic::FastFloat);
+        std::cout << "  " << name << " (textbook float): " << o << "\n";
+        EXPECT_GT(o.share_off, kMaxShareOff) << name;
+    }
+}
+
+} // namespace
+} // namespace rc
