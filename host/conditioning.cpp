@@ -91,7 +91,7 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
         return {KernelArithmetic::Float, {}};
     std::ostringstream why;
     why.precision(2);
-    why << "sphere " << c.worst_sphere << " is beyond float at " << width << "x" << height
+    why << "spheres[" << c.worst_sphere << "] is beyond float at " << width << "x" << height
         << " (estimated normal error " << c.normal_error << ", silhouette error "
         << c.silhouette_error << " px, clearance error " << c.clearance_error << ")";
     if (has_double)

@@ -202,6 +202,82 @@ TEST_F(RaycasterProgram, FramesReportsTheMedian)
     EXPECT_EQ(readImage(folder_ / "work" / "f.png").height, 64);
 }
 
+TEST_F(RaycasterProgram, SceneFileAs4RendersLikeTheBuiltInScene)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    ASSERT_EQ(run("--headless --output builtin.bmp").status, 0);
+    const Outcome o = run("--headless --output file.bmp --scene '" RAYCASTER_SOURCE_DIR
+                          "/scenes/as4.json'");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(slurp(folder_ / "work" / "builtin.bmp"), slurp(folder_ / "work" / "file.bmp"));
+}
+
+TEST_F(RaycasterProgram, SceneFileImageSizeAndFlagsOverrideIt)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    {
+        std::ofstream f(folder_ / "work" / "small.json");
+        f << slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+    }
+    std::string text = slurp(folder_ / "work" / "small.json");
+    const std::string width = "\"width\": 512";
+    text.replace(text.find(width), width.size(), "\"width\": 40");
+    { std::ofstream(folder_ / "work" / "small.json") << text; }
+    ASSERT_EQ(run("--headless --output a.bmp --scene small.json").status, 0);
+    EXPECT_EQ(readImage(folder_ / "work" / "a.bmp").width, 40);
+    ASSERT_EQ(run("--headless --output b.bmp --scene small.json --width 24").status, 0);
+    EXPECT_EQ(readImage(folder_ / "work" / "b.bmp").width, 24);
+}
+
+TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
+{
+    const std::pair<std::string, std::vector<std::string>> cases[] = {
+        {"{\"camera\": ", {"bad.json", "not valid JSON", "line 1"}},
+        {"[]", {"bad.json", "an array", "an object"}},
+        {slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").replace(
+             slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").find("\"radius\": 2.5"), 13,
+             "\"radius\": -1"),
+         {"bad.json", "spheres[1].radius", "-1", "> 0"}},
+    };
+    for (const auto& [text, mentions] : cases) {
+        { std::ofstream(folder_ / "work" / "bad.json") << text; }
+        const Outcome o = run("--headless --output out.bmp --scene bad.json");
+        EXPECT_EQ(o.status, 2) << o.err;
+        for (const auto& m : mentions)
+            EXPECT_NE(o.err.find(m), std::string::npos) << "lacks '" << m << "': " << o.err;
+        EXPECT_FALSE(fs::exists(folder_ / "work" / "out.bmp"));
+    }
+    const Outcome missing = run("--headless --output out.bmp --scene no-such.json");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("no-such.json"), std::string::npos) << missing.err;
+    EXPECT_FALSE(fs::exists(folder_ / "work" / "out.bmp"));
+}
+
+TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (!deviceSupportsDouble(device))
+        GTEST_SKIP() << "device has no fp64";
+    const Outcome o = run("--headless --output far.bmp --scene '" RAYCASTER_SOURCE_DIR
+                          "/tests/scenes/far_sphere_1e5_oblique.json'");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("rendering in fp64"), std::string::npos) << o.err;
+    EXPECT_EQ(run("--headless --output as4.bmp").err.find("fp64"), std::string::npos);
+}
+
+TEST_F(RaycasterProgram, FastPrecisionRendersTheDefaultSceneClosely)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --output fast.bmp --precision fast --width 64 --height 64");
+    ASSERT_EQ(o.status, 0) << o.err;
+    const auto cmp = test::compareImages(readImage(folder_ / "work" / "fast.bmp"),
+                                         renderReference(as4Scene(), 64, 64), 2);
+    EXPECT_LE(cmp.beyond.size(), 64u * 64u / 100) << "fast mode is more than 1% off";
+}
+
 TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
 {
     RC_REQUIRE_DEVICE(device);
