@@ -11,6 +11,7 @@ endif()
 option(RAYCASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RAYCASTER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RAYCASTER_BUILD_VIEWER "Build the GLFW viewer (otherwise --headless only)" ON)
+option(RAYCASTER_BUILD_FUZZER "Build the libFuzzer scene-file fuzzer (clang only; see ci/fuzz.sh)" OFF)
 
 find_package(OpenCL REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -36,6 +37,7 @@ set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
   ${CMAKE_SOURCE_DIR}/kernels/camera.cl
   ${CMAKE_SOURCE_DIR}/kernels/intersection.cl
+  ${CMAKE_SOURCE_DIR}/kernels/power.cl
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/frame.cl)
 set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
@@ -89,4 +91,10 @@ if(RAYCASTER_BUILD_TESTS)
 endif()
 if(RAYCASTER_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(RAYCASTER_BUILD_FUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAYCASTER_BUILD_FUZZER needs clang (libFuzzer); configure with CXX=clang++")
+  endif()
+  add_subdirectory(fuzz)
 endif()

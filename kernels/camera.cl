@@ -9,7 +9,9 @@ lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint r
                            uint width, uint height)
 {
     const real_t v = ((real_t)row + (real_t)0.5) / (real_t)height;
-    const vreal u = (column + (real_t)0.5) / (real_t)width;
+    /* one division per work-item; u is then within an ulp of the exact quotient */
+    const real_t inverse_width = (real_t)1 / (real_t)width;
+    const vreal u = (column + (real_t)0.5) * inverse_width;
 
     const uvec3 eye = uvec3_load(cam->eye);
     const uvec3 p00 = uvec3_load(cam->p00);

@@ -10,6 +10,13 @@ vuint channel_byte(vreal value)
     return to_vuint(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
 }
 
+void store_pixels(lvec3 rho, __global uint* out)
+{
+    const vuint rgba = channel_byte(rho.x) | (channel_byte(rho.y) << 8) |
+                       (channel_byte(rho.z) << 16) | (vuint)(RC_ALPHA_OPAQUE << 24);
+    RC_STORE(rgba, out);
+}
+
 __kernel void render_frame(__constant const rc_camera* cam,
                            __constant const rc_sphere* spheres,
                            __constant const rc_light* lights, float first_ksm, float first_ksp,
@@ -28,14 +35,14 @@ __kernel void render_frame(__constant const rc_camera* cam,
     for (int k = 0; k < RC_SPHERE_COUNT; ++k)
         intersect_sphere(&spheres[k], k, eye, dir, &hit);
 
-    const lane_material m = gather_material(spheres, hit.sphere, first_ksm, first_ksp);
-    const lvec3 rho = shade(cam, lights, &hit, &m, dir);
-
-    const vmask missed = hit.sphere < (vmask)(0);
     const uvec3 bg = uvec3_load(cam->background);
-    const vuint r = channel_byte(select(rho.x, (vreal)(bg.x), missed));
-    const vuint g = channel_byte(select(rho.y, (vreal)(bg.y), missed));
-    const vuint b = channel_byte(select(rho.z, (vreal)(bg.z), missed));
-    const vuint rgba = r | (g << 8) | (b << 16) | (vuint)(RC_ALPHA_OPAQUE << 24);
-    RC_STORE(rgba, pixels + (size_t)row * row_pitch + column0);
+    lvec3 rho = lvec3_uniform(bg);
+    const vmask missed = hit.sphere < (vmask)(0);
+    /* Most runs of pixels in a sparse scene see only background: one uniform branch per
+     * work-item (not per lane, so the code stays vector) skips their shading. */
+    if (RC_ANY(~missed)) {
+        const lane_material m = gather_material(spheres, hit.sphere, first_ksm, first_ksp);
+        rho = lvec3_select(shade(cam, lights, &hit, &m, dir), rho, missed);
+    }
+    store_pixels(rho, pixels + (size_t)row * row_pitch + column0);
 }

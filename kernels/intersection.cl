@@ -44,6 +44,8 @@ void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, l
      * Cheaper, and wrong by whole pixels once |f| is large next to the radius. */
     const vreal disc = b * b - c;
     const vmask crosses = disc >= (real_t)0;
+    if (!RC_ANY(crosses))
+        return;
     const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
     const vreal t_near = b - root;
     const vmask use_near = t_near > (real_t)0;
@@ -54,6 +56,11 @@ void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, l
     const lvec3 closest = {f.x + b * dir.x, f.y + b * dir.y, f.z + b * dir.z};
     const vreal disc = r2 - lvec3_dot(closest, closest);
     const vmask crosses = disc >= (real_t)0;
+    /* A sphere covers a small part of the image: where none of this work-item's rays
+     * crosses it, skip the square root, the division and the bookkeeping (a uniform
+     * branch, so the code stays vector). */
+    if (!RC_ANY(crosses))
+        return;
     const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
 
     const vreal q = b + copysign(root, b);

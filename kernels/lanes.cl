@@ -71,6 +71,10 @@ typedef RC_VTYPE(uint) vuint;
 #endif
 #if RC_LANES > 1
 #define RC_STORE(value, ptr) RC_CAT(vstore, RC_LANES)((value), 0, (ptr))
+#define RC_ANY(mask) any(mask)
+#else
+/* a scalar comparison gives 1, not -1, and any() reads the sign bit */
+#define RC_ANY(mask) ((mask) != 0)
 #endif
 
 /* A 3-vector that is the same for every lane (eye, sphere centre, light) ... */
@@ -120,6 +124,12 @@ lvec3 lvec3_select(lvec3 keep, lvec3 take, vmask where)
 {
     lvec3 r = {select(keep.x, take.x, where), select(keep.y, take.y, where),
                select(keep.z, take.z, where)};
+    return r;
+}
+
+lvec3 lvec3_uniform(uvec3 a)
+{
+    lvec3 r = {(vreal)(a.x), (vreal)(a.y), (vreal)(a.z)};
     return r;
 }
 

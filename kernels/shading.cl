@@ -34,14 +34,6 @@ lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere,
     return m;
 }
 
-/* max(x, 0)^k with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
- * exp2(k log2 x) is pow for x >= 0; log2(0) = -inf gives exp2(-inf) = 0 for k > 0. */
-vreal specular_power(vreal cos_angle, vreal k)
-{
-    const vreal x = fmax(cos_angle, (vreal)(0));
-    return select(RC_EXP2(k * RC_LOG2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
-}
-
 /* Light arriving at a lane, summed over lights, split into what the diffuse and what
  * the specular term will scale. */
 typedef struct {
@@ -63,12 +55,6 @@ void add_light(light_sums* sums, lvec3 l, uvec3 intensity, lvec3 n, vreal n_dot_
     sums->specular.x += spec * intensity.x;
     sums->specular.y += spec * intensity.y;
     sums->specular.z += spec * intensity.z;
-}
-
-lvec3 lvec3_uniform(uvec3 a)
-{
-    lvec3 r = {(vreal)(a.x), (vreal)(a.y), (vreal)(a.z)};
-    return r;
 }
 
 /* Linear colour of each lane's hit, before clamping. */

@@ -1,0 +1,80 @@
+/* max(x, 0)^k, the Phong highlight, for every lane at once.
+ *
+ * The built-in exp2/log2 are accurate but, on PoCL's CPU device, cost half the frame. In
+ * float mode this file computes exp2(k log2 x) itself, branch-free and fully vectorised:
+ *   log2 x: x = m 2^e with m in [sqrt(1/2), sqrt(2)), log2 m = (2/ln 2) atanh(s),
+ *           s = (m - 1)/(m + 1), |s| <= 0.1716, atanh s = s + s^3/3 + ... + s^9/9
+ *           (truncation below s^11/11 < 3.5e-10, under float's rounding);
+ *   exp2 y: y = n + f, n = rint(y), |f| <= 1/2, 2^f = e^(f ln 2) by its Taylor series to
+ *           the 7th power (truncation below 6e-9), 2^n assembled in the exponent bits.
+ * Both stay within a few float ulps, so the highlight keeps float's accuracy even at
+ * ksp = 1e4 (k log2 x is what matters, and its relative error stays ~1e-7).
+ * Fast mode uses the native functions; fp64 mode the built-ins. */
+
+#if !RC_USE_DOUBLE && !RC_FAST
+
+#define RC_INV_LN2_TIMES_2 2.8853900817779268f /* 2 / ln 2 */
+#define RC_LN2 0.69314718055994531f
+#define RC_SQRT_HALF 0.70710678118654752f
+#define RC_FLOAT_MIN_NORMAL 1.17549435e-38f
+#define RC_DENORMAL_SCALE 16777216.0f /* 2^24 lifts a denormal into the normal range */
+#define RC_DENORMAL_SCALE_LOG2 24
+#define RC_EXPONENT_BIAS 127
+#define RC_MANTISSA_BITS 23
+#define RC_MANTISSA_MASK 0x007fffff
+#define RC_EXP2_MIN (-126.0f) /* below: the result is under float's smallest normal */
+#define RC_EXP2_MAX 127.0f
+
+#define as_vmask RC_CAT(as_, RC_VTYPE(int))
+#define as_vreal RC_CAT(as_, RC_VTYPE(float))
+#define to_vreal_from_mask RC_CAT(convert_, RC_VTYPE(float))
+#define to_vmask_from_real RC_CAT(convert_, RC_VTYPE(int))
+
+/* log2 of x > 0; -inf for x == 0. */
+vreal poly_log2(vreal x)
+{
+    const vmask denormal = x < (vreal)(RC_FLOAT_MIN_NORMAL);
+    const vreal scaled = select(x, x * RC_DENORMAL_SCALE, denormal);
+    const vmask bits = as_vmask(scaled);
+    /* exponent and mantissa in [1, 2), then folded into [sqrt(1/2), sqrt(2)) */
+    vmask e = (bits >> RC_MANTISSA_BITS) - RC_EXPONENT_BIAS;
+    vreal m = as_vreal((bits & RC_MANTISSA_MASK) | (RC_EXPONENT_BIAS << RC_MANTISSA_BITS));
+    const vmask high = m > (vreal)(1.0f / RC_SQRT_HALF);
+    m = select(m, m * 0.5f, high);
+    e = e + select((vmask)(0), (vmask)(1), high) - select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal);
+
+    const vreal s = (m - 1.0f) / (m + 1.0f);
+    const vreal s2 = s * s;
+    const vreal series =
+        s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9)))));
+    const vreal result = to_vreal_from_mask(e) + RC_INV_LN2_TIMES_2 * series;
+    return select(result, (vreal)(-INFINITY), x == (vreal)(0));
+}
+
+/* 2^y; 0 below 2^-126. */
+vreal poly_exp2(vreal y)
+{
+    const vreal clamped = clamp(y, (vreal)(RC_EXP2_MIN), (vreal)(RC_EXP2_MAX));
+    const vreal n = rint(clamped);
+    const vreal z = (clamped - n) * RC_LN2;
+    const vreal series =
+        1.0f + z * (1.0f + z * (1.0f / 2 + z * (1.0f / 6 + z * (1.0f / 24 + z * (1.0f / 120 +
+                    z * (1.0f / 720 + z * (1.0f / 5040)))))));
+    const vreal scale = as_vreal((to_vmask_from_real(n) + RC_EXPONENT_BIAS) << RC_MANTISSA_BITS);
+    return select(series * scale, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
+}
+
+#define RC_POW_EXP2 poly_exp2
+#define RC_POW_LOG2 poly_log2
+#else
+#define RC_POW_EXP2 RC_EXP2
+#define RC_POW_LOG2 RC_LOG2
+#endif
+
+/* max(x, 0)^k with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
+ * log2(0) = -inf gives 2^-inf = 0 for k > 0. */
+vreal specular_power(vreal cos_angle, vreal k)
+{
+    const vreal x = fmax(cos_angle, (vreal)(0));
+    return select(RC_POW_EXP2(k * RC_POW_LOG2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
+}
