@@ -2,6 +2,7 @@
 #pragma once
 
 #include "host/device.h"
+#include "host/image_limits.h"
 #include "host/precision.h"
 
 #include <filesystem>
@@ -11,7 +12,6 @@
 
 namespace rc {
 
-inline constexpr int kMaxImageSide = 16384;
 inline constexpr int kMaxFrames = 100000;
 inline constexpr const char* kVersion = "0.1.0";
 

@@ -1,6 +1,8 @@
 // An RGBA8 frame, and writing/reading it as BMP or PNG.
 #pragma once
 
+#include "host/aligned_allocator.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -15,7 +17,9 @@ inline constexpr int kBytesPerPixel = 4; // R, G, B, A
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> rgba; // width * height * 4 bytes, bottom row first
+    // width * height * 4 bytes, bottom row first; page-aligned so a CPU device can render
+    // straight into it
+    std::vector<std::uint8_t, FrameAllocator<std::uint8_t>> rgba;
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), rgba(std::size_t(w) * std::size_t(h) * kBytesPerPixel) {}

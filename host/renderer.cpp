@@ -4,6 +4,7 @@
 #include "host/scene_layout.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace rc {
 
@@ -98,14 +99,50 @@ void Renderer::allocateFor(int width, int height)
                              " frame needs " + std::to_string(bytes >> 20) +
                              " MiB, more than this device allocates at once (" +
                              std::to_string(max_alloc >> 20) + " MiB)");
-    pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
     width_ = width;
     height_ = height;
     row_pitch_ = pitch;
+    bound_frame_ = nullptr;
+    // Rows padded to the lanes cannot be the frame's own: render into the device's memory.
+    pixels_ = pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
     kernel_.setArg(kArgWidth, cl_uint(width));
     kernel_.setArg(kArgHeight, cl_uint(height));
     kernel_.setArg(kArgRowPitch, cl_uint(pitch));
+    if (pixels_())
+        kernel_.setArg(kArgPixels, pixels_);
+}
+
+// Where the device's rows are the frame's rows, the kernel writes into the frame's own
+// memory through a CL_MEM_USE_HOST_PTR buffer, and reading back is a map: no copy on a
+// CPU device (the frame is page-aligned for that), the same transfer as a read on a GPU.
+void Renderer::bindFrame(Image& out)
+{
+    if (bound_frame_ == out.rgba.data())
+        return;
+    pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, out.rgba.size(),
+                         out.rgba.data());
     kernel_.setArg(kArgPixels, pixels_);
+    bound_frame_ = out.rgba.data();
+}
+
+void Renderer::readBound(Image& out)
+{
+    const std::size_t bytes = out.rgba.size();
+    void* mapped = queue_.enqueueMapBuffer(pixels_, CL_TRUE, CL_MAP_READ, 0, bytes);
+    if (mapped != out.rgba.data()) // allowed by the specification, not seen on PoCL
+        std::memcpy(out.rgba.data(), mapped, bytes);
+    queue_.enqueueUnmapMemObject(pixels_, mapped);
+    queue_.finish();
+}
+
+void Renderer::readPadded(Image& out)
+{
+    const std::size_t row_bytes = std::size_t(out.width) * kBytesPerPixel;
+    const std::array<cl::size_type, 3> origin{0, 0, 0};
+    const std::array<cl::size_type, 3> region{row_bytes, cl::size_type(out.height), 1};
+    queue_.enqueueReadBufferRect(pixels_, CL_TRUE, origin, origin, region,
+                                 std::size_t(row_pitch_) * kBytesPerPixel, 0, row_bytes, 0,
+                                 out.rgba.data());
 }
 
 void Renderer::render(int width, int height, Image& out)
@@ -114,20 +151,16 @@ void Renderer::render(int width, int height, Image& out)
         allocateFor(width, height);
     if (out.width != width || out.height != height)
         out = Image(width, height);
+    const bool in_place = row_pitch_ == unsigned(width);
+    if (in_place)
+        bindFrame(out);
 
     const cl::NDRange global(row_pitch_ / config_.lanes, std::size_t(height));
     queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, global, cl::NullRange);
-
-    const std::size_t row_bytes = std::size_t(width) * kBytesPerPixel;
-    if (row_pitch_ == unsigned(width)) {
-        queue_.enqueueReadBuffer(pixels_, CL_TRUE, 0, row_bytes * height, out.rgba.data());
-    } else {
-        const std::array<cl::size_type, 3> origin{0, 0, 0};
-        const std::array<cl::size_type, 3> region{row_bytes, cl::size_type(height), 1};
-        queue_.enqueueReadBufferRect(pixels_, CL_TRUE, origin, origin, region,
-                                     std::size_t(row_pitch_) * kBytesPerPixel, 0, row_bytes, 0,
-                                     out.rgba.data());
-    }
+    if (in_place)
+        readBound(out);
+    else
+        readPadded(out);
 }
 
 } // namespace rc

@@ -36,6 +36,9 @@ public:
 
 private:
     void allocateFor(int width, int height);
+    void bindFrame(Image& out);
+    void readBound(Image& out);
+    void readPadded(Image& out);
 
     cl::Device device_;
     cl::Context context_;
@@ -49,7 +52,8 @@ private:
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
-    cl::Buffer pixels_;
+    cl::Buffer pixels_; // the device's own, or a CL_MEM_USE_HOST_PTR over bound_frame_
+    const std::uint8_t* bound_frame_ = nullptr;
     int width_ = 0, height_ = 0;
     unsigned row_pitch_ = 0; // pixels per row in the device buffer, a multiple of the lanes
 };

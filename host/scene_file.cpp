@@ -1,16 +1,18 @@
 #include "host/scene_file.h"
 
-#include "host/command_line.h"
 #include "host/errors.h"
+#include "host/image_limits.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace rc {
 
@@ -19,6 +21,19 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr std::size_t kVectorLength = 3;
+
+// A scene is 4 levels deep (document, camera, viewport, corner array). nlohmann's parser
+// is iterative, but dump() (which shown() uses for messages) recurses once per level, so
+// a file of a few MB of "[[[[..." overflowed the stack; refuse such nesting while parsing.
+constexpr int kMaxNesting = 64;
+
+// True when `v` lies in [low, high]; compares across signedness without wrapping
+// (a JSON integer above INT64_MAX arrives as uint64).
+template <class Integer>
+bool inIntRange(Integer v, int low, int high)
+{
+    return !std::cmp_less(v, low) && !std::cmp_greater(v, high);
+}
 
 // "an object", "an array", "a string", "a number", "a boolean", "null"
 std::string typeName(const Json& j)
@@ -96,11 +111,15 @@ public:
         if (!value_.is_number_integer())
             fail("is " + shown(value_) + "; allowed: an integer in [" + std::to_string(low) + ", " +
                  std::to_string(high) + "]");
-        const auto v = value_.get<long long>();
-        if (v < low || v > high)
-            fail("is " + std::to_string(v) + "; allowed: an integer in [" + std::to_string(low) +
+        // get<long long>() of a uint64 above INT64_MAX would wrap to a negative number
+        // and name the wrong value in the message, so each representation is compared as it is.
+        const bool in_range = value_.is_number_unsigned()
+                                  ? inIntRange(value_.get<std::uint64_t>(), low, high)
+                                  : inIntRange(value_.get<std::int64_t>(), low, high);
+        if (!in_range)
+            fail("is " + shown(value_) + "; allowed: an integer in [" + std::to_string(low) +
                  ", " + std::to_string(high) + "]");
-        return int(v);
+        return int(value_.get<std::int64_t>());
     }
 
     std::string text() const
@@ -223,13 +242,29 @@ std::string plainParseMessage(const std::string& what)
     return close == std::string::npos ? what : what.substr(close + 2);
 }
 
+// Parses `text`, refusing nesting deeper than kMaxNesting before it is built.
+Json parseLimitingDepth(const std::string& text, const std::string& origin)
+{
+    const Json::parser_callback_t limit_depth = [&origin](int depth, Json::parse_event_t event,
+                                                          Json&) {
+        const bool opens = event == Json::parse_event_t::object_start ||
+                           event == Json::parse_event_t::array_start;
+        if (opens && depth >= kMaxNesting)
+            throw UsageError(origin + ": nests arrays/objects deeper than " +
+                             std::to_string(kMaxNesting) + " levels; allowed: at most " +
+                             std::to_string(kMaxNesting) + " (a scene needs 4)");
+        return true; // keep every value
+    };
+    return Json::parse(text, limit_depth);
+}
+
 } // namespace
 
 SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 {
     Json doc;
     try {
-        doc = Json::parse(text);
+        doc = parseLimitingDepth(text, origin);
     } catch (const Json::parse_error& e) {
         throw UsageError(origin + ": not valid JSON: " + plainParseMessage(e.what()));
     } catch (const Json::out_of_range& e) { // a number beyond double's range
