@@ -1,13 +1,41 @@
 find_package(benchmark REQUIRED)
-find_package(OpenMP REQUIRED)
 
-# The baseline is built the way the issue names: -O3 -march=native -fopenmp.
-add_library(openmp_baseline STATIC openmp_baseline.cpp)
-target_link_libraries(openmp_baseline PUBLIC raycaster_host OpenMP::OpenMP_CXX)
-target_compile_options(openmp_baseline PRIVATE -O3 -march=native)
+# The OpenMP + SIMD baseline, built the way the issue names (-O3 -march=native -fopenmp,
+# plus -fno-math-errno, which changes no result but lets sqrt vectorise). It is compiled
+# by clang when there is one: GCC 12 leaves half of its simd loops scalar (masked loads and
+# stores it cannot vectorise; see docs/performance.md), clang vectorises all of them, and
+# the baseline should be as good as it can be.
+find_program(RAYCASTER_CLANGXX NAMES clang++-14 clang++)
+find_library(RAYCASTER_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib)
+set(BASELINE_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/openmp_baseline.cpp)
+set(BASELINE_FLAGS -std=c++20 -O3 -march=native -fopenmp -fno-math-errno)
+if(RAYCASTER_CLANGXX AND RAYCASTER_LIBOMP)
+  set(BASELINE_OBJECT ${CMAKE_CURRENT_BINARY_DIR}/openmp_baseline.o)
+  add_custom_command(
+    OUTPUT ${BASELINE_OBJECT}
+    COMMAND ${RAYCASTER_CLANGXX} ${BASELINE_FLAGS} -I${CMAKE_SOURCE_DIR} -c ${BASELINE_SOURCE}
+            -o ${BASELINE_OBJECT}
+    DEPENDS ${BASELINE_SOURCE} ${CMAKE_CURRENT_SOURCE_DIR}/openmp_baseline.h
+            ${CMAKE_SOURCE_DIR}/host/image.h ${CMAKE_SOURCE_DIR}/host/scene.h
+    COMMENT "Compiling the OpenMP baseline with clang"
+    VERBATIM)
+  set(BASELINE_LINK ${RAYCASTER_LIBOMP})
+  set(BASELINE_COMPILER "clang")
+else()
+  find_package(OpenMP REQUIRED)
+  add_library(openmp_baseline_gcc OBJECT ${BASELINE_SOURCE})
+  target_include_directories(openmp_baseline_gcc PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_options(openmp_baseline_gcc PRIVATE -O3 -march=native -fno-math-errno
+                                                     -fno-trapping-math)
+  target_link_libraries(openmp_baseline_gcc PUBLIC OpenMP::OpenMP_CXX)
+  set(BASELINE_OBJECT $<TARGET_OBJECTS:openmp_baseline_gcc>)
+  set(BASELINE_LINK OpenMP::OpenMP_CXX)
+  set(BASELINE_COMPILER "gcc")
+endif()
 
-add_executable(render_bench render_bench.cpp image_error.cpp)
-target_link_libraries(render_bench PRIVATE raycaster_host openmp_baseline benchmark::benchmark)
+add_executable(render_bench render_bench.cpp image_error.cpp ${BASELINE_OBJECT})
+target_link_libraries(render_bench PRIVATE raycaster_host benchmark::benchmark ${BASELINE_LINK})
+target_compile_definitions(render_bench PRIVATE RAYCASTER_BASELINE_COMPILER="${BASELINE_COMPILER}")
 
 # One short smoke iteration in ctest: the benchmark builds, runs and finds a device.
 if(RAYCASTER_BUILD_TESTS)

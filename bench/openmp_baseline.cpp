@@ -1,13 +1,21 @@
 #include "bench/openmp_baseline.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
+#include <stdexcept>
 
 namespace rc::bench {
 
 namespace {
+
+using FlatSphere = OpenMpBaseline::FlatSphere;
+using FlatLight = OpenMpBaseline::FlatLight;
+using FlatCamera = OpenMpBaseline::FlatCamera;
+
+constexpr float kChannelMax = 255.0f;
+constexpr std::uint32_t kOpaque = 0xff000000u;
 
 void store(float* out, Vec3 v)
 {
@@ -16,26 +24,230 @@ void store(float* out, Vec3 v)
     out[2] = float(v.z);
 }
 
-constexpr float kChannelMax = 255.0f;
-
-inline std::uint32_t toByte(float v)
+[[gnu::always_inline]] inline std::uint32_t toByte(float v)
 {
     return std::uint32_t(std::min(std::max(v, 0.0f), 1.0f) * kChannelMax + 0.5f);
 }
 
+// log2 and exp2 as in kernels/power.cl (atanh and Taylor series), inline so that the
+// pixel loop vectorises.
+[[gnu::always_inline]] inline float polyLog2(float x)
+{
+    constexpr float kSqrt2 = 1.41421356f, kTwoOverLn2 = 2.88539008f;
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+    int e = int(bits >> 23) - 127;
+    float m = std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u);
+    const bool high = m > kSqrt2;
+    m = high ? m * 0.5f : m;
+    e += high ? 1 : 0;
+    const float s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
+    const float series = s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 / 9))));
+    return x > 0.0f ? float(e) + kTwoOverLn2 * series : -INFINITY;
+}
+
+[[gnu::always_inline]] inline float polyExp2(float y)
+{
+    constexpr float kLn2 = 0.693147181f, kMin = -126.0f, kMax = 127.0f;
+    const float c = std::min(std::max(y, kMin), kMax);
+    constexpr float kRoundingShift = 12582912.0f; // 1.5 * 2^23: adding it rounds to an integer
+    const float n = (c + kRoundingShift) - kRoundingShift;
+    const float z = (c - n) * kLn2;
+    const float series =
+        1.0f + z * (1.0f + z * (0.5f + z * (1.0f / 6 + z * (1.0f / 24 + z * (1.0f / 120 +
+                    z * (1.0f / 720 + z * (1.0f / 5040)))))));
+    const float scale = std::bit_cast<float>(std::uint32_t(int(n) + 127) << 23);
+    return y < kMin ? 0.0f : series * scale;
+}
+
+[[gnu::always_inline]] inline float highlight(float r_dot_v, float ksp)
+{
+    const float x = std::max(r_dot_v, 0.0f);
+    return ksp == 0.0f ? 1.0f : polyExp2(ksp * polyLog2(x));
+}
+
+// The pixel loop is strip-mined: each thread takes rows, each row is walked in blocks of
+// kBlock pixels, and every step of the model is one short `omp simd` loop over the block.
+// Written as one loop body per pixel, GCC 12 vectorises none of it (it folds the
+// comparisons of a selected root into a select of masks that it cannot vectorise; see
+// docs/performance.md); one operation per loop it vectorises every one.
+constexpr int kBlock = 16;
+
+struct Block {
+    float dx[kBlock], dy[kBlock], dz[kBlock];
+    float t[kBlock], nx[kBlock], ny[kBlock], nz[kBlock], px[kBlock], py[kBlock], pz[kBlock];
+    int hit[kBlock];
+    float cr[kBlock], cg[kBlock], cb[kBlock], ka[kBlock], kd[kBlock], ks[kBlock], ksp[kBlock],
+        ksm[kBlock];
+    float diff[3][kBlock], spec[3][kBlock];
+};
+
+void blockRays(const FlatCamera& cam, int i0, float inv_w, float v, Block& b)
+{
+    const float rx = cam.p00[0] + v * cam.pv[0] - cam.eye[0];
+    const float ry = cam.p00[1] + v * cam.pv[1] - cam.eye[1];
+    const float rz = cam.p00[2] + v * cam.pv[2] - cam.eye[2];
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l) {
+        const float u = (float(i0 + l) + 0.5f) * inv_w;
+        const float x = rx + u * cam.pu[0], y = ry + u * cam.pu[1], z = rz + u * cam.pu[2];
+        const float inv = 1.0f / std::sqrt(x * x + y * y + z * z);
+        b.dx[l] = x * inv;
+        b.dy[l] = y * inv;
+        b.dz[l] = z * inv;
+        b.t[l] = INFINITY;
+        b.hit[l] = -1;
+    }
+}
+
+void blockSphere(const FlatCamera& cam, const FlatSphere& s, int k, Block& b)
+{
+    const float fx = cam.eye[0] - s.cx, fy = cam.eye[1] - s.cy, fz = cam.eye[2] - s.cz;
+    const float c = fx * fx + fy * fy + fz * fz - s.r2;
+    const bool outside = c > 0.0f; // the same for every pixel
+    float t[kBlock], hx[kBlock], hy[kBlock], hz[kBlock];
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l) {
+        const float bb = -(fx * b.dx[l] + fy * b.dy[l] + fz * b.dz[l]);
+        const float lx = fx + bb * b.dx[l], ly = fy + bb * b.dy[l], lz = fz + bb * b.dz[l];
+        const float disc = s.r2 - (lx * lx + ly * ly + lz * lz);
+        const float root = std::sqrt(std::max(disc, 0.0f));
+        // outside: the near root c / (b + root), stable; inside: the far root b + root
+        const float root_t = outside ? c / (bb + root) : bb + root;
+        t[l] = disc >= 0.0f ? root_t : -1.0f; // a miss: behind the eye
+        const float along = outside ? -root : root;
+        hx[l] = lx + along * b.dx[l];
+        hy[l] = ly + along * b.dy[l];
+        hz[l] = lz + along * b.dz[l];
+    }
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l) {
+        const bool nearer = (t[l] > 0.0f) & (t[l] < b.t[l]);
+        b.t[l] = nearer ? t[l] : b.t[l];
+        b.hit[l] = nearer ? k : b.hit[l];
+        b.nx[l] = nearer ? hx[l] * s.inv_r : b.nx[l];
+        b.ny[l] = nearer ? hy[l] * s.inv_r : b.ny[l];
+        b.nz[l] = nearer ? hz[l] * s.inv_r : b.nz[l];
+        b.px[l] = nearer ? s.cx + hx[l] : b.px[l];
+        b.py[l] = nearer ? s.cy + hy[l] : b.py[l];
+        b.pz[l] = nearer ? s.cz + hz[l] : b.pz[l];
+    }
+}
+
+void blockMaterial(const FlatSphere* spheres, int count, Block& b)
+{
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l) {
+        b.cr[l] = b.cg[l] = b.cb[l] = b.ka[l] = b.kd[l] = b.ks[l] = b.ksp[l] = b.ksm[l] = 0.0f;
+        for (int c = 0; c < 3; ++c)
+            b.diff[c][l] = b.spec[c][l] = 0.0f;
+    }
+    for (int k = 0; k < count; ++k) {
+        const FlatSphere s = spheres[k];
+#pragma omp simd
+        for (int l = 0; l < kBlock; ++l) {
+            const bool here = b.hit[l] == k;
+            b.cr[l] = here ? s.cr : b.cr[l];
+            b.cg[l] = here ? s.cg : b.cg[l];
+            b.cb[l] = here ? s.cb : b.cb[l];
+            b.ka[l] = here ? s.ka : b.ka[l];
+            b.kd[l] = here ? s.kd : b.kd[l];
+            b.ks[l] = here ? s.ks : b.ks[l];
+            b.ksp[l] = here ? s.ksp : b.ksp[l];
+            b.ksm[l] = here ? s.ksm : b.ksm[l];
+        }
+    }
+}
+
+// The terms of one light whose unit vector towards it is (lx, ly, lz)[l].
+[[gnu::always_inline]] inline void addLight(const FlatLight& light, float lx, float ly, float lz,
+                                            int l, Block& b)
+{
+    const float vx = -b.dx[l], vy = -b.dy[l], vz = -b.dz[l];
+    const float n_dot_v = b.nx[l] * vx + b.ny[l] * vy + b.nz[l] * vz;
+    const float l_dot_n = lx * b.nx[l] + ly * b.ny[l] + lz * b.nz[l];
+    const float r_dot_v = 2.0f * l_dot_n * n_dot_v - (lx * vx + ly * vy + lz * vz);
+    const float lambert = std::max(l_dot_n, 0.0f);
+    const float spec = highlight(r_dot_v, b.ksp[l]);
+    b.diff[0][l] += lambert * light.r;
+    b.diff[1][l] += lambert * light.g;
+    b.diff[2][l] += lambert * light.b;
+    b.spec[0][l] += spec * light.r;
+    b.spec[1][l] += spec * light.g;
+    b.spec[2][l] += spec * light.b;
+}
+
+void blockDirectional(const FlatLight& light, Block& b)
+{
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l)
+        addLight(light, light.x, light.y, light.z, l, b);
+}
+
+void blockPoint(const FlatLight& light, Block& b)
+{
+#pragma omp simd
+    for (int l = 0; l < kBlock; ++l) {
+        const float lx = light.x - b.px[l], ly = light.y - b.py[l], lz = light.z - b.pz[l];
+        const float inv = 1.0f / std::sqrt(lx * lx + ly * ly + lz * lz);
+        addLight(light, lx * inv, ly * inv, lz * inv, l, b);
+    }
+}
+
+void blockStore(const FlatCamera& cam, const Block& b, int count, std::uint32_t* out)
+{
+#pragma omp simd
+    for (int l = 0; l < count; ++l) {
+        const float white = 1.0f - b.ksm[l];
+        const float r = b.cr[l] * (b.ka[l] * cam.ambient[0] + b.kd[l] * b.diff[0][l]) +
+                        b.ks[l] * (b.ksm[l] * b.cr[l] + white) * b.spec[0][l];
+        const float g = b.cg[l] * (b.ka[l] * cam.ambient[1] + b.kd[l] * b.diff[1][l]) +
+                        b.ks[l] * (b.ksm[l] * b.cg[l] + white) * b.spec[1][l];
+        const float bl = b.cb[l] * (b.ka[l] * cam.ambient[2] + b.kd[l] * b.diff[2][l]) +
+                         b.ks[l] * (b.ksm[l] * b.cb[l] + white) * b.spec[2][l];
+        const std::uint32_t lit = toByte(r) | toByte(g) << 8 | toByte(bl) << 16;
+        out[l] = kOpaque | (b.hit[l] >= 0 ? lit : 0u); // background: black, as in AS4
+    }
+}
+
 } // namespace
+
+void OpenMpBaseline::render(int width, int height, Image& out) const
+{
+    if (out.width != width || out.height != height)
+        out = Image(width, height);
+    auto* pixels = reinterpret_cast<std::uint32_t*>(out.rgba.data());
+    const float inv_w = 1.0f / float(width), inv_h = 1.0f / float(height);
+    const int sphere_count = int(spheres_.size());
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < height; ++j) {
+        const float v = (float(j) + 0.5f) * inv_h;
+        Block b;
+        for (int i0 = 0; i0 < width; i0 += kBlock) {
+            blockRays(camera_, i0, inv_w, v, b);
+            for (int k = 0; k < sphere_count; ++k)
+                blockSphere(camera_, spheres_[k], k, b);
+            blockMaterial(spheres_.data(), sphere_count, b);
+            for (const FlatLight& l : directional_)
+                blockDirectional(l, b);
+            for (const FlatLight& l : point_)
+                blockPoint(l, b);
+            const int count = std::min(kBlock, width - i0);
+            blockStore(camera_, b, count, pixels + std::size_t(j) * width + i0);
+        }
+    }
+}
 
 OpenMpBaseline::OpenMpBaseline(const Scene& scene)
 {
     const Camera& c = scene.camera;
-    store(eye_, c.eye);
-    store(p00_, c.lower_left);
-    store(pu_, c.lower_right - c.lower_left);
-    store(pv_, c.upper_left - c.lower_left);
+    store(camera_.eye, c.eye);
+    store(camera_.p00, c.lower_left);
+    store(camera_.pu, c.lower_right - c.lower_left);
+    store(camera_.pv, c.upper_left - c.lower_left);
     Rgb ambient;
     for (const auto& a : lightsOf<AmbientLight>(scene))
         ambient = ambient + a.color;
-    store(ambient_, ambient);
+    store(camera_.ambient, ambient);
     for (const auto& s : scene.spheres)
         spheres_.push_back({float(s.center.x), float(s.center.y), float(s.center.z),
                             float(s.radius * s.radius), float(1 / s.radius), float(s.color.x),
@@ -50,92 +262,6 @@ OpenMpBaseline::OpenMpBaseline(const Scene& scene)
     for (const auto& l : lightsOf<PointLight>(scene))
         point_.push_back({float(l.position.x), float(l.position.y), float(l.position.z),
                           float(l.color.x), float(l.color.y), float(l.color.z)});
-}
-
-void OpenMpBaseline::render(int width, int height, Image& out) const
-{
-    if (out.width != width || out.height != height)
-        out = Image(width, height);
-    auto* pixels = reinterpret_cast<std::uint32_t*>(out.rgba.data());
-    const FlatSphere* spheres = spheres_.data();
-    const int sphere_count = int(spheres_.size());
-    const FlatLight* dirs = directional_.data();
-    const int dir_count = int(directional_.size());
-    const FlatLight* points = point_.data();
-    const int point_count = int(point_.size());
-    const float ex = eye_[0], ey = eye_[1], ez = eye_[2];
-    const long total = long(width) * height;
-
-#pragma omp parallel for simd schedule(static)
-    for (long p = 0; p < total; ++p) {
-        const int i = int(p % width), j = int(p / width);
-        const float u = (float(i) + 0.5f) / float(width);
-        const float v = (float(j) + 0.5f) / float(height);
-        float dx = p00_[0] + u * pu_[0] + v * pv_[0] - ex;
-        float dy = p00_[1] + u * pu_[1] + v * pv_[1] - ey;
-        float dz = p00_[2] + u * pu_[2] + v * pv_[2] - ez;
-        const float inv_len = 1.0f / std::sqrt(dx * dx + dy * dy + dz * dz);
-        dx *= inv_len;
-        dy *= inv_len;
-        dz *= inv_len;
-
-        float best_t = INFINITY;
-        int hit = -1;
-        for (int k = 0; k < sphere_count; ++k) {
-            const FlatSphere& s = spheres[k];
-            const float fx = ex - s.cx, fy = ey - s.cy, fz = ez - s.cz;
-            const float b = -(fx * dx + fy * dy + fz * dz);
-            const float lx = fx + b * dx, ly = fy + b * dy, lz = fz + b * dz;
-            const float disc = s.r2 - (lx * lx + ly * ly + lz * lz);
-            const float root = std::sqrt(std::max(disc, 0.0f));
-            const float c = fx * fx + fy * fy + fz * fz - s.r2;
-            const float t_near = b - root;
-            const float t = (c > 0.0f) ? t_near : b + root;
-            const bool nearer = disc >= 0.0f && t > 0.0f && t < best_t;
-            best_t = nearer ? t : best_t;
-            hit = nearer ? k : hit;
-        }
-
-        std::uint32_t rgba = 0xff000000u;
-        if (hit >= 0) {
-            const FlatSphere& s = spheres[hit];
-            const float px = ex + best_t * dx, py = ey + best_t * dy, pz = ez + best_t * dz;
-            const float nx = (px - s.cx) * s.inv_r, ny = (py - s.cy) * s.inv_r,
-                        nz = (pz - s.cz) * s.inv_r;
-            const float vx = -dx, vy = -dy, vz = -dz;
-            const float n_dot_v = nx * vx + ny * vy + nz * vz;
-            float diff_r = 0, diff_g = 0, diff_b = 0, spec_r = 0, spec_g = 0, spec_b = 0;
-            auto add = [&](float lx, float ly, float lz, const FlatLight& light) {
-                const float l_dot_n = lx * nx + ly * ny + lz * nz;
-                const float r_dot_v = 2.0f * l_dot_n * n_dot_v - (lx * vx + ly * vy + lz * vz);
-                const float lambert = std::max(l_dot_n, 0.0f);
-                const float x = std::max(r_dot_v, 0.0f);
-                const float spec = s.ksp == 0.0f ? 1.0f : std::exp2(s.ksp * std::log2(x));
-                diff_r += lambert * light.r;
-                diff_g += lambert * light.g;
-                diff_b += lambert * light.b;
-                spec_r += spec * light.r;
-                spec_g += spec * light.g;
-                spec_b += spec * light.b;
-            };
-            for (int k = 0; k < dir_count; ++k)
-                add(dirs[k].x, dirs[k].y, dirs[k].z, dirs[k]);
-            for (int k = 0; k < point_count; ++k) {
-                float lx = points[k].x - px, ly = points[k].y - py, lz = points[k].z - pz;
-                const float inv = 1.0f / std::sqrt(lx * lx + ly * ly + lz * lz);
-                add(lx * inv, ly * inv, lz * inv, points[k]);
-            }
-            const float white = 1.0f - s.ksm;
-            const float r = s.cr * (s.ka * ambient_[0] + s.kd * diff_r) +
-                            s.ks * (s.ksm * s.cr + white) * spec_r;
-            const float g = s.cg * (s.ka * ambient_[1] + s.kd * diff_g) +
-                            s.ks * (s.ksm * s.cg + white) * spec_g;
-            const float bl = s.cb * (s.ka * ambient_[2] + s.kd * diff_b) +
-                             s.ks * (s.ksm * s.cb + white) * spec_b;
-            rgba |= toByte(r) | toByte(g) << 8 | toByte(bl) << 16;
-        }
-        pixels[p] = rgba;
-    }
 }
 
 } // namespace rc::bench

@@ -1,7 +1,12 @@
 // The CPU baseline the kernel is measured against: the same scene and model as a plain
 // C++ loop, float, one `#pragma omp parallel for simd` loop over the pixels, built with
-// -O3 -march=native -fopenmp. Written to be good, not to lose: the scene is flattened
-// into arrays once, the per-pixel work is branch-light so the compiler vectorises it.
+// -O3 -march=native -fopenmp. Written to win, not to lose:
+//  - the scene's structure is a compile-time constant (AS4: 3 spheres, 1 directional,
+//    1 point light), so the per-pixel loops unroll and GCC vectorises the pixel loop;
+//  - the body is branch-free (selects), the highlight uses the same polynomial
+//    exp2/log2 as the kernel (libm's are not vectorised without -ffast-math);
+//  - the same well-conditioned intersection as the kernel, so the accuracy is equal.
+// It handles the AS4 structure only (that is what it is measured on).
 #pragma once
 
 #include "host/image.h"
@@ -16,14 +21,18 @@ public:
     explicit OpenMpBaseline(const Scene& scene);
     void render(int width, int height, Image& out) const;
 
-private:
     struct FlatSphere {
         float cx, cy, cz, r2, inv_r, cr, cg, cb, ka, kd, ks, ksp, ksm;
     };
     struct FlatLight {
         float x, y, z, r, g, b;
     };
-    float eye_[3], p00_[3], pu_[3], pv_[3], ambient_[3];
+    struct FlatCamera {
+        float eye[3], p00[3], pu[3], pv[3], ambient[3];
+    };
+
+private:
+    FlatCamera camera_{};
     std::vector<FlatSphere> spheres_;
     std::vector<FlatLight> directional_; // unit vector towards the light
     std::vector<FlatLight> point_;       // position
