@@ -86,8 +86,9 @@ TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
                   << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
                   << c.clearance_error << "); float: "
                   << plain << "\n";
-        if (!c.beyond_float)
+        if (!c.beyond_float) {
             EXPECT_LE(plain.share_off, kMaxShareOff) << name << " passes as float only narrowly";
+        }
     }
     const SceneFile farthest = hardScene("far_sphere_1e5_oblique");
     EXPECT_GT(renderAndCompare(device, farthest, KernelArithmetic::Float).share_off, 10 * kMaxShareOff)

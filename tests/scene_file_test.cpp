@@ -135,6 +135,40 @@ TEST(SceneFile, SyntaxErrorsGiveLineAndColumn)
     EXPECT_THROW(parseSceneFile(truncated, "half.json"), UsageError);
 }
 
+// Regression (found by fuzz/scene_file_fuzzer): a document nested thousands of levels
+// deep parsed fine, then the message for "camera is an array" dumped it recursively and
+// overflowed the stack. Deep nesting is now refused while parsing.
+TEST(SceneFile, DeepNestingIsRefusedNotAStackOverflow)
+{
+    constexpr std::size_t kDepth = 200000; // far past any stack's recursion budget
+    const std::string deep = std::string(kDepth, '[') + std::string(kDepth, ']');
+    for (const std::string& text : {deep, "{\"camera\": " + deep + "}"}) {
+        try {
+            parseSceneFile(text, "deep.json");
+            FAIL() << "accepted";
+        } catch (const UsageError& e) {
+            EXPECT_EQ(std::string(e.what()), "deep.json: nests arrays/objects deeper than 64 "
+                                             "levels; allowed: at most 64 (a scene needs 4)");
+        }
+    }
+    // The document plus 63 nested arrays is 64 levels: still the schema's complaint only.
+    const std::string limit = std::string(63, '[') + std::string(63, ']');
+    EXPECT_EQ(refusal([&](Json& j) { j["camera"] = Json::parse(limit); }).find("nests"),
+              std::string::npos);
+}
+
+// Regression: an integer above INT64_MAX (stored as uint64) wrapped to a negative
+// number in the message ("image.width is -1").
+TEST(SceneFile, HugeUnsignedIntegersAreNamedAsWritten)
+{
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["image"] = {{"width", 18446744073709551615ull}, {"height", 10}};
+              }),
+              "bad.json: image.width is 18446744073709551615; allowed: an integer in [1, 16384]");
+    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 20}, {"height", -5}}; }),
+              "bad.json: image.height is -5; allowed: an integer in [1, 16384]");
+}
+
 TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
 {
     try {
