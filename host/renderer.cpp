@@ -33,6 +33,9 @@ cl::Buffer constantBuffer(const cl::Context& context, const std::vector<T>& item
 
 unsigned roundUp(unsigned value, unsigned multiple) { return (value + multiple - 1) / multiple * multiple; }
 
+constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
+constexpr unsigned kCpuGroupHeight = 1;
+
 } // namespace
 
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
@@ -145,6 +148,24 @@ void Renderer::readPadded(Image& out)
                                  out.rgba.data());
 }
 
+// On a CPU device (lanes > 1) the work-group is fixed, so that PoCL compiles one
+// work-group function for every image size (about 150 ms each time it meets a new
+// local size; a resizing window would pay it per size) and the global size is padded
+// to it; the kernel skips work-items past the image. Measured at 512x512 and 3840x2160,
+// 8x1 is as fast as PoCL's own choice. GPUs keep the driver's choice.
+void Renderer::enqueueFrame(unsigned height)
+{
+    const unsigned columns = row_pitch_ / config_.lanes;
+    if (config_.lanes == 1) {
+        queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, cl::NDRange(columns, height),
+                                    cl::NullRange);
+        return;
+    }
+    const cl::NDRange global(roundUp(columns, kCpuGroupWidth), roundUp(height, kCpuGroupHeight));
+    queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, global,
+                                cl::NDRange(kCpuGroupWidth, kCpuGroupHeight));
+}
+
 void Renderer::render(int width, int height, Image& out)
 {
     if (width != width_ || height != height_)
@@ -155,8 +176,7 @@ void Renderer::render(int width, int height, Image& out)
     if (in_place)
         bindFrame(out);
 
-    const cl::NDRange global(row_pitch_ / config_.lanes, std::size_t(height));
-    queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, global, cl::NullRange);
+    enqueueFrame(unsigned(height));
     if (in_place)
         readBound(out);
     else

@@ -39,6 +39,7 @@ private:
     void bindFrame(Image& out);
     void readBound(Image& out);
     void readPadded(Image& out);
+    void enqueueFrame(unsigned height);
 
     cl::Device device_;
     cl::Context context_;

@@ -18,6 +18,8 @@
 #include "viewer/window_title.h"
 
 #include <chrono>
+#include <future>
+#include <memory>
 #include <iomanip>
 #include <optional>
 #include <ostream>
@@ -165,15 +167,24 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
         log << "raycaster: " << arithmetic.note << std::endl;
     const std::string device_name = choice.device.getInfo<CL_DEVICE_NAME>();
 
-    // The window first, so a missing display fails before the program build.
+    // The program build (and, on a CPU device, the compile of its work-group function at
+    // the first run) takes most of a cold start; it runs on a worker thread while this
+    // one opens the window and sets up GL.
     const Size reference{setup.width, setup.height};
+    auto building = std::async(std::launch::async, [&] {
+        auto renderer = std::make_unique<FittedRenderer>(
+            choice.device, scene, RendererOptions{arithmetic.arithmetic, options.lanes}, reference);
+        Image warm_up;
+        renderer->render(reference, warm_up);
+        return renderer;
+    });
     GlfwLibrary glfw;
     Window window(glfw, reference, startingWindowTitle(device_name));
     ViewerInput input(firstSphereMaterial(scene));
     attachInput(window.handle(), input);
 
-    FittedRenderer renderer(choice.device, scene, {arithmetic.arithmetic, options.lanes}, reference);
-    ViewerLoop(window, renderer, input, device_name, started, out, log).run();
+    const std::unique_ptr<FittedRenderer> renderer = building.get();
+    ViewerLoop(window, *renderer, input, device_name, started, out, log).run();
 }
 
 } // namespace rc
