@@ -43,3 +43,6 @@ if(RAYCASTER_BUILD_TESTS)
            COMMAND render_bench --benchmark_filter=512x512 --benchmark_min_time=0.01)
   set_tests_properties(render_bench_smoke PROPERTIES TIMEOUT 300)
 endif()
+
+add_executable(fp32_peak fp32_peak.cpp)
+target_link_libraries(fp32_peak PRIVATE raycaster_host benchmark::benchmark)
