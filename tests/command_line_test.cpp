@@ -6,6 +6,7 @@
 #include "host/scene.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
+#include "test_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -38,10 +39,7 @@ class RaycasterProgram : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        folder_ = fs::temp_directory_path() /
-                  ("raycaster-cli-test-" + std::to_string(::getpid()) + "-" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(folder_);
+        folder_ = test::freshTestFolder("cli-test");
         fs::create_directories(folder_ / "work");
     }
     void TearDown() override { fs::remove_all(folder_); }

@@ -1,6 +1,7 @@
 // BMP/PNG writing and reading, and the promise that a failed write leaves nothing.
 #include "host/errors.h"
 #include "host/image.h"
+#include "test_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,9 @@ class ImageFiles : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        folder_ = fs::temp_directory_path() /
-                  ("raycaster-image-test-" + std::to_string(::getpid()) + "-" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(folder_);
-        fs::create_directories(folder_);
+        folder_ = test::freshTestFolder("image-test");
     }
-    void TearDown() override
-    {
-        fs::permissions(folder_, fs::perms::owner_all);
-        fs::remove_all(folder_);
-    }
+    void TearDown() override { fs::remove_all(folder_); }
 
     // A seeded random image with a distinct bottom row, so a flip would show.
     static Image randomImage(int w, int h, unsigned seed)
