@@ -27,7 +27,8 @@ int main(int argc, char** argv)
             rc::runViewer(options, std::cout, std::cerr);
         return rc::kExitOk;
     } catch (const rc::UsageError& e) {
-        std::cerr << "raycaster: error: " << e.what() << "\nRun with --help for more information.\n";
+        std::cerr << "raycaster: error: " << e.what()
+                  << "\nRun with --help for more information.\n";
         return rc::kExitUsage;
     } catch (const rc::RuntimeFailure& e) {
         std::cerr << "raycaster: error: " << e.what() << "\n";

@@ -40,7 +40,8 @@ struct PeakRig {
     cl::Kernel kernel;
     cl::Buffer out;
     explicit PeakRig(const cl::Device& device)
-        : context(device), queue(context, device), out(context, CL_MEM_WRITE_ONLY, sizeof(float) * kWorkItems)
+        : context(device), queue(context, device),
+          out(context, CL_MEM_WRITE_ONLY, sizeof(float) * kWorkItems)
     {
         cl::Program program(context, kPeakKernel);
         program.build({device});
@@ -60,9 +61,9 @@ void peak(benchmark::State& state, std::shared_ptr<PeakRig> rig)
     rig->run(); // warm-up: the work-group function's compile
     for (auto _ : state)
         rig->run();
-    state.counters["GFLOP_per_s"] = benchmark::Counter(
-        kWorkItems * double(kIterations) * kFlopsPerIteration * 1e-9,
-        benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["GFLOP_per_s"] =
+        benchmark::Counter(kWorkItems * double(kIterations) * kFlopsPerIteration * 1e-9,
+                           benchmark::Counter::kIsIterationInvariantRate);
 }
 
 } // namespace

@@ -53,8 +53,11 @@ void store(float* out, Vec3 v)
     const float n = (c + kRoundingShift) - kRoundingShift;
     const float z = (c - n) * kLn2;
     const float series =
-        1.0f + z * (1.0f + z * (0.5f + z * (1.0f / 6 + z * (1.0f / 24 + z * (1.0f / 120 +
-                    z * (1.0f / 720 + z * (1.0f / 5040)))))));
+        1.0f +
+        z * (1.0f +
+             z * (0.5f +
+                  z * (1.0f / 6 +
+                       z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
     const float scale = std::bit_cast<float>(std::uint32_t(int(n) + 127) << 23);
     return y < kMin ? 0.0f : series * scale;
 }
@@ -256,8 +259,8 @@ OpenMpBaseline::OpenMpBaseline(const Scene& scene)
                             float(s.material.ksm)});
     for (const auto& l : lightsOf<DirectionalLight>(scene)) {
         const Vec3 toward = -normalize(l.direction);
-        directional_.push_back({float(toward.x), float(toward.y), float(toward.z),
-                                float(l.color.x), float(l.color.y), float(l.color.z)});
+        directional_.push_back({float(toward.x), float(toward.y), float(toward.z), float(l.color.x),
+                                float(l.color.y), float(l.color.z)});
     }
     for (const auto& l : lightsOf<PointLight>(scene))
         point_.push_back({float(l.position.x), float(l.position.y), float(l.position.z),

@@ -98,9 +98,8 @@ void registerKernels()
         std::vector<cl::Device> devices;
         platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
         for (unsigned d = 0; d < devices.size(); ++d) {
-            const std::string device_name =
-                deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) + std::to_string(p) + "." +
-                std::to_string(d);
+            const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
+                                            std::to_string(p) + "." + std::to_string(d);
             std::vector<Variant> variants{{"precise", {KernelArithmetic::Float, 0}},
                                           {"precise_scalar", {KernelArithmetic::Float, 1}},
                                           {"fast", {KernelArithmetic::FastFloat, 0}}};

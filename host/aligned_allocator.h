@@ -10,25 +10,22 @@ namespace rc {
 
 inline constexpr std::size_t kFrameAlignment = 4096; // a page: enough for any device seen
 
-template <class T>
-struct FrameAllocator {
+template <class T> struct FrameAllocator {
     using value_type = T;
 
     FrameAllocator() = default;
-    template <class U>
-    FrameAllocator(const FrameAllocator<U>&) noexcept {}
+    template <class U> FrameAllocator(const FrameAllocator<U>&) noexcept {}
 
     T* allocate(std::size_t n)
     {
-        return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kFrameAlignment}));
+        return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kFrameAlignment}));
     }
     void deallocate(T* p, std::size_t) noexcept
     {
-        ::operator delete(p, std::align_val_t{kFrameAlignment});
+        ::operator delete (p, std::align_val_t{kFrameAlignment});
     }
 
-    template <class U>
-    bool operator==(const FrameAllocator<U>&) const noexcept { return true; }
+    template <class U> bool operator==(const FrameAllocator<U>&) const noexcept { return true; }
 };
 
 } // namespace rc

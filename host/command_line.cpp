@@ -31,7 +31,8 @@ CLI::Validator finiteWithin(double low, double high, const std::string& allowed)
 
 CLI::Validator intWithin(long low, long high)
 {
-    const std::string allowed = "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    const std::string allowed =
+        "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             long value = 0;
@@ -43,8 +44,7 @@ CLI::Validator intWithin(long low, long high)
 }
 
 // A word from `names` (any case); the message lists them all.
-template <class T>
-CLI::Validator oneOf(const std::map<std::string, T>& names)
+template <class T> CLI::Validator oneOf(const std::map<std::string, T>& names)
 {
     std::string allowed;
     for (const auto& [name, value] : names)
@@ -79,8 +79,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("-o,--output", o.output,
                    "image to write with --headless (.bmp or .png); default raycaster-NNNN.bmp, "
                    "the first free number");
-    app.add_option("--scene", o.scene, "scene file (JSON, see scenes/as4.json); default: the "
-                                       "built-in AS4 scene");
+    app.add_option("--scene", o.scene,
+                   "scene file (JSON, see scenes/as4.json); default: the "
+                   "built-in AS4 scene");
     app.add_option("--width", o.width, "image width in pixels (default: the scene's, 512)")
         ->check(intWithin(1, kMaxImageSide));
     app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
@@ -92,19 +93,25 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("--frames", o.frames,
                    "render N times (kernel + read-back each), write the last, print the median "
                    "ms per frame")
-        ->check(intWithin(1, kMaxFrames))->capture_default_str();
+        ->check(intWithin(1, kMaxFrames))
+        ->capture_default_str();
     app.add_option("--precision", raw.precision,
                    "precise: float, and fp64 where the scene is beyond float; fast: native "
                    "functions and textbook roots; double: fp64 throughout")
-        ->transform(oneOf(kPrecisions))->capture_default_str();
-    app.add_option("--lanes", o.lanes, "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
-                                       "preferred vector width")
-        ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u}))->capture_default_str();
+        ->transform(oneOf(kPrecisions))
+        ->capture_default_str();
+    app.add_option("--lanes", o.lanes,
+                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
+                   "preferred vector width")
+        ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u}))
+        ->capture_default_str();
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->check(intWithin(0, 1000));
-    app.add_option("-d,--device", raw.device, "device index within the platform, among devices of -t")
+    app.add_option("-d,--device", raw.device,
+                   "device index within the platform, among devices of -t")
         ->check(intWithin(0, 1000));
-    app.add_option("-t,--type", raw.kind, "device type: cpu, gpu or all (default: first GPU, else CPU)")
+    app.add_option("-t,--type", raw.kind,
+                   "device type: cpu, gpu or all (default: first GPU, else CPU)")
         ->transform(oneOf(kDeviceKinds));
     app.add_flag("--list-devices", o.list_devices, "list OpenCL platforms and devices, then exit");
     app.set_version_flag("--version", std::string("raycaster ") + kVersion);

@@ -18,8 +18,8 @@ inline constexpr const char* kVersion = "0.1.0";
 struct CommandLine {
     bool headless = false;
     std::optional<std::filesystem::path> output; // headless: default raycaster-NNNN.bmp
-    std::optional<std::filesystem::path> scene; // default: the built-in AS4 scene
-    std::optional<int> width;                   // default: the scene file's, else 512
+    std::optional<std::filesystem::path> scene;  // default: the built-in AS4 scene
+    std::optional<int> width;                    // default: the scene file's, else 512
     std::optional<int> height;
     std::optional<double> ksm; // sphere 1's, overriding the scene's
     std::optional<double> ksp;

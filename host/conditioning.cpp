@@ -60,9 +60,9 @@ FloatConditioning assessFloatConditioning(const Scene& scene, int width, int hei
         const double clearance = std::abs(distance * distance - s.radius * s.radius);
         const double clearance_error =
             clearance > 0 ? kFloatEpsilon * kRoundings * distance * distance / clearance : HUGE_VAL;
-        const double ratio = std::max({normal_error / kNormalErrorLimit,
-                                       silhouette_error / kSilhouetteErrorLimit,
-                                       clearance_error / kClearanceErrorLimit});
+        const double ratio =
+            std::max({normal_error / kNormalErrorLimit, silhouette_error / kSilhouetteErrorLimit,
+                      clearance_error / kClearanceErrorLimit});
         if (ratio > worst_ratio) {
             worst_ratio = ratio;
             worst = {normal_error, silhouette_error, clearance_error, k, ratio > 1};

@@ -94,8 +94,7 @@ DeviceChoice selectDevice(const DeviceRequest& request)
         const unsigned p = request.platform.value_or(0);
         if (p >= platforms.size())
             throw RuntimeFailure("platform index " + std::to_string(p) + " is out of range: " +
-                                 std::to_string(platforms.size()) +
-                                 " platform(s), indices 0.." +
+                                 std::to_string(platforms.size()) + " platform(s), indices 0.." +
                                  std::to_string(platforms.size() - 1) + " (see --list-devices)");
         const auto devices = devicesOf(platforms[p], clTypeFor(request.kind));
         const unsigned d = request.device.value_or(0);
@@ -103,10 +102,11 @@ DeviceChoice selectDevice(const DeviceRequest& request)
             throw RuntimeFailure("platform " + std::to_string(p) + " has no " +
                                  kindName(request.kind) + " device (see --list-devices)");
         if (d >= devices.size())
-            throw RuntimeFailure("device index " + std::to_string(d) + " is out of range: platform " +
-                                 std::to_string(p) + " has " + std::to_string(devices.size()) +
-                                 " " + kindName(request.kind) + " device(s), indices 0.." +
-                                 std::to_string(devices.size() - 1) + " (see --list-devices)");
+            throw RuntimeFailure("device index " + std::to_string(d) +
+                                 " is out of range: platform " + std::to_string(p) + " has " +
+                                 std::to_string(devices.size()) + " " + kindName(request.kind) +
+                                 " device(s), indices 0.." + std::to_string(devices.size() - 1) +
+                                 " (see --list-devices)");
         return DeviceChoice{devices[d], p, d, platforms[p].getInfo<CL_PLATFORM_NAME>()};
     }
 
@@ -120,7 +120,8 @@ DeviceChoice selectDevice(const DeviceRequest& request)
     }
     if (!choice)
         throw RuntimeFailure("no OpenCL " + kindName(request.kind) + " device on any of the " +
-                             std::to_string(platforms.size()) + " platform(s) (see --list-devices)");
+                             std::to_string(platforms.size()) +
+                             " platform(s) (see --list-devices)");
     return *choice;
 }
 
@@ -174,7 +175,8 @@ std::string listDevices()
             const auto& dev = devices[d];
             out << "  device " << d << ": " << dev.getInfo<CL_DEVICE_NAME>() << ", "
                 << deviceTypeName(dev.getInfo<CL_DEVICE_TYPE>()) << ", "
-                << dev.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>() << " compute units, float vector width "
+                << dev.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>()
+                << " compute units, float vector width "
                 << dev.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>()
                 << (deviceSupportsDouble(dev) ? ", fp64" : ", no fp64")
                 << (deviceHasExtension(dev, "cl_khr_gl_sharing") ? ", gl sharing" : "") << "\n";

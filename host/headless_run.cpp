@@ -1,8 +1,8 @@
 #include "host/headless_run.h"
 
+#include "host/conditioning.h"
 #include "host/device.h"
 #include "host/errors.h"
-#include "host/conditioning.h"
 #include "host/frame_timer.h"
 #include "host/image.h"
 #include "host/render_setup.h"

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -180,8 +180,8 @@ std::filesystem::path writeNumberedImage(const std::filesystem::path& folder,
         if (writeImageIfAbsent(path, image))
             return path;
     }
-    throw RuntimeFailure("no free file name " + prefix + "-0001.bmp .. " + prefix + "-9999.bmp in " +
-                         folder.string());
+    throw RuntimeFailure("no free file name " + prefix + "-0001.bmp .. " + prefix +
+                         "-9999.bmp in " + folder.string());
 }
 
 Image readImage(const std::filesystem::path& path)

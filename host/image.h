@@ -22,9 +22,15 @@ struct Image {
     std::vector<std::uint8_t, FrameAllocator<std::uint8_t>> rgba;
 
     Image() = default;
-    Image(int w, int h) : width(w), height(h), rgba(std::size_t(w) * std::size_t(h) * kBytesPerPixel) {}
+    Image(int w, int h)
+        : width(w), height(h), rgba(std::size_t(w) * std::size_t(h) * kBytesPerPixel)
+    {
+    }
 
-    std::uint8_t* pixel(int i, int j) { return &rgba[(std::size_t(j) * width + i) * kBytesPerPixel]; }
+    std::uint8_t* pixel(int i, int j)
+    {
+        return &rgba[(std::size_t(j) * width + i) * kBytesPerPixel];
+    }
     const std::uint8_t* pixel(int i, int j) const
     {
         return &rgba[(std::size_t(j) * width + i) * kBytesPerPixel];

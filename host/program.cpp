@@ -1,7 +1,7 @@
 #include "host/program.h"
 
-#include "host/errors.h"
 #include "host/device.h"
+#include "host/errors.h"
 #include "host/kernel_source.h"
 
 #include <sstream>

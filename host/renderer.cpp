@@ -31,7 +31,10 @@ cl::Buffer constantBuffer(const cl::Context& context, const std::vector<T>& item
                       data.data());
 }
 
-unsigned roundUp(unsigned value, unsigned multiple) { return (value + multiple - 1) / multiple * multiple; }
+unsigned roundUp(unsigned value, unsigned multiple)
+{
+    return (value + multiple - 1) / multiple * multiple;
+}
 
 constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
 constexpr unsigned kCpuGroupHeight = 1;
@@ -65,12 +68,11 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
     kernel_.setArg(kArgFirstKsp, float(ksp));
 }
 
-template <class Real>
-void Renderer::uploadScene()
+template <class Real> void Renderer::uploadScene()
 {
     DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
-    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                         sizeof(laid_out.camera), &laid_out.camera);
+    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(laid_out.camera),
+                         &laid_out.camera);
     spheres_ = constantBuffer(context_, laid_out.spheres);
     lights_ = constantBuffer(context_, laid_out.lights);
 }
@@ -107,7 +109,8 @@ void Renderer::allocateFor(int width, int height)
     row_pitch_ = pitch;
     bound_frame_ = nullptr;
     // Rows padded to the lanes cannot be the frame's own: render into the device's memory.
-    pixels_ = pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
+    pixels_ =
+        pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
     kernel_.setArg(kArgWidth, cl_uint(width));
     kernel_.setArg(kArgHeight, cl_uint(height));
     kernel_.setArg(kArgRowPitch, cl_uint(pitch));

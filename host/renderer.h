@@ -47,8 +47,7 @@ private:
     ProgramConfig config_;
     cl::Program program_;
     cl::Kernel kernel_;
-    template <class Real>
-    void uploadScene();
+    template <class Real> void uploadScene();
     void uploadCamera();
 
     Scene scene_; // as given, with the camera setCamera last set

@@ -12,9 +12,9 @@ namespace rc {
 using Rgb = Vec3; // linear colour, components usually in [0, 1]
 
 struct Material {
-    double ka = 0; // ambient reflectance
-    double kd = 0; // diffuse reflectance
-    double ks = 0; // specular reflectance
+    double ka = 0;  // ambient reflectance
+    double kd = 0;  // diffuse reflectance
+    double ks = 0;  // specular reflectance
     double ksp = 1; // Phong exponent (smoothness), >= 0
     double ksm = 0; // metalness in [0, 1]: 0 highlight takes the light's colour, 1 the object's
 };
@@ -52,14 +52,13 @@ struct Camera {
 
 struct Scene {
     Camera camera;
-    Rgb background; // what a ray that hits nothing shows
+    Rgb background;              // what a ray that hits nothing shows
     std::vector<Sphere> spheres; // spheres[0] is "sphere 1", the one the viewer's drag edits
-    std::vector<Light> lights; // in the order the scene lists them
+    std::vector<Light> lights;   // in the order the scene lists them
 };
 
 // The scene's lights of one kind, in order.
-template <class Kind>
-std::vector<Kind> lightsOf(const Scene& scene)
+template <class Kind> std::vector<Kind> lightsOf(const Scene& scene)
 {
     std::vector<Kind> out;
     for (const Light& l : scene.lights)

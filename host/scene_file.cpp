@@ -29,8 +29,7 @@ constexpr int kMaxNesting = 64;
 
 // True when `v` lies in [low, high]; compares across signedness without wrapping
 // (a JSON integer above INT64_MAX arrives as uint64).
-template <class Integer>
-bool inIntRange(Integer v, int low, int high)
+template <class Integer> bool inIntRange(Integer v, int low, int high)
 {
     return !std::cmp_less(v, low) && !std::cmp_greater(v, high);
 }
@@ -58,7 +57,9 @@ std::string shown(const Json& j)
 class Node {
 public:
     Node(const Json& value, std::string path, const std::string& origin)
-        : value_(value), path_(std::move(path)), origin_(origin) {}
+        : value_(value), path_(std::move(path)), origin_(origin)
+    {
+    }
 
     [[noreturn]] void fail(const std::string& problem) const
     {
@@ -117,8 +118,8 @@ public:
                                   ? inIntRange(value_.get<std::uint64_t>(), low, high)
                                   : inIntRange(value_.get<std::int64_t>(), low, high);
         if (!in_range)
-            fail("is " + shown(value_) + "; allowed: an integer in [" + std::to_string(low) +
-                 ", " + std::to_string(high) + "]");
+            fail("is " + shown(value_) + "; allowed: an integer in [" + std::to_string(low) + ", " +
+                 std::to_string(high) + "]");
         return int(value_.get<std::int64_t>());
     }
 
@@ -247,8 +248,8 @@ Json parseLimitingDepth(const std::string& text, const std::string& origin)
 {
     const Json::parser_callback_t limit_depth = [&origin](int depth, Json::parse_event_t event,
                                                           Json&) {
-        const bool opens = event == Json::parse_event_t::object_start ||
-                           event == Json::parse_event_t::array_start;
+        const bool opens =
+            event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start;
         if (opens && depth >= kMaxNesting)
             throw UsageError(origin + ": nests arrays/objects deeper than " +
                              std::to_string(kMaxNesting) + " levels; allowed: at most " +
@@ -268,8 +269,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
     } catch (const Json::parse_error& e) {
         throw UsageError(origin + ": not valid JSON: " + plainParseMessage(e.what()));
     } catch (const Json::out_of_range& e) { // a number beyond double's range
-        throw UsageError(origin + ": " + plainParseMessage(e.what()) +
-                         "; allowed: finite numbers");
+        throw UsageError(origin + ": " + plainParseMessage(e.what()) + "; allowed: finite numbers");
     }
     SceneFile file = readDocument(Node(doc, "", origin));
     validateScene(file.scene, origin);

@@ -11,16 +11,14 @@ static_assert(sizeof(rc_light_f64) == 8 * sizeof(double));
 
 namespace {
 
-template <class Real>
-void store(Real* out, Vec3 v)
+template <class Real> void store(Real* out, Vec3 v)
 {
     out[0] = Real(v.x);
     out[1] = Real(v.y);
     out[2] = Real(v.z);
 }
 
-template <class Real>
-typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color)
+template <class Real> typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color)
 {
     typename SceneLayout<Real>::Light l{};
     store(l.vec, vec);
@@ -30,8 +28,7 @@ typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color)
 
 } // namespace
 
-template <class Real>
-typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene)
+template <class Real> typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene)
 {
     typename SceneLayout<Real>::Camera out{};
     const Camera& c = scene.camera;
@@ -48,8 +45,7 @@ typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene)
     return out;
 }
 
-template <class Real>
-DeviceScene<Real> layOutScene(const Scene& scene)
+template <class Real> DeviceScene<Real> layOutScene(const Scene& scene)
 {
     DeviceScene<Real> out;
     out.camera = layOutCamera<Real>(scene);

@@ -9,25 +9,21 @@
 
 namespace rc {
 
-template <class Real>
-struct SceneLayout;
+template <class Real> struct SceneLayout;
 
-template <>
-struct SceneLayout<float> {
+template <> struct SceneLayout<float> {
     using Camera = rc_camera_f32;
     using Sphere = rc_sphere_f32;
     using Light = rc_light_f32;
 };
 
-template <>
-struct SceneLayout<double> {
+template <> struct SceneLayout<double> {
     using Camera = rc_camera_f64;
     using Sphere = rc_sphere_f64;
     using Light = rc_light_f64;
 };
 
-template <class Real>
-struct DeviceScene {
+template <class Real> struct DeviceScene {
     typename SceneLayout<Real>::Camera camera{};
     std::vector<typename SceneLayout<Real>::Sphere> spheres;
     std::vector<typename SceneLayout<Real>::Light> lights; // directional first, then point
@@ -35,11 +31,9 @@ struct DeviceScene {
 
 // Precomputes what is the same for every pixel: the viewport's bilinear coefficients,
 // the summed ambient light, the unit incidence vector -d/|d| of each directional light.
-template <class Real>
-DeviceScene<Real> layOutScene(const Scene& scene);
+template <class Real> DeviceScene<Real> layOutScene(const Scene& scene);
 
 // Just the camera block: eye, viewport, ambient, background.
-template <class Real>
-typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene);
+template <class Real> typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene);
 
 } // namespace rc

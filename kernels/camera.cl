@@ -5,8 +5,8 @@
 
 /* Unit direction of the ray from the eye through pixel columns `column` (one per lane)
  * of pixel row `row` (0 = bottom) of a width x height image. */
-lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint row,
-                           uint width, uint height)
+lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint row, uint width,
+                           uint height)
 {
     const real_t v = ((real_t)row + (real_t)0.5) / (real_t)height;
     /* one division per work-item; u is then within an ulp of the exact quotient */

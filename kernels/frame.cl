@@ -17,8 +17,7 @@ void store_pixels(lvec3 rho, __global uint* out)
     RC_STORE(rgba, out);
 }
 
-__kernel void render_frame(__constant const rc_camera* cam,
-                           __constant const rc_sphere* spheres,
+__kernel void render_frame(__constant const rc_camera* cam, __constant const rc_sphere* spheres,
                            __constant const rc_light* lights, float first_ksm, float first_ksp,
                            uint width, uint height, uint row_pitch, __global uint* pixels)
 {

@@ -79,7 +79,8 @@ void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, l
     const vmask nearer = crosses & (t > (real_t)0) & (t < best->t);
 
     const lvec3 normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
-    const lvec3 point = {center.x + from_center.x, center.y + from_center.y, center.z + from_center.z};
+    const lvec3 point = {center.x + from_center.x, center.y + from_center.y,
+                         center.z + from_center.z};
 
     best->t = select(best->t, t, nearer);
     best->normal = lvec3_select(best->normal, normal, nearer);

@@ -101,11 +101,20 @@ uvec3 uvec3_sub(uvec3 a, uvec3 b)
     return r;
 }
 
-real_t uvec3_dot(uvec3 a, uvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+real_t uvec3_dot(uvec3 a, uvec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
-vreal lvec3_dot(lvec3 a, lvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+vreal lvec3_dot(lvec3 a, lvec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
-vreal lvec3_dot_uniform(lvec3 a, uvec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+vreal lvec3_dot_uniform(lvec3 a, uvec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 /* a + s * b */
 lvec3 lvec3_madd(lvec3 a, vreal s, lvec3 b)
@@ -133,4 +142,7 @@ lvec3 lvec3_uniform(uvec3 a)
     return r;
 }
 
-lvec3 lvec3_normalize(lvec3 a) { return lvec3_scale(a, RC_RSQRT(lvec3_dot(a, a))); }
+lvec3 lvec3_normalize(lvec3 a)
+{
+    return lvec3_scale(a, RC_RSQRT(lvec3_dot(a, a)));
+}

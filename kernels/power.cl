@@ -41,7 +41,8 @@ vreal poly_log2(vreal x)
     vreal m = as_vreal((bits & RC_MANTISSA_MASK) | (RC_EXPONENT_BIAS << RC_MANTISSA_BITS));
     const vmask high = m > (vreal)(1.0f / RC_SQRT_HALF);
     m = select(m, m * 0.5f, high);
-    e = e + select((vmask)(0), (vmask)(1), high) - select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal);
+    e = e + select((vmask)(0), (vmask)(1), high) -
+        select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal);
 
     const vreal s = (m - 1.0f) / (m + 1.0f);
     const vreal s2 = s * s;
@@ -58,8 +59,11 @@ vreal poly_exp2(vreal y)
     const vreal n = rint(clamped);
     const vreal z = (clamped - n) * RC_LN2;
     const vreal series =
-        1.0f + z * (1.0f + z * (1.0f / 2 + z * (1.0f / 6 + z * (1.0f / 24 + z * (1.0f / 120 +
-                    z * (1.0f / 720 + z * (1.0f / 5040)))))));
+        1.0f +
+        z * (1.0f +
+             z * (1.0f / 2 +
+                  z * (1.0f / 6 +
+                       z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
     const vreal scale = as_vreal((to_vmask_from_real(n) + RC_EXPONENT_BIAS) << RC_MANTISSA_BITS);
     return select(series * scale, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
 }

@@ -22,29 +22,29 @@ typedef uint rc_uint;
  * is the assignment's formula (4) with the corners multiplied out on the host.
  * A directional light stores the unit vector towards the light (-d/|d|); a point light
  * stores its position. Directional lights come first in the buffer. */
-#define RC_SCENE_TYPES(real, suffix)                                                       \
-    typedef struct rc_camera##suffix {                                                     \
-        real eye[4];                                                                       \
-        real p00[4]; /* LL */                                                              \
-        real pu[4];  /* LR - LL */                                                         \
-        real pv[4];  /* UL - LL */                                                         \
-        real puv[4]; /* LL - LR - UL + UR (zero for a parallelogram) */                    \
-        real ambient[4];    /* sum of the scene's ambient lights */                        \
-        real background[4]; /* colour of a ray that hits nothing */                        \
-    } rc_camera##suffix;                                                                   \
-    typedef struct rc_sphere##suffix {                                                     \
-        real center[3];                                                                    \
-        real radius;                                                                       \
-        real color[3];                                                                     \
-        real ka;                                                                           \
-        real kd;                                                                           \
-        real ks;                                                                           \
-        real ksp;                                                                          \
-        real ksm;                                                                          \
-    } rc_sphere##suffix;                                                                   \
-    typedef struct rc_light##suffix {                                                      \
-        real vec[4];                                                                       \
-        real color[4];                                                                     \
+#define RC_SCENE_TYPES(real, suffix)                                                               \
+    typedef struct rc_camera##suffix {                                                             \
+        real eye[4];                                                                               \
+        real p00[4];        /* LL */                                                               \
+        real pu[4];         /* LR - LL */                                                          \
+        real pv[4];         /* UL - LL */                                                          \
+        real puv[4];        /* LL - LR - UL + UR (zero for a parallelogram) */                     \
+        real ambient[4];    /* sum of the scene's ambient lights */                                \
+        real background[4]; /* colour of a ray that hits nothing */                                \
+    } rc_camera##suffix;                                                                           \
+    typedef struct rc_sphere##suffix {                                                             \
+        real center[3];                                                                            \
+        real radius;                                                                               \
+        real color[3];                                                                             \
+        real ka;                                                                                   \
+        real kd;                                                                                   \
+        real ks;                                                                                   \
+        real ksp;                                                                                  \
+        real ksm;                                                                                  \
+    } rc_sphere##suffix;                                                                           \
+    typedef struct rc_light##suffix {                                                              \
+        real vec[4];                                                                               \
+        real color[4];                                                                             \
     } rc_light##suffix;
 
 RC_SCENE_TYPES(float, _f32)

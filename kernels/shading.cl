@@ -11,8 +11,8 @@ typedef struct {
     vreal ka, kd, ks, ksp, ksm;
 } lane_material;
 
-lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere,
-                              real_t first_ksm, real_t first_ksp)
+lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere, real_t first_ksm,
+                              real_t first_ksp)
 {
     lane_material m;
     m.color.x = m.color.y = m.color.z = (vreal)(0);
@@ -76,8 +76,8 @@ lvec3 shade(__constant const rc_camera* cam, __constant const rc_light* lights,
     for (int k = RC_DIRECTIONAL_COUNT; k < RC_DIRECTIONAL_COUNT + RC_POINT_COUNT; ++k) {
         const uvec3 q = uvec3_load(lights[k].vec);
         const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
-        add_light(&sums, lvec3_normalize(to_light), uvec3_load(lights[k].color), n, n_dot_v,
-                  v, m->ksp);
+        add_light(&sums, lvec3_normalize(to_light), uvec3_load(lights[k].color), n, n_dot_v, v,
+                  m->ksp);
     }
 
     const uvec3 ambient = uvec3_load(cam->ambient);

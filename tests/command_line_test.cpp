@@ -73,7 +73,8 @@ protected:
         EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
         for (const auto& m : mentions)
             EXPECT_NE(o.err.find(m), std::string::npos)
-                << "'" << args << "': message lacks '" << m << "':\n" << o.err;
+                << "'" << args << "': message lacks '" << m << "':\n"
+                << o.err;
         EXPECT_TRUE(workFiles().empty()) << args << " left a file";
     }
 
@@ -137,7 +138,9 @@ TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
 
 TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
 {
-    { std::ofstream(folder_ / "work" / "file") << "x"; }
+    {
+        std::ofstream(folder_ / "work" / "file") << "x";
+    }
     for (const char* target : {"missing-folder/a.bmp", "file/a.bmp", "/proc/a.bmp"}) {
         const Outcome o = run(std::string("--headless --output ") + target);
         EXPECT_EQ(o.status, 1) << target << "\n" << o.err;
@@ -181,7 +184,9 @@ TEST_F(RaycasterProgram, DefaultOutputIsTheFirstFreeNumberedBmp)
 {
     RC_REQUIRE_DEVICE(device);
     (void)device;
-    { std::ofstream(folder_ / "work" / "raycaster-0001.bmp") << "keep me"; }
+    {
+        std::ofstream(folder_ / "work" / "raycaster-0001.bmp") << "keep me";
+    }
     const Outcome o = run("--headless --width 8 --height 8");
     ASSERT_EQ(o.status, 0) << o.err;
     EXPECT_EQ(o.out, "./raycaster-0002.bmp\n");
@@ -205,8 +210,8 @@ TEST_F(RaycasterProgram, SceneFileAs4RendersLikeTheBuiltInScene)
     RC_REQUIRE_DEVICE(device);
     (void)device;
     ASSERT_EQ(run("--headless --output builtin.bmp").status, 0);
-    const Outcome o = run("--headless --output file.bmp --scene '" RAYCASTER_SOURCE_DIR
-                          "/scenes/as4.json'");
+    const Outcome o =
+        run("--headless --output file.bmp --scene '" RAYCASTER_SOURCE_DIR "/scenes/as4.json'");
     ASSERT_EQ(o.status, 0) << o.err;
     EXPECT_EQ(slurp(folder_ / "work" / "builtin.bmp"), slurp(folder_ / "work" / "file.bmp"));
 }
@@ -222,7 +227,9 @@ TEST_F(RaycasterProgram, SceneFileImageSizeAndFlagsOverrideIt)
     std::string text = slurp(folder_ / "work" / "small.json");
     const std::string width = "\"width\": 512";
     text.replace(text.find(width), width.size(), "\"width\": 40");
-    { std::ofstream(folder_ / "work" / "small.json") << text; }
+    {
+        std::ofstream(folder_ / "work" / "small.json") << text;
+    }
     ASSERT_EQ(run("--headless --output a.bmp --scene small.json").status, 0);
     EXPECT_EQ(readImage(folder_ / "work" / "a.bmp").width, 40);
     ASSERT_EQ(run("--headless --output b.bmp --scene small.json --width 24").status, 0);
@@ -234,13 +241,15 @@ TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
     const std::pair<std::string, std::vector<std::string>> cases[] = {
         {"{\"camera\": ", {"bad.json", "not valid JSON", "line 1"}},
         {"[]", {"bad.json", "an array", "an object"}},
-        {slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").replace(
-             slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").find("\"radius\": 2.5"), 13,
-             "\"radius\": -1"),
+        {slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json")
+             .replace(slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").find("\"radius\": 2.5"), 13,
+                      "\"radius\": -1"),
          {"bad.json", "spheres[1].radius", "-1", "> 0"}},
     };
     for (const auto& [text, mentions] : cases) {
-        { std::ofstream(folder_ / "work" / "bad.json") << text; }
+        {
+            std::ofstream(folder_ / "work" / "bad.json") << text;
+        }
         const Outcome o = run("--headless --output out.bmp --scene bad.json");
         EXPECT_EQ(o.status, 2) << o.err;
         for (const auto& m : mentions)

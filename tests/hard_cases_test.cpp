@@ -50,11 +50,17 @@ std::ostream& operator<<(std::ostream& out, const Outcome& o)
                << o.max_delta << "/255";
 }
 
-const char* const kScenes[] = {"far_sphere_1e3",      "far_sphere_1e4_oblique",
-                               "far_sphere_1e5_oblique", "grazing_silhouette",
-                               "tiny_sphere",         "huge_sphere_horizon", "huge_sphere_eye_grazing",
-                               "eye_inside_sphere",   "light_inside_and_on_sphere",
-                               "extreme_materials",   "parallel_light_and_behind_eye"};
+const char* const kScenes[] = {"far_sphere_1e3",
+                               "far_sphere_1e4_oblique",
+                               "far_sphere_1e5_oblique",
+                               "grazing_silhouette",
+                               "tiny_sphere",
+                               "huge_sphere_horizon",
+                               "huge_sphere_eye_grazing",
+                               "eye_inside_sphere",
+                               "light_inside_and_on_sphere",
+                               "extreme_materials",
+                               "parallel_light_and_behind_eye"};
 
 class HardCase : public ::testing::TestWithParam<const char*> {};
 
@@ -84,14 +90,14 @@ TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
         const Outcome plain = renderAndCompare(device, f, KernelArithmetic::Float);
         std::cout << "  " << name << ": beyond float " << c.beyond_float << " (normal "
                   << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
-                  << c.clearance_error << "); float: "
-                  << plain << "\n";
+                  << c.clearance_error << "); float: " << plain << "\n";
         if (!c.beyond_float) {
             EXPECT_LE(plain.share_off, kMaxShareOff) << name << " passes as float only narrowly";
         }
     }
     const SceneFile farthest = hardScene("far_sphere_1e5_oblique");
-    EXPECT_GT(renderAndCompare(device, farthest, KernelArithmetic::Float).share_off, 10 * kMaxShareOff)
+    EXPECT_GT(renderAndCompare(device, farthest, KernelArithmetic::Float).share_off,
+              10 * kMaxShareOff)
         << "float passes the farthest sphere: the test no longer tells";
 }
 
@@ -104,7 +110,8 @@ TEST(HardCaseConditioning, As4SceneStaysInFloat)
 TEST(HardCaseDiscrimination, TextbookFloatRootsFailTheFarSpheres)
 {
     RC_REQUIRE_DEVICE(device);
-    for (const char* name : {"far_sphere_1e3", "far_sphere_1e4_oblique", "far_sphere_1e5_oblique"}) {
+    for (const char* name :
+         {"far_sphere_1e3", "far_sphere_1e4_oblique", "far_sphere_1e5_oblique"}) {
         const Outcome o = renderAndCompare(device, hardScene(name), KernelArithmetic::FastFloat);
         std::cout << "  " << name << " (textbook float): " << o << "\n";
         EXPECT_GT(o.share_off, kMaxShareOff) << name;

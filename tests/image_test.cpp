@@ -17,10 +17,7 @@ namespace {
 
 class ImageFiles : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
-        folder_ = test::freshTestFolder("image-test");
-    }
+    void SetUp() override { folder_ = test::freshTestFolder("image-test"); }
     void TearDown() override { fs::remove_all(folder_); }
 
     // A seeded random image with a distinct bottom row, so a flip would show.
@@ -102,7 +99,9 @@ TEST_F(ImageFiles, UnknownExtensionIsAUsageError)
 TEST_F(ImageFiles, FolderThatIsAFileFailsAndLeavesNothing)
 {
     // Works for root too (CI runs as root, which may write into read-only folders).
-    { std::ofstream(folder_ / "plain-file") << "x"; }
+    {
+        std::ofstream(folder_ / "plain-file") << "x";
+    }
     EXPECT_THROW(writeImage(folder_ / "plain-file" / "frame.bmp", randomImage(2, 2, 1)),
                  RuntimeFailure);
     EXPECT_EQ(entries(), std::vector<fs::path>{"plain-file"});
@@ -133,11 +132,14 @@ TEST_F(ImageFiles, NumberedFramesTakeTheFirstFreeNumberAndNeverOverwrite)
 {
     const Image a = randomImage(4, 4, 1), b = randomImage(4, 4, 2), c = randomImage(4, 4, 3);
     EXPECT_EQ(writeNumberedImage(folder_, "raycaster", a).filename(), "raycaster-0001.bmp");
-    { std::ofstream(folder_ / "raycaster-0002.bmp") << "someone else's file"; }
+    {
+        std::ofstream(folder_ / "raycaster-0002.bmp") << "someone else's file";
+    }
     EXPECT_EQ(writeNumberedImage(folder_, "raycaster", b).filename(), "raycaster-0003.bmp");
     EXPECT_FALSE(writeImageIfAbsent(folder_ / "raycaster-0001.bmp", c));
     EXPECT_EQ(readImage(folder_ / "raycaster-0001.bmp").rgba, a.rgba);
-    EXPECT_EQ(fs::file_size(folder_ / "raycaster-0002.bmp"), std::string("someone else's file").size());
+    EXPECT_EQ(fs::file_size(folder_ / "raycaster-0002.bmp"),
+              std::string("someone else's file").size());
     EXPECT_EQ(entries().size(), 3u) << "no temporary file left behind";
 }
 

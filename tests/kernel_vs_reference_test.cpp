@@ -67,8 +67,8 @@ struct Sphere1Material {
     double ksm, ksp;
 };
 
-class KernelMatchesReference
-    : public ::testing::TestWithParam<std::tuple<Size, Sphere1Material>> {};
+class KernelMatchesReference : public ::testing::TestWithParam<std::tuple<Size, Sphere1Material>> {
+};
 
 TEST_P(KernelMatchesReference, EveryPixelWithinOneLevel)
 {
@@ -93,8 +93,8 @@ std::string paramName(const ::testing::TestParamInfo<KernelMatchesReference::Par
                 ch = 'p';
         return s;
     };
-    return std::to_string(size.width) + "x" + std::to_string(size.height) + "_ksm" +
-           number(m.ksm) + "_ksp" + number(m.ksp);
+    return std::to_string(size.width) + "x" + std::to_string(size.height) + "_ksm" + number(m.ksm) +
+           "_ksp" + number(m.ksp);
 }
 
 // The AS4 values, then the edges spec-notes names: ksm 0 and 1, ksp 0, 1 and 1000.

@@ -19,7 +19,10 @@ const char* const kMinimal = R"({
   "lights": [{"type": "directional", "direction": [0,0,-1], "color": [1,1,1]}]
 })";
 
-bool sameVec(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool sameVec(Vec3 a, Vec3 b)
+{
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 
 TEST(SceneFile, ShippedAs4FileIsTheBuiltInScene)
 {
@@ -30,7 +33,8 @@ TEST(SceneFile, ShippedAs4FileIsTheBuiltInScene)
     ASSERT_EQ(f.scene.spheres.size(), built_in.spheres.size());
     for (std::size_t i = 0; i < built_in.spheres.size(); ++i) {
         const Sphere &a = f.scene.spheres[i], &b = built_in.spheres[i];
-        EXPECT_TRUE(sameVec(a.center, b.center) && a.radius == b.radius && sameVec(a.color, b.color));
+        EXPECT_TRUE(sameVec(a.center, b.center) && a.radius == b.radius &&
+                    sameVec(a.color, b.color));
         EXPECT_TRUE(a.material.ka == b.material.ka && a.material.kd == b.material.kd &&
                     a.material.ks == b.material.ks && a.material.ksp == b.material.ksp &&
                     a.material.ksm == b.material.ksm)
@@ -73,19 +77,29 @@ TEST(SceneFile, RefusalsNameFilePathValueAndAllowed)
               "bad.json: spheres[0].radius is a string (\"big\"); allowed: a number");
     EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["ksm"] = 2; }),
               "bad.json: spheres[0].material.ksm is 2; allowed: in [0, 1]");
-    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["colour"] = {1, 1, 1}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["spheres"][0]["colour"] = {1, 1, 1};
+              }),
               "bad.json: spheres[0] has unknown key \"colour\"; allowed keys: center, color, "
               "material, radius");
     EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["type"] = "spot"; }),
               "bad.json: lights[0].type is \"spot\"; allowed: \"ambient\", \"directional\" or "
               "\"point\"");
-    EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["direction"] = {0, 0, 0}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["lights"][0]["direction"] = {0, 0, 0};
+              }),
               "bad.json: lights[0].direction is [0, 0, 0]; allowed: a non-zero vector");
-    EXPECT_EQ(refusal([](Json& j) { j["camera"]["eye"] = {0, 0}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["camera"]["eye"] = {0, 0};
+              }),
               "bad.json: camera.eye is [0,0]; allowed: an array of 3 numbers");
-    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 0}, {"height", 10}}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["image"] = {{"width", 0}, {"height", 10}};
+              }),
               "bad.json: image.width is 0; allowed: an integer in [1, 16384]");
-    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 10.5}, {"height", 10}}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["image"] = {{"width", 10.5}, {"height", 10}};
+              }),
               "bad.json: image.width is 10.5; allowed: an integer in [1, 16384]");
     EXPECT_EQ(refusal([](Json& j) { j.erase("camera"); }),
               "bad.json: the document has no \"camera\"; it is required");
@@ -165,7 +179,9 @@ TEST(SceneFile, HugeUnsignedIntegersAreNamedAsWritten)
                   j["image"] = {{"width", 18446744073709551615ull}, {"height", 10}};
               }),
               "bad.json: image.width is 18446744073709551615; allowed: an integer in [1, 16384]");
-    EXPECT_EQ(refusal([](Json& j) { j["image"] = {{"width", 20}, {"height", -5}}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["image"] = {{"width", 20}, {"height", -5}};
+              }),
               "bad.json: image.height is -5; allowed: an integer in [1, 16384]");
 }
 

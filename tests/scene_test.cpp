@@ -64,14 +64,17 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
 {
     EXPECT_NE(validationMessage([](Scene& s) { s.spheres.clear(); }).find("at least one sphere"),
               std::string::npos);
-    EXPECT_NE(validationMessage([](Scene& s) { std::get<DirectionalLight>(s.lights[1]).direction = {0, 0, 0}; })
-                  .find("lights[1].direction is [0, 0, 0]"),
+    EXPECT_NE(validationMessage([](Scene& s) {
+                  std::get<DirectionalLight>(s.lights[1]).direction = {0, 0, 0};
+              }).find("lights[1].direction is [0, 0, 0]"),
               std::string::npos);
-    EXPECT_NE(validationMessage([](Scene& s) { s.camera.upper_left = s.camera.lower_left; })
-                  .find("degenerate"),
+    EXPECT_NE(validationMessage([](Scene& s) {
+                  s.camera.upper_left = s.camera.lower_left;
+              }).find("degenerate"),
               std::string::npos);
-    EXPECT_NE(validationMessage([](Scene& s) { s.camera.upper_right.z = -4; })
-                  .find("not a parallelogram"),
+    EXPECT_NE(validationMessage([](Scene& s) {
+                  s.camera.upper_right.z = -4;
+              }).find("not a parallelogram"),
               std::string::npos);
 }
 

@@ -22,8 +22,8 @@ bool sameAspect(int width_a, int height_a, int width_b, int height_b)
     return static_cast<long long>(width_a) * height_b == static_cast<long long>(width_b) * height_a;
 }
 
-Camera cameraForAspect(const Camera& camera, int reference_width, int reference_height,
-                       int width, int height)
+Camera cameraForAspect(const Camera& camera, int reference_width, int reference_height, int width,
+                       int height)
 {
     if (sameAspect(width, height, reference_width, reference_height))
         return camera;

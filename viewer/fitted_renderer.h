@@ -12,7 +12,6 @@
 #include "viewer/drag_mapping.h"
 #include "viewer/frame_size.h"
 
-
 namespace rc {
 
 class FittedRenderer {

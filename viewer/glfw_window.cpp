@@ -29,7 +29,10 @@ GlfwLibrary::GlfwLibrary()
         throwNoWindow();
 }
 
-GlfwLibrary::~GlfwLibrary() { glfwTerminate(); }
+GlfwLibrary::~GlfwLibrary()
+{
+    glfwTerminate();
+}
 
 Window::Window(const GlfwLibrary&, Size size, const std::string& title)
 {
@@ -45,7 +48,10 @@ Window::Window(const GlfwLibrary&, Size size, const std::string& title)
     glfwSwapInterval(kSwapInterval);
 }
 
-Window::~Window() { glfwDestroyWindow(window_); }
+Window::~Window()
+{
+    glfwDestroyWindow(window_);
+}
 
 Size Window::framebufferSize() const
 {

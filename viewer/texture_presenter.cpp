@@ -12,8 +12,7 @@ constexpr int kBlitGlVersion = 30; // epoxy's encoding of OpenGL 3.0
 
 void requireBlit()
 {
-    if (epoxy_gl_version() < kBlitGlVersion &&
-        !epoxy_has_gl_extension("GL_ARB_framebuffer_object"))
+    if (epoxy_gl_version() < kBlitGlVersion && !epoxy_has_gl_extension("GL_ARB_framebuffer_object"))
         throw RuntimeFailure(std::string("the OpenGL driver (") +
                              reinterpret_cast<const char*>(glGetString(GL_RENDERER)) +
                              ") has no framebuffer blit (needs GL 3.0); use --headless");
@@ -55,8 +54,8 @@ void TexturePresenter::upload(const Image& image)
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.width, size.height, 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, nullptr);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                               texture_, 0);
+        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_,
+                               0);
         if (glCheckFramebufferStatus(GL_READ_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw RuntimeFailure("OpenGL cannot read from a " + std::to_string(size.width) + "x" +
                                  std::to_string(size.height) + " frame texture");
@@ -76,8 +75,8 @@ void TexturePresenter::draw(Size framebuffer) const
     if (size_.empty())
         return;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-    glBlitFramebuffer(0, 0, size_.width, size_.height, 0, 0, framebuffer.width,
-                      framebuffer.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, size_.width, size_.height, 0, 0, framebuffer.width, framebuffer.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
     checkGl("draw the frame");
 }
 

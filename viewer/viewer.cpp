@@ -5,11 +5,11 @@
 // and save it if asked. So a burst of cursor motion costs one kernel run, not one per event.
 #include "viewer/viewer.h"
 
+#include "host/conditioning.h"
 #include "host/device.h"
 #include "host/frame_timer.h"
-#include "host/conditioning.h"
-#include "host/render_setup.h"
 #include "host/image.h"
+#include "host/render_setup.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
 #include "viewer/glfw_window.h"
@@ -19,8 +19,8 @@
 
 #include <chrono>
 #include <future>
-#include <memory>
 #include <iomanip>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -49,8 +49,8 @@ public:
     ViewerLoop(Window& window, FittedRenderer& renderer, ViewerInput& input,
                std::string device_name, Clock::time_point started, std::ostream& out,
                std::ostream& log)
-        : window_(window), renderer_(renderer), input_(input),
-          device_name_(std::move(device_name)), started_(started), out_(out), log_(log)
+        : window_(window), renderer_(renderer), input_(input), device_name_(std::move(device_name)),
+          started_(started), out_(out), log_(log)
     {
     }
 
@@ -144,9 +144,9 @@ private:
     std::ostream& log_;
 
     Image image_;
-    bool stale_ = true;    // the frame does not show the current material yet
-    unsigned frames_ = 0;  // frames rendered
-    unsigned shown_ = 0;   // frames_ when the window was last drawn
+    bool stale_ = true;   // the frame does not show the current material yet
+    unsigned frames_ = 0; // frames rendered
+    unsigned shown_ = 0;  // frames_ when the window was last drawn
     double last_frame_ms_ = 0;
     std::optional<Clock::time_point> change_in_flight_; // oldest drag change not on screen yet
     FrameTimes drag_to_frame_;

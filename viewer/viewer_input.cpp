@@ -58,7 +58,10 @@ void onCursorMove(GLFWwindow* window, double x, double y)
         input.changed_at = std::chrono::steady_clock::now();
 }
 
-void onRefresh(GLFWwindow* window) { inputOf(window).needs_redraw = true; }
+void onRefresh(GLFWwindow* window)
+{
+    inputOf(window).needs_redraw = true;
+}
 
 } // namespace
 
