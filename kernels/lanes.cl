@@ -71,7 +71,7 @@ typedef RC_VTYPE(uint) vuint;
 #endif
 #if RC_LANES > 1
 #define RC_STORE(value, ptr) RC_CAT(vstore, RC_LANES)((value), 0, (ptr))
-#define RC_ANY(mask) any(mask)
+#define RC_ANY(mask) lanes_any(mask)
 #else
 /* a scalar comparison gives 1, not -1, and any() reads the sign bit */
 #define RC_ANY(mask) ((mask) != 0)
@@ -142,7 +142,60 @@ lvec3 lvec3_uniform(uvec3 a)
     return r;
 }
 
+#if RC_LANES > 1
+/* Whether any lane's mask is set (its sign bit, as any() reads it). PoCL's any() moves
+ * every lane to a scalar register and tests it; folding halves with | takes four vector
+ * steps instead. */
+typedef RC_CAT(RC_MASK, 2) rc_mask2;
+typedef RC_CAT(RC_MASK, 4) rc_mask4;
+typedef RC_CAT(RC_MASK, 8) rc_mask8;
+int lanes_any(vmask m)
+{
+#if RC_LANES == 16
+    const rc_mask8 m8 = m.lo | m.hi;
+#elif RC_LANES == 8
+    const rc_mask8 m8 = m;
+#endif
+#if RC_LANES >= 8
+    const rc_mask4 m4 = m8.lo | m8.hi;
+#elif RC_LANES == 4
+    const rc_mask4 m4 = m;
+#endif
+#if RC_LANES >= 4
+    const rc_mask2 m2 = m4.lo | m4.hi;
+#else
+    const rc_mask2 m2 = m;
+#endif
+    return (m2.x | m2.y) < 0;
+}
+#endif
+
+/* 1/sqrt(x) to float accuracy without a division. PoCL's rsqrt and native_rsqrt are both a
+ * square root and a division, the slowest instructions of the frame; this is the classic
+ * integer estimate (relative error under 3.5%) refined by three Newton steps
+ * y (3 - x y^2) / 2, each of which squares the error: 1.8e-3, 4.7e-6, then float's own
+ * rounding (the 1/255 tests and the hard cases hold). For x > 0 only, which is all it is
+ * given. In fp64 and fast mode the built-ins are used. */
+#define RC_RSQRT_MAGIC 0x5f3759df
+
+vreal rsqrt_newton_step(vreal y, vreal half_x)
+{
+    return y * ((real_t)1.5f - half_x * y * y);
+}
+
+vreal precise_rsqrt(vreal x)
+{
+#if RC_USE_DOUBLE || RC_FAST
+    return RC_RSQRT(x);
+#else
+    const vreal half_x = (real_t)0.5f * x;
+    const vreal y = RC_CAT(as_, RC_VTYPE(float))((vmask)(RC_RSQRT_MAGIC) -
+                                                 (RC_CAT(as_, RC_VTYPE(int))(x) >> 1));
+    return rsqrt_newton_step(rsqrt_newton_step(rsqrt_newton_step(y, half_x), half_x), half_x);
+#endif
+}
+
 lvec3 lvec3_normalize(lvec3 a)
 {
-    return lvec3_scale(a, RC_RSQRT(lvec3_dot(a, a)));
+    return lvec3_scale(a, precise_rsqrt(lvec3_dot(a, a)));
 }
