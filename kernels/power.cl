@@ -30,6 +30,25 @@
 #define to_vreal_from_mask RC_CAT(convert_, RC_VTYPE(float))
 #define to_vmask_from_real RC_CAT(convert_, RC_VTYPE(int))
 
+/* 1/d for d in [1 + sqrt(1/2), 1 + sqrt(2)] without a division (the slowest vector
+ * instruction there is): the best line A - B d for 1/d on the interval in relative error
+ * (equioscillating: A = B (lo + hi), B = 2 / (mid^2 + lo hi)), at most 1.5% off, then
+ * three Newton steps y (2 - d y), each squaring the error (2.2e-4, 5e-8, then float's
+ * rounding). */
+#define RC_RECIPROCAL_LINE_A 0.98506150f
+#define RC_RECIPROCAL_LINE_B 0.23901600f
+
+vreal reciprocal_newton_step(vreal y, vreal d)
+{
+    return y * (2.0f - d * y);
+}
+
+vreal reciprocal_near_2(vreal d)
+{
+    const vreal y = RC_RECIPROCAL_LINE_A - RC_RECIPROCAL_LINE_B * d;
+    return reciprocal_newton_step(reciprocal_newton_step(reciprocal_newton_step(y, d), d), d);
+}
+
 /* log2 of x > 0; -inf for x == 0. */
 vreal poly_log2(vreal x)
 {
@@ -44,7 +63,7 @@ vreal poly_log2(vreal x)
     e = e + select((vmask)(0), (vmask)(1), high) -
         select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal);
 
-    const vreal s = (m - 1.0f) / (m + 1.0f);
+    const vreal s = (m - 1.0f) * reciprocal_near_2(m + 1.0f);
     const vreal s2 = s * s;
     const vreal series =
         s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9)))));
