@@ -4,7 +4,8 @@
  * With RC_LANES == 1 the same code is plain scalar code, which is what GPUs want.
  *
  * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1;
- * RC_FAST 0|1 (native functions and the textbook roots, with -cl-fast-relaxed-math).
+ * RC_FAST 0|1 (the textbook roots, native sqrt/divide, fewer Newton steps, with
+ * -cl-fast-relaxed-math).
  */
 #if RC_USE_DOUBLE
 #define RC_REAL double
@@ -20,19 +21,13 @@ typedef rc_sphere_f32 rc_sphere;
 typedef rc_light_f32 rc_light;
 #endif
 
-/* The few functions fast mode trades for their native (implementation-precision) forms. */
+/* The functions fast mode trades for their native (implementation-precision) forms. */
 #if RC_FAST
 #define RC_SQRT native_sqrt
-#define RC_RSQRT native_rsqrt
-#define RC_EXP2 native_exp2
-#define RC_LOG2 native_log2
 #define RC_DIVIDE native_divide
 #define RC_TEXTBOOK_ROOTS 1
 #else
 #define RC_SQRT sqrt
-#define RC_RSQRT rsqrt
-#define RC_EXP2 exp2
-#define RC_LOG2 log2
 #define RC_DIVIDE(a, b) ((a) / (b))
 #define RC_TEXTBOOK_ROOTS 0
 #endif
@@ -170,12 +165,12 @@ int lanes_any(vmask m)
 }
 #endif
 
-/* 1/sqrt(x) to float accuracy without a division. PoCL's rsqrt and native_rsqrt are both a
- * square root and a division, the slowest instructions of the frame; this is the classic
- * integer estimate (relative error under 3.5%) refined by three Newton steps
- * y (3 - x y^2) / 2, each of which squares the error: 1.8e-3, 4.7e-6, then float's own
- * rounding (the 1/255 tests and the hard cases hold). For x > 0 only, which is all it is
- * given. In fp64 and fast mode the built-ins are used. */
+/* 1/sqrt(x) without a division. PoCL's rsqrt and native_rsqrt are both a square root and
+ * a division, the slowest instructions of the frame; this is the classic integer estimate
+ * (relative error under 3.5%) refined by Newton steps y (3 - x y^2) / 2, each of which
+ * squares the error: 1.8e-3, 4.7e-6, then float's own rounding. Precise mode takes three
+ * steps (the 1/255 tests and the hard cases hold), fast mode two. For x > 0 only, which is
+ * all it is given. In fp64 the built-in is used. */
 #define RC_RSQRT_MAGIC 0x5f3759df
 
 vreal rsqrt_newton_step(vreal y, vreal half_x)
@@ -183,19 +178,24 @@ vreal rsqrt_newton_step(vreal y, vreal half_x)
     return y * ((real_t)1.5f - half_x * y * y);
 }
 
-vreal precise_rsqrt(vreal x)
+vreal rsqrt_without_division(vreal x)
 {
-#if RC_USE_DOUBLE || RC_FAST
-    return RC_RSQRT(x);
+#if RC_USE_DOUBLE
+    return rsqrt(x);
 #else
     const vreal half_x = (real_t)0.5f * x;
     const vreal y = RC_CAT(as_, RC_VTYPE(float))((vmask)(RC_RSQRT_MAGIC) -
                                                  (RC_CAT(as_, RC_VTYPE(int))(x) >> 1));
-    return rsqrt_newton_step(rsqrt_newton_step(rsqrt_newton_step(y, half_x), half_x), half_x);
+    const vreal y2 = rsqrt_newton_step(rsqrt_newton_step(y, half_x), half_x);
+#if RC_FAST
+    return y2;
+#else
+    return rsqrt_newton_step(y2, half_x);
+#endif
 #endif
 }
 
 lvec3 lvec3_normalize(lvec3 a)
 {
-    return lvec3_scale(a, precise_rsqrt(lvec3_dot(a, a)));
+    return lvec3_scale(a, rsqrt_without_division(lvec3_dot(a, a)));
 }

@@ -9,9 +9,10 @@
  *           the 7th power (truncation below 6e-9), 2^n assembled in the exponent bits.
  * Both stay within a few float ulps, so the highlight keeps float's accuracy even at
  * ksp = 1e4 (k log2 x is what matters, and its relative error stays ~1e-7).
- * Fast mode uses the native functions; fp64 mode the built-ins. */
+ * Fast mode uses them too (PoCL's native_exp2/native_log2 are no faster than the
+ * built-ins); fp64 mode uses the built-ins. */
 
-#if !RC_USE_DOUBLE && !RC_FAST
+#if !RC_USE_DOUBLE
 
 #define RC_INV_LN2_TIMES_2 2.8853900817779268f /* 2 / ln 2 */
 #define RC_LN2 0.69314718055994531f
@@ -90,8 +91,8 @@ vreal poly_exp2(vreal y)
 #define RC_POW_EXP2 poly_exp2
 #define RC_POW_LOG2 poly_log2
 #else
-#define RC_POW_EXP2 RC_EXP2
-#define RC_POW_LOG2 RC_LOG2
+#define RC_POW_EXP2 exp2
+#define RC_POW_LOG2 log2
 #endif
 
 /* max(x, 0)^k with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
