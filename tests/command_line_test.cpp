@@ -162,6 +162,27 @@ TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)
     EXPECT_TRUE(workFiles().empty());
 }
 
+TEST_F(RaycasterProgram, MissingDeviceTypeIsARuntimeFailure)
+{
+    RC_REQUIRE_DEVICE(device);
+    const bool is_gpu = device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU;
+    std::vector<cl::Device> gpus;
+    for (const auto& platform : findPlatforms()) {
+        std::vector<cl::Device> found;
+        try {
+            platform.getDevices(CL_DEVICE_TYPE_GPU, &found);
+        } catch (const cl::Error&) { // CL_DEVICE_NOT_FOUND
+        }
+        gpus.insert(gpus.end(), found.begin(), found.end());
+    }
+    if (is_gpu || !gpus.empty())
+        GTEST_SKIP() << "this machine has a GPU";
+    const Outcome o = run("--headless --output a.bmp -t gpu");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL gpu device"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
 TEST_F(RaycasterProgram, HeadlessRenderMatchesReferenceAndReportsDevice)
 {
     RC_REQUIRE_DEVICE(device);
