@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <tuple>
 
 namespace rc {
@@ -143,6 +144,50 @@ TEST(KernelFrames, MaterialAndSizeChangeBetweenFrames)
     scene.spheres[0].material.ksp = 5.0;
     const Image reference = renderReference(scene, 96, 80);
     EXPECT_LE(test::compareImages(image, reference, kTolerance).max_delta, kTolerance);
+}
+
+// Scenes of every structure the program specialises on: 1 to 6 spheres, 0 to 3 lights of
+// each kind, random materials, a coloured background. Seeded; the seed is printed on
+// failure.
+Scene randomScene(std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> unit(0, 1), centred(-1, 1);
+    std::uniform_int_distribution<int> spheres(1, 6), lights(0, 3);
+    Scene s = as4Scene();
+    s.background = {0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)};
+    s.spheres.clear();
+    for (int k = spheres(rng); k > 0; --k) {
+        Sphere sp;
+        sp.center = {3 * centred(rng), 3 * centred(rng), -6 - 10 * unit(rng)};
+        sp.radius = 0.3 + 1.5 * unit(rng);
+        sp.color = {unit(rng), unit(rng), unit(rng)};
+        sp.material = {0.5 * unit(rng), unit(rng), unit(rng), 200 * unit(rng) * unit(rng),
+                       unit(rng)};
+        s.spheres.push_back(sp);
+    }
+    s.lights.clear();
+    for (int k = lights(rng); k > 0; --k)
+        s.lights.push_back(AmbientLight{{0.4 * unit(rng), 0.4 * unit(rng), 0.4 * unit(rng)}});
+    for (int k = lights(rng); k > 0; --k)
+        s.lights.push_back(DirectionalLight{{centred(rng), centred(rng), centred(rng) - 0.1},
+                                            {unit(rng), unit(rng), unit(rng)}});
+    for (int k = lights(rng); k > 0; --k)
+        s.lights.push_back(PointLight{{4 * centred(rng), 4 * centred(rng), -8 * unit(rng)},
+                                      {1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng)}});
+    return s;
+}
+
+TEST(KernelRandomScenes, EveryStructureMatchesTheReference)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr int kScenes = 12;
+    constexpr int kSize = 48;
+    for (unsigned seed = 1; seed <= kScenes; ++seed) {
+        std::mt19937 rng(seed);
+        const Scene scene = randomScene(rng);
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        expectMatchesReference(device, scene, kSize, kSize);
+    }
 }
 
 TEST(KernelDouble, MatchesReferenceWhereFp64Exists)
