@@ -1,7 +1,5 @@
 #include "host/headless_run.h"
 
-#include "host/conditioning.h"
-#include "host/device.h"
 #include "host/errors.h"
 #include "host/frame_timer.h"
 #include "host/image.h"
@@ -47,13 +45,8 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
         checkWritableFolder(std::filesystem::path(".") / kFramePrefix);
     }
 
-    const DeviceChoice choice = selectDevice(options.device);
-    log << "raycaster: device: " << describeChoice(choice) << "\n";
-    const ArithmeticChoice arithmetic =
-        chooseArithmetic(options.precision, setup.scene, width, height, choice.device);
-    if (!arithmetic.note.empty())
-        log << "raycaster: " << arithmetic.note << "\n";
-    Renderer renderer(choice.device, setup.scene, {arithmetic.arithmetic, options.lanes});
+    const RenderDevice device = renderDeviceFor(options, setup, log);
+    Renderer renderer(device.choice.device, setup.scene, device.renderer);
 
     Image image;
     FrameTimes times;

@@ -20,7 +20,6 @@ enum class KernelArithmetic {
     Double,
 };
 
-std::string precisionName(Precision p);
 std::string arithmeticName(KernelArithmetic a);
 
 } // namespace rc

@@ -8,19 +8,6 @@
 
 namespace rc {
 
-std::string precisionName(Precision p)
-{
-    switch (p) {
-    case Precision::Fast:
-        return "fast";
-    case Precision::Double:
-        return "double";
-    case Precision::Precise:
-        break;
-    }
-    return "precise";
-}
-
 std::string arithmeticName(KernelArithmetic a)
 {
     switch (a) {

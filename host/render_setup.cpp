@@ -1,6 +1,9 @@
 #include "host/render_setup.h"
 
+#include "host/conditioning.h"
 #include "host/scene_file.h"
+
+#include <ostream>
 
 namespace rc {
 
@@ -25,6 +28,19 @@ RenderSetup renderSetupFor(const CommandLine& options)
     first.ksp = options.ksp.value_or(first.ksp);
     validateScene(setup.scene, origin);
     return setup;
+}
+
+RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setup,
+                             std::ostream& log)
+{
+    RenderDevice d{selectDevice(options.device), {}};
+    log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
+    const ArithmeticChoice arithmetic = chooseArithmetic(
+        options.precision, setup.scene, setup.width, setup.height, d.choice.device);
+    if (!arithmetic.note.empty())
+        log << "raycaster: " << arithmetic.note << std::endl;
+    d.renderer = {arithmetic.arithmetic, options.lanes};
+    return d;
 }
 
 } // namespace rc

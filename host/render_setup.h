@@ -3,7 +3,11 @@
 #pragma once
 
 #include "host/command_line.h"
+#include "host/device.h"
+#include "host/renderer.h"
 #include "host/scene.h"
+
+#include <iosfwd>
 
 namespace rc {
 
@@ -15,5 +19,15 @@ struct RenderSetup {
 
 // Throws UsageError for a bad scene file or values.
 RenderSetup renderSetupFor(const CommandLine& options);
+
+// The device -p/-d/-t ask for and how to build for it (--precision resolved for this
+// scene and size, --lanes). Logs the device, and any precision note, one line each.
+struct RenderDevice {
+    DeviceChoice choice;
+    RendererOptions renderer;
+};
+
+RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setup,
+                             std::ostream& log);
 
 } // namespace rc

@@ -7,12 +7,6 @@
 #ifndef RAYCASTER_TYPES_H
 #define RAYCASTER_TYPES_H
 
-#ifndef __OPENCL_VERSION__
-#include <cstdint>
-typedef std::uint32_t rc_uint;
-#else
-typedef uint rc_uint;
-#endif
 
 /* The scene's layout, declared once for float and once for double scene data (the fp64
  * kernel needs its inputs in fp64 too: a viewport 1e-5 wide at distance 1 does not

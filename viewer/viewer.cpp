@@ -5,7 +5,6 @@
 // and save it if asked. So a burst of cursor motion costs one kernel run, not one per event.
 #include "viewer/viewer.h"
 
-#include "host/conditioning.h"
 #include "host/device.h"
 #include "host/frame_timer.h"
 #include "host/image.h"
@@ -159,12 +158,8 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     const Clock::time_point started = Clock::now();
     const RenderSetup setup = renderSetupFor(options);
     const Scene& scene = setup.scene;
-    const DeviceChoice choice = selectDevice(options.device);
-    log << "raycaster: device: " << describeChoice(choice) << std::endl;
-    const ArithmeticChoice arithmetic =
-        chooseArithmetic(options.precision, scene, setup.width, setup.height, choice.device);
-    if (!arithmetic.note.empty())
-        log << "raycaster: " << arithmetic.note << std::endl;
+    const RenderDevice device = renderDeviceFor(options, setup, log);
+    const DeviceChoice& choice = device.choice;
     const std::string device_name = choice.device.getInfo<CL_DEVICE_NAME>();
 
     // The program build (and, on a CPU device, the compile of its work-group function at
@@ -172,8 +167,8 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     // one opens the window and sets up GL.
     const Size reference{setup.width, setup.height};
     auto building = std::async(std::launch::async, [&] {
-        auto renderer = std::make_unique<FittedRenderer>(
-            choice.device, scene, RendererOptions{arithmetic.arithmetic, options.lanes}, reference);
+        auto renderer =
+            std::make_unique<FittedRenderer>(choice.device, scene, device.renderer, reference);
         Image warm_up;
         renderer->render(reference, warm_up);
         return renderer;
