@@ -35,11 +35,14 @@ endif()
 set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/raycaster_types.h
   ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
+  ${CMAKE_SOURCE_DIR}/kernels/scene_memory.cl
   ${CMAKE_SOURCE_DIR}/kernels/camera.cl
   ${CMAKE_SOURCE_DIR}/kernels/intersection.cl
   ${CMAKE_SOURCE_DIR}/kernels/power.cl
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
-  ${CMAKE_SOURCE_DIR}/kernels/frame.cl)
+  ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
+  ${CMAKE_SOURCE_DIR}/kernels/frame.cl
+  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl)
 set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
 add_custom_command(
   OUTPUT ${KERNEL_EMBEDDED}
@@ -65,6 +68,9 @@ add_library(raycaster_host STATIC
   host/scene.cpp
   host/scene_file.cpp
   host/scene_layout.cpp
+  host/tile_binning.cpp
+  host/tile_cone_tree.cpp
+  host/tile_grid.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads

@@ -3,29 +3,51 @@
 #include "host/errors.h"
 #include "host/scene_layout.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace rc {
 
 namespace {
 
-enum KernelArg : cl_uint {
-    kArgCamera,
-    kArgSpheres,
-    kArgLights,
-    kArgFirstKsm,
-    kArgFirstKsp,
-    kArgWidth,
-    kArgHeight,
-    kArgRowPitch,
-    kArgPixels,
+enum FrameKernelArg : cl_uint {
+    kFrameCamera,
+    kFrameSpheres,
+    kFrameLights,
+    kFrameSphereCount,
+    kFrameFirstKsm,
+    kFrameFirstKsp,
+    kFrameWidth,
+    kFrameHeight,
+    kFrameRowPitch,
+    kFramePixels,
+};
+
+enum TileKernelArg : cl_uint {
+    kTileCamera,
+    kTileSpheres,
+    kTileLights,
+    kTileOffsets,
+    kTileEntries,
+    kTileFirstKsm,
+    kTileFirstKsp,
+    kTileWidth,
+    kTileHeight,
+    kTileRowPitch,
+    kTileTileWidth,
+    kTileTileHeight,
+    kTileTileColumns,
+    kTilePixels,
 };
 
 template <class T>
-cl::Buffer constantBuffer(const cl::Context& context, const std::vector<T>& items)
+cl::Buffer readOnlyBuffer(const cl::Context& context, const std::vector<T>& items)
 {
-    // OpenCL has no empty buffers: a scene without lights of a kind still gets one slot.
+    // OpenCL has no empty buffers: an empty array (no lights of a kind, no list entries)
+    // still gets one slot.
     std::vector<T> data = items.empty() ? std::vector<T>(1) : items;
     return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * data.size(),
                       data.data());
@@ -39,22 +61,36 @@ unsigned roundUp(unsigned value, unsigned multiple)
 constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
 constexpr unsigned kCpuGroupHeight = 1;
 
+// The cost rule of TileMode::Auto. A pixel's work is roughly proportional to the spheres
+// it tests, and a tested sphere costs about the same in both kernels (the list walk adds
+// one load and one compare), so the lists win when they cut the sphere tests below this
+// share of the all-spheres loop's pixels x spheres. See docs/performance.md for the
+// measurement behind it.
+constexpr double kTiledShareOfTests = 0.9;
+
 } // namespace
 
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
-    : device_(device), context_(device), queue_(context_, device), scene_(scene)
+    : device_(device), context_(device), queue_(context_, device), options_(options), scene_(scene)
 {
-    config_ = configureProgram(scene, device, options.arithmetic, options.lanes);
+    validateTileSize(options.tile_size);
+    config_ = configureProgram(scene, device,
+                               {options.arithmetic, options.lanes, options.constant_memory_limit});
     program_ = buildProgram(context_, device_, config_);
-    kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
+    frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
+    tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
 
     if (config_.arithmetic == KernelArithmetic::Double)
         uploadScene<double>();
     else
         uploadScene<float>();
-    kernel_.setArg(kArgCamera, camera_);
-    kernel_.setArg(kArgSpheres, spheres_);
-    kernel_.setArg(kArgLights, lights_);
+    frame_kernel_.setArg(kFrameCamera, camera_);
+    frame_kernel_.setArg(kFrameSpheres, spheres_);
+    frame_kernel_.setArg(kFrameLights, lights_);
+    tile_kernel_.setArg(kTileCamera, camera_);
+    tile_kernel_.setArg(kTileSpheres, spheres_);
+    tile_kernel_.setArg(kTileLights, lights_);
+    frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
 
@@ -64,17 +100,24 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
         throw UsageError("ksm " + std::to_string(ksm) + "; allowed: [0, 1]");
     if (!(std::isfinite(ksp) && ksp >= 0))
         throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
-    kernel_.setArg(kArgFirstKsm, float(ksm));
-    kernel_.setArg(kArgFirstKsp, float(ksp));
+    frame_kernel_.setArg(kFrameFirstKsm, float(ksm));
+    frame_kernel_.setArg(kFrameFirstKsp, float(ksp));
+    tile_kernel_.setArg(kTileFirstKsm, float(ksm));
+    tile_kernel_.setArg(kTileFirstKsp, float(ksp));
 }
 
 template <class Real> void Renderer::uploadScene()
 {
     DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
+    const std::size_t sphere_bytes = sizeof(laid_out.spheres[0]) * laid_out.spheres.size();
+    if (sphere_bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
+        throw RuntimeFailure("the scene's " + std::to_string(laid_out.spheres.size()) +
+                             " spheres need " + std::to_string(sphere_bytes >> 20) +
+                             " MiB, more than this device allocates at once");
     camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(laid_out.camera),
                          &laid_out.camera);
-    spheres_ = constantBuffer(context_, laid_out.spheres);
-    lights_ = constantBuffer(context_, laid_out.lights);
+    spheres_ = readOnlyBuffer(context_, laid_out.spheres);
+    lights_ = readOnlyBuffer(context_, laid_out.lights);
 }
 
 void Renderer::uploadCamera()
@@ -92,6 +135,71 @@ void Renderer::setCamera(const Camera& camera)
 {
     scene_.camera = camera;
     uploadCamera();
+    tiles_stale_ = true;
+}
+
+std::size_t Renderer::maxTileEntries() const
+{
+    const std::size_t by_device =
+        std::size_t(device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>()) / sizeof(rc_tile_entry);
+    std::size_t limit = std::min(
+        {kMaxTileEntries, by_device, std::size_t(std::numeric_limits<std::uint32_t>::max())});
+    if (options_.max_tile_entries)
+        limit = std::min(limit, options_.max_tile_entries);
+    return limit;
+}
+
+// New lists for the current camera and size, and the choice of kernel for them.
+void Renderer::prepareTiles()
+{
+    tiles_stale_ = false;
+    tiling_ = {};
+    if (options_.tiles == TileMode::Never)
+        return;
+    const TileGrid grid(width_, height_, options_.tile_size);
+    const auto start = std::chrono::steady_clock::now();
+    TileLists lists;
+    try {
+        lists = binSpheres(scene_, grid, binningToleranceFor(config_.arithmetic), maxTileEntries());
+    } catch (const RuntimeFailure&) {
+        if (options_.tiles == TileMode::Always)
+            throw;
+        return; // Auto: lists that do not fit cannot beat the all-spheres loop either
+    }
+    tiling_.binning_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    tiling_.entries = lists.entries.size();
+    tiling_.tiles = grid.tileCount();
+    const double pixels = double(width_) * double(height_);
+    tiling_.mean_list_per_pixel = double(lists.pixel_sphere_pairs) / pixels;
+    const double all_spheres_tests = pixels * double(scene_.spheres.size());
+    tiling_.tiled = options_.tiles == TileMode::Always ||
+                    double(lists.pixel_sphere_pairs) <= kTiledShareOfTests * all_spheres_tests;
+    if (!tiling_.tiled)
+        return;
+    tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
+    tile_entries_ = readOnlyBuffer(context_, lists.entries);
+    tile_kernel_.setArg(kTileOffsets, tile_offsets_);
+    tile_kernel_.setArg(kTileEntries, tile_entries_);
+    tile_kernel_.setArg(kTileTileWidth, cl_uint(grid.tile.width));
+    tile_kernel_.setArg(kTileTileHeight, cl_uint(grid.tile.height));
+    tile_kernel_.setArg(kTileTileColumns, cl_uint(grid.columns));
+}
+
+void Renderer::setFrameArgs(int width, int height)
+{
+    frame_kernel_.setArg(kFrameWidth, cl_uint(width));
+    frame_kernel_.setArg(kFrameHeight, cl_uint(height));
+    frame_kernel_.setArg(kFrameRowPitch, cl_uint(row_pitch_));
+    tile_kernel_.setArg(kTileWidth, cl_uint(width));
+    tile_kernel_.setArg(kTileHeight, cl_uint(height));
+    tile_kernel_.setArg(kTileRowPitch, cl_uint(row_pitch_));
+}
+
+void Renderer::setPixelsArg()
+{
+    frame_kernel_.setArg(kFramePixels, pixels_);
+    tile_kernel_.setArg(kTilePixels, pixels_);
 }
 
 void Renderer::allocateFor(int width, int height)
@@ -111,11 +219,10 @@ void Renderer::allocateFor(int width, int height)
     // Rows padded to the lanes cannot be the frame's own: render into the device's memory.
     pixels_ =
         pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
-    kernel_.setArg(kArgWidth, cl_uint(width));
-    kernel_.setArg(kArgHeight, cl_uint(height));
-    kernel_.setArg(kArgRowPitch, cl_uint(pitch));
+    setFrameArgs(width, height);
     if (pixels_())
-        kernel_.setArg(kArgPixels, pixels_);
+        setPixelsArg();
+    tiles_stale_ = true;
 }
 
 // Where the device's rows are the frame's rows, the kernel writes into the frame's own
@@ -127,7 +234,7 @@ void Renderer::bindFrame(Image& out)
         return;
     pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, out.rgba.size(),
                          out.rgba.data());
-    kernel_.setArg(kArgPixels, pixels_);
+    setPixelsArg();
     bound_frame_ = out.rgba.data();
 }
 
@@ -158,14 +265,15 @@ void Renderer::readPadded(Image& out)
 // 8x1 is as fast as PoCL's own choice. GPUs keep the driver's choice.
 void Renderer::enqueueFrame(unsigned height)
 {
+    const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;
     if (config_.lanes == 1) {
-        queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, cl::NDRange(columns, height),
+        queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
                                     cl::NullRange);
         return;
     }
     const cl::NDRange global(roundUp(columns, kCpuGroupWidth), roundUp(height, kCpuGroupHeight));
-    queue_.enqueueNDRangeKernel(kernel_, cl::NullRange, global,
+    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, global,
                                 cl::NDRange(kCpuGroupWidth, kCpuGroupHeight));
 }
 
@@ -178,6 +286,8 @@ void Renderer::render(int width, int height, Image& out)
     const bool in_place = row_pitch_ == unsigned(width);
     if (in_place)
         bindFrame(out);
+    if (tiles_stale_)
+        prepareTiles();
 
     enqueueFrame(unsigned(height));
     if (in_place)

@@ -28,11 +28,14 @@ nearest_hit nearest_hit_none(void)
     return h;
 }
 
-/* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. */
-void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, lvec3 dir,
+/* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. The nearest
+ * hit wins, and of equal ones the lowest index: so the spheres may be visited in any
+ * order (the tile lists go front to back) and give the pixels of the all-spheres loop in
+ * index order with a strict "nearer" test. */
+void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 eye, lvec3 dir,
                       nearest_hit* best)
 {
-    const uvec3 center = uvec3_load(s->center);
+    const uvec3 center = sphere_vec3(s->center);
     const uvec3 f = uvec3_sub(eye, center);
     const real_t radius = (real_t)s->radius;
     const real_t r2 = radius * radius;
@@ -76,7 +79,8 @@ void intersect_sphere(__constant const rc_sphere* s, RC_MASK index, uvec3 eye, l
     const lvec3 from_center = lvec3_madd(closest, along, dir);
 #endif
 
-    const vmask nearer = crosses & (t > (real_t)0) & (t < best->t);
+    const vmask nearer = crosses & (t > (real_t)0) &
+                         ((t < best->t) | ((t == best->t) & ((vmask)(index) < best->sphere)));
 
     const lvec3 normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
     const lvec3 point = {center.x + from_center.x, center.y + from_center.y,

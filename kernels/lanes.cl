@@ -138,31 +138,52 @@ lvec3 lvec3_uniform(uvec3 a)
 }
 
 #if RC_LANES > 1
-/* Whether any lane's mask is set (its sign bit, as any() reads it). PoCL's any() moves
- * every lane to a scalar register and tests it; folding halves with | takes four vector
- * steps instead. */
+/* Whether any lane's mask is set (its sign bit, as any() reads it), whether all are, and
+ * the largest lane. PoCL's any() and all() move every lane to a scalar register and test
+ * it; folding halves takes four vector steps instead. */
 typedef RC_CAT(RC_MASK, 2) rc_mask2;
 typedef RC_CAT(RC_MASK, 4) rc_mask4;
 typedef RC_CAT(RC_MASK, 8) rc_mask8;
-int lanes_any(vmask m)
-{
+
 #if RC_LANES == 16
-    const rc_mask8 m8 = m.lo | m.hi;
-#elif RC_LANES == 8
-    const rc_mask8 m8 = m;
+#define RC_FOLD_TO_8(m, op) op((m).lo, (m).hi)
+#else
+#define RC_FOLD_TO_8(m, op) (m)
 #endif
 #if RC_LANES >= 8
-    const rc_mask4 m4 = m8.lo | m8.hi;
-#elif RC_LANES == 4
-    const rc_mask4 m4 = m;
+#define RC_FOLD_TO_4(m, op) op(RC_FOLD_TO_8(m, op).lo, RC_FOLD_TO_8(m, op).hi)
+#else
+#define RC_FOLD_TO_4(m, op) (m)
 #endif
 #if RC_LANES >= 4
-    const rc_mask2 m2 = m4.lo | m4.hi;
+#define RC_FOLD_TO_2(m, op) op(RC_FOLD_TO_4(m, op).lo, RC_FOLD_TO_4(m, op).hi)
 #else
-    const rc_mask2 m2 = m;
+#define RC_FOLD_TO_2(m, op) (m)
 #endif
+#define RC_OR(a, b) ((a) | (b))
+#define RC_AND(a, b) ((a) & (b))
+
+int lanes_any(vmask m)
+{
+    const rc_mask2 m2 = RC_FOLD_TO_2(m, RC_OR);
     return (m2.x | m2.y) < 0;
 }
+
+int lanes_all(vmask m)
+{
+    const rc_mask2 m2 = RC_FOLD_TO_2(m, RC_AND);
+    return (m2.x & m2.y) < 0;
+}
+
+RC_MASK lanes_max(vmask m)
+{
+    const rc_mask2 m2 = RC_FOLD_TO_2(m, max);
+    return max(m2.x, m2.y);
+}
+#define RC_ALL(mask) lanes_all(mask)
+#else
+#define RC_ALL(mask) ((mask) != 0)
+#define lanes_max(m) (m)
 #endif
 
 /* 1/sqrt(x) without a division. PoCL's rsqrt and native_rsqrt are both a square root and

@@ -7,7 +7,6 @@
 #ifndef RAYCASTER_TYPES_H
 #define RAYCASTER_TYPES_H
 
-
 /* The scene's layout, declared once for float and once for double scene data (the fp64
  * kernel needs its inputs in fp64 too: a viewport 1e-5 wide at distance 1 does not
  * survive being rounded to float). Suffix _f32 or _f64.
@@ -49,11 +48,21 @@ RC_SCENE_TYPES(double, _f64)
 RC_SCENE_TYPES(double, _f64)
 #endif
 
+/* One sphere of a tile's list: its index and the nearest ray parameter t at which any ray
+ * can hit it (a lower bound, rounded down, with room for the kernel's rounding). A
+ * tile's list is sorted by nearest_t, so a ray whose hit so far lies before an entry's
+ * nearest_t cannot be changed by that entry or any after it. */
+typedef struct rc_tile_entry {
+    unsigned int sphere;
+    float nearest_t;
+} rc_tile_entry;
+
 /* Output pixels are RGBA8 packed little-endian into one uint: r | g<<8 | b<<16 | a<<24. */
 #define RC_ALPHA_OPAQUE 255u
 #define RC_CHANNEL_MAX 255.0f
 
-/* Names of the build-time constants the host passes with -D. */
+/* The kernels' names. */
 #define RC_KERNEL_NAME "render_frame"
+#define RC_TILE_KERNEL_NAME "render_tiles"
 
 #endif

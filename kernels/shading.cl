@@ -11,25 +11,38 @@ typedef struct {
     vreal ka, kd, ks, ksp, ksm;
 } lane_material;
 
-lane_material gather_material(__constant const rc_sphere* spheres, vmask sphere, real_t first_ksm,
-                              real_t first_ksp)
+/* Fills the lanes `here` with sphere `k`'s material (sphere 1's ksm/ksp come from the
+ * kernel's arguments, so a drag needs no upload). */
+void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK k,
+                   real_t first_ksm, real_t first_ksp, vmask here)
+{
+    const real_t ksm = (k == 0) ? first_ksm : (real_t)s->ksm;
+    const real_t ksp = (k == 0) ? first_ksp : (real_t)s->ksp;
+    m->color.x = select(m->color.x, (vreal)((real_t)s->color[0]), here);
+    m->color.y = select(m->color.y, (vreal)((real_t)s->color[1]), here);
+    m->color.z = select(m->color.z, (vreal)((real_t)s->color[2]), here);
+    m->ka = select(m->ka, (vreal)((real_t)s->ka), here);
+    m->kd = select(m->kd, (vreal)((real_t)s->kd), here);
+    m->ks = select(m->ks, (vreal)((real_t)s->ks), here);
+    m->ksp = select(m->ksp, (vreal)(ksp), here);
+    m->ksm = select(m->ksm, (vreal)(ksm), here);
+}
+
+/* One pass per distinct sphere among the lanes' hits (the largest index still pending,
+ * a uniform value), so the cost is the number of different spheres a run of pixels sees,
+ * not the scene's sphere count. */
+lane_material gather_material(RC_SPHERE_SPACE const rc_sphere* spheres, vmask sphere,
+                              real_t first_ksm, real_t first_ksp)
 {
     lane_material m;
     m.color.x = m.color.y = m.color.z = (vreal)(0);
     m.ka = m.kd = m.ks = m.ksp = m.ksm = (vreal)(0);
-    for (int k = 0; k < RC_SPHERE_COUNT; ++k) {
-        __constant const rc_sphere* s = &spheres[k];
+    vmask pending = sphere >= (vmask)(0);
+    while (RC_ANY(pending)) {
+        const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
         const vmask here = sphere == (vmask)(k);
-        const real_t ksm = (k == 0) ? first_ksm : (real_t)s->ksm;
-        const real_t ksp = (k == 0) ? first_ksp : (real_t)s->ksp;
-        m.color.x = select(m.color.x, (vreal)((real_t)s->color[0]), here);
-        m.color.y = select(m.color.y, (vreal)((real_t)s->color[1]), here);
-        m.color.z = select(m.color.z, (vreal)((real_t)s->color[2]), here);
-        m.ka = select(m.ka, (vreal)((real_t)s->ka), here);
-        m.kd = select(m.kd, (vreal)((real_t)s->kd), here);
-        m.ks = select(m.ks, (vreal)((real_t)s->ks), here);
-        m.ksp = select(m.ksp, (vreal)(ksp), here);
-        m.ksm = select(m.ksm, (vreal)(ksm), here);
+        take_material(&m, &spheres[k], k, first_ksm, first_ksp, here);
+        pending &= ~here;
     }
     return m;
 }
@@ -58,7 +71,7 @@ void add_light(light_sums* sums, lvec3 l, uvec3 intensity, lvec3 n, vreal n_dot_
 }
 
 /* Linear colour of each lane's hit, before clamping. */
-lvec3 shade(__constant const rc_camera* cam, __constant const rc_light* lights,
+lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* lights,
             const nearest_hit* hit, const lane_material* m, lvec3 dir)
 {
     const lvec3 n = hit->normal;
@@ -70,13 +83,13 @@ lvec3 shade(__constant const rc_camera* cam, __constant const rc_light* lights,
     sums.specular = sums.diffuse;
 
     for (int k = 0; k < RC_DIRECTIONAL_COUNT; ++k) {
-        const lvec3 l = lvec3_uniform(uvec3_load(lights[k].vec));
-        add_light(&sums, l, uvec3_load(lights[k].color), n, n_dot_v, v, m->ksp);
+        const lvec3 l = lvec3_uniform(light_vec3(lights[k].vec));
+        add_light(&sums, l, light_vec3(lights[k].color), n, n_dot_v, v, m->ksp);
     }
     for (int k = RC_DIRECTIONAL_COUNT; k < RC_DIRECTIONAL_COUNT + RC_POINT_COUNT; ++k) {
-        const uvec3 q = uvec3_load(lights[k].vec);
+        const uvec3 q = light_vec3(lights[k].vec);
         const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
-        add_light(&sums, lvec3_normalize(to_light), uvec3_load(lights[k].color), n, n_dot_v, v,
+        add_light(&sums, lvec3_normalize(to_light), light_vec3(lights[k].color), n, n_dot_v, v,
                   m->ksp);
     }
 
@@ -90,4 +103,19 @@ lvec3 shade(__constant const rc_camera* cam, __constant const rc_light* lights,
     rho.z = m->color.z * (m->ka * ambient.z + m->kd * sums.diffuse.z) +
             m->ks * (m->ksm * m->color.z + white_share) * sums.specular.z;
     return rho;
+}
+
+/* The colour of every lane: its hit shaded, or the background where it hit nothing. Runs
+ * of pixels that see only background (most of a sparse scene) skip the shading with one
+ * uniform branch per work-item, not per lane, so the code stays vector. */
+lvec3 shade_hits(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
+                 RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit, lvec3 dir,
+                 real_t first_ksm, real_t first_ksp)
+{
+    const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
+    const vmask missed = hit->sphere < (vmask)(0);
+    if (!RC_ANY(hit->sphere >= (vmask)(0)))
+        return background;
+    const lane_material m = gather_material(spheres, hit->sphere, first_ksm, first_ksp);
+    return lvec3_select(shade(cam, lights, hit, &m, dir), background, missed);
 }

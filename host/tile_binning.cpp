@@ -1,0 +1,213 @@
+#include "host/tile_binning.h"
+
+#include "host/errors.h"
+#include "host/tile_cone_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace rc {
+
+namespace {
+
+constexpr double kFloatUnitRoundoff = 0x1p-24;
+// Slack, in units of float's rounding, for positions and for a hit's t: the kernel rounds
+// a few times per value (host/conditioning.cpp counts 4); these leave four times that.
+constexpr double kPositionRoundings = 16;
+constexpr double kDepthRoundings = 256;
+// Fast mode's t = b - sqrt(b^2 - c) loses up to sqrt(epsilon) of b to cancellation.
+constexpr double kFastDepthRelative = 1e-3;
+constexpr double kMinAngularMargin = 1e-6; // radians
+// The eye's nearest distance to the viewport is estimated from its corners and centre;
+// this factor covers a bilinear viewport that bulges nearer in between.
+constexpr double kNearestViewportFactor = 0.5;
+
+// |v| without overflow or underflow of the squares (|v| itself may still be infinite).
+double safeLength(Vec3 v)
+{
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > 0) || !std::isfinite(m))
+        return m;
+    return m * length((1 / m) * v);
+}
+
+float roundedDown(double x)
+{
+    float f = float(x);
+    if (double(f) > x)
+        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+
+// What the cone test needs of a sphere: the direction of its centre from the eye and the
+// angular radius of its (slack-widened) silhouette.
+struct SphereBound {
+    Vec3 direction;        // unit, eye to centre
+    double sin_radius = 1; // of the angular radius
+    double cos_radius = 0;
+    bool everywhere = false; // the eye is inside it, on it or too close: every tile
+    float nearest_t = -std::numeric_limits<float>::infinity();
+};
+
+SphereBound boundOf(const Sphere& s, Vec3 eye, const BinningTolerance& tol)
+{
+    SphereBound b;
+    const Vec3 to_center = s.center - eye;
+    const double d = safeLength(to_center);
+    double slack = tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
+    if (tol.cancelling_roots)
+        slack += tol.relative * (d + s.radius) / s.radius * (d + s.radius);
+    const double r = s.radius + slack;
+    if (!(d > r) || !std::isfinite(d) || !std::isfinite(r)) {
+        b.everywhere = true;
+        return b;
+    }
+    b.direction = (1 / d) * to_center;
+    b.sin_radius = r / d;
+    b.cos_radius = std::sqrt((d - r) / d * ((d + r) / d));
+    b.nearest_t = roundedDown(d - r - tol.depth_relative * (d + s.radius));
+    return b;
+}
+
+// Whether some ray of the cone can pass within the sphere's angular radius of its centre:
+// angle(axis, centre) <= half-angle + angular radius, as cosines.
+bool mayTouch(const ViewCone& cone, const SphereBound& b)
+{
+    if (cone.unbounded)
+        return true;
+    return dot(cone.axis, b.direction) >=
+           cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
+}
+
+// Calls visit(tile index) for every tile the sphere may touch.
+template <class Visit>
+void forEachTouchedTile(const TileConeTree& tree, const TileGrid& grid, const SphereBound& b,
+                        std::vector<int>& stack, Visit visit)
+{
+    if (b.everywhere) {
+        for (std::size_t t = 0; t < grid.tileCount(); ++t)
+            visit(t);
+        return;
+    }
+    const auto& nodes = tree.nodes();
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+        const TileConeNode& n = nodes[std::size_t(stack.back())];
+        stack.pop_back();
+        if (!mayTouch(n.cone, b))
+            continue;
+        if (n.isLeaf()) {
+            visit(grid.index(n.tile_x0, n.tile_y0));
+            continue;
+        }
+        stack.push_back(n.first_child + 1);
+        stack.push_back(n.first_child);
+    }
+}
+
+std::string mebibytes(std::size_t entries)
+{
+    return std::to_string((entries * sizeof(rc_tile_entry)) >> 20) + " MiB";
+}
+
+[[noreturn]] void refuseTooManyEntries(const TileGrid& grid, std::size_t max_entries)
+{
+    throw RuntimeFailure(
+        "the per-tile sphere lists of this scene at " + std::to_string(grid.image_width) + "x" +
+        std::to_string(grid.image_height) + " need more than " + std::to_string(max_entries) +
+        " entries (" + mebibytes(max_entries) +
+        "), the most this device and program take: render a smaller image, or a scene with "
+        "fewer spheres covering the view");
+}
+
+// Sphere indices, nearest possible hit first (ties by index), so that filling the lists
+// in this order leaves every tile's list sorted for the kernel's early exit.
+std::vector<std::uint32_t> frontToBack(const std::vector<SphereBound>& bounds)
+{
+    std::vector<std::uint32_t> order(bounds.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return bounds[a].nearest_t < bounds[b].nearest_t;
+    });
+    return order;
+}
+
+} // namespace
+
+BinningTolerance binningToleranceFor(KernelArithmetic arithmetic)
+{
+    BinningTolerance t;
+    t.relative = kPositionRoundings * kFloatUnitRoundoff;
+    t.depth_relative = kDepthRoundings * kFloatUnitRoundoff;
+    if (arithmetic == KernelArithmetic::FastFloat) {
+        t.depth_relative = kFastDepthRelative;
+        t.cancelling_roots = true;
+    }
+    return t;
+}
+
+double rayAngularMargin(const Camera& c, const BinningTolerance& tolerance)
+{
+    const Vec3 corners[] = {c.lower_left, c.upper_left, c.lower_right, c.upper_right};
+    double scale = safeLength(c.eye);
+    Vec3 centre;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : corners) {
+        scale += safeLength(p);
+        centre = centre + 0.25 * p;
+        nearest = std::min(nearest, safeLength(p - c.eye));
+    }
+    nearest = kNearestViewportFactor * std::min(nearest, safeLength(centre - c.eye));
+    const double margin = tolerance.relative * scale / nearest;
+    return std::isfinite(margin) ? std::max(margin, kMinAngularMargin) : HUGE_VAL;
+}
+
+TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
+                     std::size_t max_entries)
+{
+    const TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
+    std::vector<SphereBound> bounds;
+    bounds.reserve(scene.spheres.size());
+    for (const Sphere& s : scene.spheres)
+        bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
+    const std::vector<std::uint32_t> order = frontToBack(bounds);
+
+    TileLists lists;
+    lists.grid = grid;
+    const std::size_t tiles = grid.tileCount();
+    std::vector<std::uint32_t> counts(tiles, 0);
+    std::vector<int> stack;
+    std::size_t total = 0;
+    for (const std::uint32_t k : order) {
+        if (bounds[k].everywhere && total + tiles > max_entries)
+            refuseTooManyEntries(grid, max_entries);
+        forEachTouchedTile(tree, grid, bounds[k], stack, [&](std::size_t t) {
+            ++counts[t];
+            ++total;
+        });
+        if (total > max_entries)
+            refuseTooManyEntries(grid, max_entries);
+    }
+
+    lists.offsets.resize(tiles + 1);
+    lists.offsets[0] = 0;
+    for (std::size_t t = 0; t < tiles; ++t)
+        lists.offsets[t + 1] = lists.offsets[t] + counts[t];
+    lists.entries.resize(total);
+    std::vector<std::uint32_t> cursor(lists.offsets.begin(), lists.offsets.end() - 1);
+    for (const std::uint32_t k : order)
+        forEachTouchedTile(tree, grid, bounds[k], stack, [&](std::size_t t) {
+            lists.entries[cursor[t]++] = {k, bounds[k].nearest_t};
+        });
+
+    for (int ty = 0; ty < grid.rows; ++ty)
+        for (int tx = 0; tx < grid.columns; ++tx)
+            lists.pixel_sphere_pairs += std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty) *
+                                        lists.listLength(grid.index(tx, ty));
+    return lists;
+}
+
+} // namespace rc

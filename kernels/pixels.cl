@@ -1,0 +1,20 @@
+/* Writing a work-item's pixels: RGBA8, each channel clamp(rho, 0, 1) rounded to 8 bits. */
+
+vuint channel_byte(vreal value)
+{
+    const vreal clamped = clamp(value, (vreal)(0), (vreal)(1));
+    return to_vuint(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
+}
+
+void store_pixels(lvec3 rho, __global uint* out)
+{
+    const vuint rgba = channel_byte(rho.x) | (channel_byte(rho.y) << 8) |
+                       (channel_byte(rho.z) << 16) | (vuint)(RC_ALPHA_OPAQUE << 24);
+    RC_STORE(rgba, out);
+}
+
+/* The first pixel of work-item (column0, row): RC_LANES pixels from there on. */
+__global uint* work_item_pixels(__global uint* pixels, uint row_pitch, uint column0, uint row)
+{
+    return pixels + (size_t)row * row_pitch + column0;
+}

@@ -1,0 +1,26 @@
+/* Where the scene's arrays live. __constant is the fast path where the device's constant
+ * memory holds them (the host checks CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE and passes
+ * RC_SPHERES_CONSTANT / RC_LIGHTS_CONSTANT); otherwise __global, so any sphere count the
+ * host can hold runs on any device. The camera block is small and always __constant. */
+#if RC_SPHERES_CONSTANT
+#define RC_SPHERE_SPACE __constant
+#else
+#define RC_SPHERE_SPACE __global
+#endif
+#if RC_LIGHTS_CONSTANT
+#define RC_LIGHT_SPACE __constant
+#else
+#define RC_LIGHT_SPACE __global
+#endif
+
+uvec3 sphere_vec3(RC_SPHERE_SPACE const RC_REAL* v)
+{
+    uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
+    return r;
+}
+
+uvec3 light_vec3(RC_LIGHT_SPACE const RC_REAL* v)
+{
+    uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
+    return r;
+}

@@ -1,0 +1,43 @@
+/* The tiled kernel: a work-item tests only the spheres of its screen tile's list (host/
+ * tile_binning.cpp), which holds every sphere whose silhouette can touch the tile, front
+ * to back. Same launch shape, arguments and output as render_frame, plus the lists.
+ * Tiles are tile_width x tile_height pixels, numbered row-major from the bottom left;
+ * tile_width is a multiple of RC_LANES, so a work-item's pixels share one tile. */
+
+__kernel void render_tiles(__constant const rc_camera* cam,
+                           RC_SPHERE_SPACE const rc_sphere* spheres,
+                           RC_LIGHT_SPACE const rc_light* lights, __global const uint* tile_offsets,
+                           __global const rc_tile_entry* tile_entries, float first_ksm,
+                           float first_ksp, uint width, uint height, uint row_pitch,
+                           uint tile_width, uint tile_height, uint tile_columns,
+                           __global uint* pixels)
+{
+    const uint column0 = (uint)get_global_id(0) * RC_LANES;
+    const uint row = (uint)get_global_id(1);
+    if (row >= height || column0 >= width)
+        return;
+    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
+
+    const uint tile = (row / tile_height) * tile_columns + column0 / tile_width;
+    const uint begin = tile_offsets[tile];
+    const uint end = tile_offsets[tile + 1];
+    if (begin == end) { /* nothing can be seen here: the background, and nothing else */
+        store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
+        return;
+    }
+
+    const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
+    const lvec3 dir = camera_ray_direction(cam, column, row, width, height);
+    const uvec3 eye = uvec3_load(cam->eye);
+
+    nearest_hit hit = nearest_hit_none();
+    for (uint k = begin; k < end; ++k) {
+        const rc_tile_entry entry = tile_entries[k];
+        /* Every lane's hit lies before anything this entry or a later one can show. */
+        if (RC_ALL(hit.t < (real_t)entry.nearest_t))
+            break;
+        intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, eye, dir, &hit);
+    }
+
+    store_pixels(shade_hits(cam, spheres, lights, &hit, dir, first_ksm, first_ksp), out);
+}
