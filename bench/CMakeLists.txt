@@ -1,5 +1,14 @@
 find_package(benchmark REQUIRED)
 
+# Seeded many-sphere scenes (issue 8) for the benchmarks, the tests and make_scene.
+add_library(raycaster_scene_generators STATIC scene_generators.cpp scene_parts.cpp sphereflake.cpp
+                                              scene_json.cpp)
+target_link_libraries(raycaster_scene_generators PUBLIC raycaster_host
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(make_scene make_scene.cpp)
+target_link_libraries(make_scene PRIVATE raycaster_scene_generators)
+
 # The OpenMP + SIMD baseline, built the way the issue names (-O3 -march=native -fopenmp,
 # plus -fno-math-errno, which changes no result but lets sqrt vectorise). It is compiled
 # by clang when there is one: GCC 12 leaves half of its simd loops scalar (masked loads and
