@@ -9,6 +9,22 @@ target_link_libraries(raycaster_scene_generators PUBLIC raycaster_host
 add_executable(make_scene make_scene.cpp)
 target_link_libraries(make_scene PRIVATE raycaster_scene_generators)
 
+# The Embree baseline of issue 8, where Debian's libembree-dev (3.13) is installed. Built by
+# the project's compiler with the flags the OpenMP baseline uses, so its shading loops
+# vectorise; Embree's own traversal is Embree's.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  find_package(OpenMP REQUIRED)
+  add_library(raycaster_embree_baseline STATIC embree_baseline.cpp)
+  target_link_libraries(raycaster_embree_baseline PUBLIC raycaster_host embree
+                        PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_options(raycaster_embree_baseline PRIVATE -O3 -march=native -fno-math-errno
+                                                           -fno-trapping-math)
+  message(STATUS "Embree ${embree_VERSION}: building the Embree baseline")
+else()
+  message(STATUS "Embree 3 not found: no Embree baseline (install libembree-dev)")
+endif()
+
 # The OpenMP + SIMD baseline, built the way the issue names (-O3 -march=native -fopenmp,
 # plus -fno-math-errno, which changes no result but lets sqrt vectorise). It is compiled
 # by clang when there is one: GCC 12 leaves half of its simd loops scalar (masked loads and

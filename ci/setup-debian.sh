@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libstb-dev
   xvfb xdotool x11-utils
   clang libclang-rt-14-dev libomp-14-dev
+  libembree-dev
 )
 
 missing=()
