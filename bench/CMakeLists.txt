@@ -69,5 +69,26 @@ if(RAYCASTER_BUILD_TESTS)
   set_tests_properties(render_bench_smoke PROPERTIES TIMEOUT 300)
 endif()
 
+# Frame time against sphere count, ours and Embree's side by side (issue 8).
+add_executable(many_spheres_bench many_spheres_bench.cpp)
+target_link_libraries(many_spheres_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+if(TARGET raycaster_embree_baseline)
+  target_link_libraries(many_spheres_bench PRIVATE raycaster_embree_baseline)
+  target_compile_definitions(many_spheres_bench PRIVATE RAYCASTER_HAVE_EMBREE=1)
+endif()
+if(RAYCASTER_BUILD_TESTS)
+  # Both sides of one small case; a filter that matches nothing or a skipped case fails.
+  add_test(NAME many_spheres_bench_smoke
+           COMMAND many_spheres_bench --benchmark_filter=^\(ours|embree\)/field/3/1920x1080/
+                   --benchmark_min_time=0.01)
+  set(SMOKE_SIDES "ours/field/3/1920x1080")
+  if(TARGET raycaster_embree_baseline)
+    set(SMOKE_SIDES "embree/field/3/1920x1080.*Mrays_per_s.*ours/field|ours/field/3/1920x1080.*Mrays_per_s.*embree/field")
+  endif()
+  set_tests_properties(many_spheres_bench_smoke PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "${SMOKE_SIDES}"
+                       FAIL_REGULAR_EXPRESSION "Failed to match;ERROR OCCURRED")
+endif()
+
 add_executable(fp32_peak fp32_peak.cpp)
 target_link_libraries(fp32_peak PRIVATE raycaster_host benchmark::benchmark)
