@@ -1,5 +1,30 @@
 find_package(benchmark REQUIRED)
 
+# Seeded many-sphere scenes (issue 8) for the benchmarks, the tests and make_scene.
+add_library(raycaster_scene_generators STATIC scene_generators.cpp scene_parts.cpp sphereflake.cpp
+                                              scene_json.cpp)
+target_link_libraries(raycaster_scene_generators PUBLIC raycaster_host
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(make_scene make_scene.cpp)
+target_link_libraries(make_scene PRIVATE raycaster_scene_generators)
+
+# The Embree baseline of issue 8, where Debian's libembree-dev (3.13) is installed. Built by
+# the project's compiler with the flags the OpenMP baseline uses, so its shading loops
+# vectorise; Embree's own traversal is Embree's.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  find_package(OpenMP REQUIRED)
+  add_library(raycaster_embree_baseline STATIC embree_baseline.cpp)
+  target_link_libraries(raycaster_embree_baseline PUBLIC raycaster_host embree
+                        PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_options(raycaster_embree_baseline PRIVATE -O3 -march=native -fno-math-errno
+                                                           -fno-trapping-math)
+  message(STATUS "Embree ${embree_VERSION}: building the Embree baseline")
+else()
+  message(STATUS "Embree 3 not found: no Embree baseline (install libembree-dev)")
+endif()
+
 # The OpenMP + SIMD baseline, built the way the issue names (-O3 -march=native -fopenmp,
 # plus -fno-math-errno, which changes no result but lets sqrt vectorise). It is compiled
 # by clang when there is one: GCC 12 leaves half of its simd loops scalar (masked loads and
@@ -42,6 +67,27 @@ if(RAYCASTER_BUILD_TESTS)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_filter=512x512 --benchmark_min_time=0.01)
   set_tests_properties(render_bench_smoke PROPERTIES TIMEOUT 300)
+endif()
+
+# Frame time against sphere count, ours and Embree's side by side (issue 8).
+add_executable(many_spheres_bench many_spheres_bench.cpp)
+target_link_libraries(many_spheres_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+if(TARGET raycaster_embree_baseline)
+  target_link_libraries(many_spheres_bench PRIVATE raycaster_embree_baseline)
+  target_compile_definitions(many_spheres_bench PRIVATE RAYCASTER_HAVE_EMBREE=1)
+endif()
+if(RAYCASTER_BUILD_TESTS)
+  # Both sides of one small case; a filter that matches nothing or a skipped case fails.
+  add_test(NAME many_spheres_bench_smoke
+           COMMAND many_spheres_bench --benchmark_filter=^\(ours|embree\)/field/3/1920x1080/
+                   --benchmark_min_time=0.01)
+  set(SMOKE_SIDES "ours/field/3/1920x1080")
+  if(TARGET raycaster_embree_baseline)
+    set(SMOKE_SIDES "embree/field/3/1920x1080.*Mrays_per_s.*ours/field|ours/field/3/1920x1080.*Mrays_per_s.*embree/field")
+  endif()
+  set_tests_properties(many_spheres_bench_smoke PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "${SMOKE_SIDES}"
+                       FAIL_REGULAR_EXPRESSION "Failed to match;ERROR OCCURRED")
 endif()
 
 add_executable(fp32_peak fp32_peak.cpp)
