@@ -1,8 +1,10 @@
 // Frame time against sphere count (issue 8): our renderer and the Embree baseline side by
 // side on the generated scenes of bench/scene_generators.h, at 1920x1080 and 3840x2160.
-// Names: ours|embree / field|stack|sphereflake|clutter / count or level / WxH, for example
-// ours/field/1000/1920x1080 or embree/sphereflake/4/3840x2160; pick with --benchmark_filter.
-// Counters: Mrays_per_s, spheres, and for Embree build_ms (its BVH build).
+// Names: ours|ours_all_spheres|embree / field|stack|sphereflake|clutter / count or level / WxH, for
+// example ours/field/1000/1920x1080 or embree/sphereflake/4/3840x2160; pick with
+// --benchmark_filter. ours is the default renderer, ours_all_spheres the all-spheres loop
+// (TileMode::Never). Counters: Mrays_per_s, spheres; for ours binning_ms, tests_per_pixel and
+// tiled; for Embree build_ms (its BVH build).
 //
 // A frame estimated (from a 1/64-size probe frame) to take longer than --max_frame_seconds
 // (default 30) is skipped with a message, so the all-spheres loop does not spend minutes on
@@ -43,8 +45,8 @@ struct Size {
 const Size kSizes[] = {{1920, 1080}, {3840, 2160}};
 
 constexpr unsigned kClutterSeed = 7;
-constexpr int kProbeDivisor = 8; // the probe frame is 1/8 of each side
-double g_max_frame_seconds = 30; // --max_frame_seconds
+constexpr int kProbeDivisor = 8;               // the probe frame is 1/8 of each side
+constexpr double kDefaultMaxFrameSeconds = 30; // --max_frame_seconds
 
 // A scene of the benchmark, generated, and its renderers built, on first use only, so that
 // a filtered run pays for nothing else; shared by both sizes.
@@ -64,12 +66,17 @@ public:
         return *scene_;
     }
 
-    Renderer& ours()
+    // The default renderer (tile lists where the cost rule takes them), or with `mode`.
+    Renderer& ours(TileMode mode)
     {
         static const cl::Device device = selectDevice(DeviceRequest{}).device;
-        if (!ours_)
-            ours_ = std::make_unique<Renderer>(device, scene());
-        return *ours_;
+        auto& slot = mode == TileMode::Never ? all_spheres_ : ours_;
+        if (!slot) {
+            RendererOptions options;
+            options.tiles = mode;
+            slot = std::make_unique<Renderer>(device, scene(), options);
+        }
+        return *slot;
     }
 
 #ifdef RAYCASTER_HAVE_EMBREE
@@ -85,7 +92,7 @@ private:
     std::string name_;
     std::function<Scene()> make_;
     std::optional<Scene> scene_;
-    std::unique_ptr<Renderer> ours_;
+    std::unique_ptr<Renderer> ours_, all_spheres_;
 #ifdef RAYCASTER_HAVE_EMBREE
     std::unique_ptr<EmbreeBaseline> embree_;
 #endif
@@ -97,6 +104,7 @@ std::vector<std::shared_ptr<BenchScene>> benchScenes()
     auto add = [&](std::string name, std::function<Scene()> make) {
         out.push_back(std::make_shared<BenchScene>(std::move(name), std::move(make)));
     };
+    add("as4", [] { return as4Scene(); });
     for (int n : {3, 10, 100, 1000, 10000, 100000})
         add("field/" + std::to_string(n), [n] { return scenes::sphereField(n); });
     add("stack/1000", [] { return scenes::depthStack(1000); });
@@ -122,13 +130,14 @@ double estimatedFrameSeconds(const RenderFrame& render, Size size)
     return seconds * (double(size.width) * size.height) / (double(w) * h);
 }
 
-void timeFrames(benchmark::State& state, const RenderFrame& render, Size size, std::size_t spheres)
+void timeFrames(benchmark::State& state, const RenderFrame& render, Size size, std::size_t spheres,
+                double max_seconds)
 {
     const double estimate = estimatedFrameSeconds(render, size);
-    if (estimate > g_max_frame_seconds) {
+    if (estimate > max_seconds) {
         std::ostringstream why;
         why << std::setprecision(3) << "skipped: about " << estimate
-            << " s a frame, over --max_frame_seconds=" << g_max_frame_seconds;
+            << " s a frame, over --max_frame_seconds=" << max_seconds;
         state.SkipWithError(why.str().c_str());
         return;
     }
@@ -144,39 +153,52 @@ void timeFrames(benchmark::State& state, const RenderFrame& render, Size size, s
     state.counters["spheres"] = double(spheres);
 }
 
-void oursFrame(benchmark::State& state, BenchScene& s, Size size)
+// Counters beyond timeFrames': whether the frame walked tile lists, the binning's host
+// time (once per camera and size, not per frame), and the spheres a pixel tests on average.
+void oursFrame(benchmark::State& state, BenchScene& s, Size size, TileMode mode, double max_seconds)
 {
-    Renderer& renderer = s.ours();
+    Renderer& renderer = s.ours(mode);
     timeFrames(
         state, [&](int w, int h, Image& out) { renderer.render(w, h, out); }, size,
-        s.scene().spheres.size());
+        s.scene().spheres.size(), max_seconds);
+    const TilingStats& t = renderer.tiling();
+    state.counters["tiled"] = t.tiled ? 1 : 0;
+    state.counters["binning_ms"] = t.binning_ms;
+    state.counters["tests_per_pixel"] =
+        t.tiles ? t.mean_list_per_pixel : double(s.scene().spheres.size());
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
-void embreeFrame(benchmark::State& state, BenchScene& s, Size size)
+void embreeFrame(benchmark::State& state, BenchScene& s, Size size, double max_seconds)
 {
     const EmbreeBaseline& embree = s.embree();
     timeFrames(
         state, [&](int w, int h, Image& out) { embree.render(w, h, out); }, size,
-        s.scene().spheres.size());
+        s.scene().spheres.size(), max_seconds);
     state.counters["build_ms"] = embree.buildMilliseconds();
 }
 #endif
 
-void registerAll()
+void registerAll(double max_seconds)
 {
     for (const auto& s : benchScenes())
         for (const Size& size : kSizes) {
             const std::string suffix = "/" + s->name() + "/" + size.name();
             benchmark::RegisterBenchmark(
                 ("ours" + suffix).c_str(),
-                [s, size](benchmark::State& st) { oursFrame(st, *s, size); })
+                [=](benchmark::State& st) { oursFrame(st, *s, size, TileMode::Auto, max_seconds); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            benchmark::RegisterBenchmark(("ours_all_spheres" + suffix).c_str(),
+                                         [=](benchmark::State& st) {
+                                             oursFrame(st, *s, size, TileMode::Never, max_seconds);
+                                         })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
 #ifdef RAYCASTER_HAVE_EMBREE
             benchmark::RegisterBenchmark(
                 ("embree" + suffix).c_str(),
-                [s, size](benchmark::State& st) { embreeFrame(st, *s, size); })
+                [=](benchmark::State& st) { embreeFrame(st, *s, size, max_seconds); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
 #endif
@@ -184,17 +206,19 @@ void registerAll()
 }
 
 // Takes --max_frame_seconds=S out of argv (Google Benchmark refuses flags it does not know).
-void takeOwnFlags(int& argc, char** argv)
+double takeOwnFlags(int& argc, char** argv)
 {
+    double max_seconds = kDefaultMaxFrameSeconds;
     const char* kFlag = "--max_frame_seconds=";
     int kept = 1;
     for (int k = 1; k < argc; ++k) {
         if (std::strncmp(argv[k], kFlag, std::strlen(kFlag)) == 0)
-            g_max_frame_seconds = std::atof(argv[k] + std::strlen(kFlag));
+            max_seconds = std::atof(argv[k] + std::strlen(kFlag));
         else
             argv[kept++] = argv[k];
     }
     argc = kept;
+    return max_seconds;
 }
 
 } // namespace
@@ -202,11 +226,11 @@ void takeOwnFlags(int& argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    rc::bench::takeOwnFlags(argc, argv);
+    const double max_frame_seconds = rc::bench::takeOwnFlags(argc, argv);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 1;
-    rc::bench::registerAll();
+    rc::bench::registerAll(max_frame_seconds);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

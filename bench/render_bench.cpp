@@ -100,9 +100,13 @@ void registerKernels()
         for (unsigned d = 0; d < devices.size(); ++d) {
             const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
                                             std::to_string(p) + "." + std::to_string(d);
-            std::vector<Variant> variants{{"precise", {KernelArithmetic::Float, 0}},
-                                          {"precise_scalar", {KernelArithmetic::Float, 1}},
-                                          {"fast", {KernelArithmetic::FastFloat, 0}}};
+            // "precise" is the default (tile lists where the cost rule takes them);
+            // "precise_all_spheres" is the all-spheres loop, to show what the lists buy.
+            std::vector<Variant> variants{
+                {"precise", {KernelArithmetic::Float, 0}},
+                {"precise_all_spheres", {KernelArithmetic::Float, 0, TileMode::Never}},
+                {"precise_scalar", {KernelArithmetic::Float, 1}},
+                {"fast", {KernelArithmetic::FastFloat, 0}}};
             if (deviceSupportsDouble(devices[d]))
                 variants.push_back({"double", {KernelArithmetic::Double, 0}});
             for (const auto& v : variants) {

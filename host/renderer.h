@@ -33,8 +33,8 @@ struct RendererOptions {
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
 };
 
-// The most list entries (8 bytes each) a frame's tile lists may hold: 1 GiB.
-inline constexpr std::size_t kMaxTileEntries = std::size_t(1) << 27;
+// The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.
+inline constexpr std::size_t kMaxTileEntries = std::size_t(1) << 26;
 
 // What the last binning found, for the log and the benchmarks.
 struct TilingStats {

@@ -4,10 +4,12 @@
 #include "host/tile_cone_tree.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <thread>
 
 namespace rc {
 
@@ -82,16 +84,11 @@ bool mayTouch(const ViewCone& cone, const SphereBound& b)
            cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
 }
 
-// Calls visit(tile index) for every tile the sphere may touch.
+// Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
 template <class Visit>
 void forEachTouchedTile(const TileConeTree& tree, const TileGrid& grid, const SphereBound& b,
                         std::vector<int>& stack, Visit visit)
 {
-    if (b.everywhere) {
-        for (std::size_t t = 0; t < grid.tileCount(); ++t)
-            visit(t);
-        return;
-    }
     const auto& nodes = tree.nodes();
     stack.assign(1, 0);
     while (!stack.empty()) {
@@ -165,9 +162,84 @@ double rayAngularMargin(const Camera& c, const BinningTolerance& tolerance)
     return std::isfinite(margin) ? std::max(margin, kMinAngularMargin) : HUGE_VAL;
 }
 
+namespace {
+
+// One sphere's entry before the lists are laid out: its tile (or kEveryTile) and index.
+struct TouchedTile {
+    std::uint32_t tile;
+    std::uint32_t sphere;
+};
+constexpr std::uint32_t kEveryTile = std::numeric_limits<std::uint32_t>::max();
+constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
+
+// Finds the tiles of order[begin, end), in that order, adding to `total`; stops early
+// once `total` passes `max_entries` (the caller then refuses the scene).
+std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& grid,
+                                      const std::vector<SphereBound>& bounds,
+                                      const std::uint32_t* begin, const std::uint32_t* end,
+                                      std::size_t max_entries, std::atomic<std::size_t>& total)
+{
+    std::vector<TouchedTile> out;
+    std::vector<int> stack;
+    for (const std::uint32_t* k = begin; k != end; ++k) {
+        const SphereBound& b = bounds[*k];
+        std::size_t added = 0;
+        if (b.everywhere) {
+            out.push_back({kEveryTile, *k});
+            added = grid.tileCount();
+        } else {
+            forEachTouchedTile(tree, grid, b, stack, [&](std::size_t t) {
+                out.push_back({std::uint32_t(t), *k});
+                ++added;
+            });
+        }
+        if (total.fetch_add(added) + added > max_entries)
+            break;
+    }
+    return out;
+}
+
+// The spheres' touched tiles, front to back, found by one worker per slice of `order`.
+std::vector<std::vector<TouchedTile>> touchedTilesInParallel(
+    const TileConeTree& tree, const TileGrid& grid, const std::vector<SphereBound>& bounds,
+    const std::vector<std::uint32_t>& order, std::size_t max_entries, std::size_t& total)
+{
+    const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t workers =
+        std::clamp<std::size_t>(order.size() / kSpheresPerWorker, 1, hardware);
+    std::vector<std::vector<TouchedTile>> slices(workers);
+    std::atomic<std::size_t> shared_total{0};
+    std::vector<std::thread> threads;
+    const std::size_t per = (order.size() + workers - 1) / workers;
+    for (std::size_t w = 0; w < workers; ++w) {
+        const std::uint32_t* begin = order.data() + std::min(order.size(), w * per);
+        const std::uint32_t* end = order.data() + std::min(order.size(), (w + 1) * per);
+        threads.emplace_back([&, w, begin, end] {
+            slices[w] = touchedTiles(tree, grid, bounds, begin, end, max_entries, shared_total);
+        });
+    }
+    for (auto& t : threads)
+        t.join();
+    total = shared_total;
+    return slices;
+}
+
+template <class Visit> void forEachTile(const TouchedTile& touched, std::size_t tiles, Visit visit)
+{
+    if (touched.tile != kEveryTile) {
+        visit(touched.tile);
+        return;
+    }
+    for (std::size_t t = 0; t < tiles; ++t)
+        visit(t);
+}
+
+} // namespace
+
 TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
                      std::size_t max_entries)
 {
+    max_entries = std::min<std::size_t>(max_entries, std::numeric_limits<std::uint32_t>::max());
     const TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
     std::vector<SphereBound> bounds;
     bounds.reserve(scene.spheres.size());
@@ -175,33 +247,29 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
         bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
     const std::vector<std::uint32_t> order = frontToBack(bounds);
 
+    std::size_t total = 0;
+    const auto slices = touchedTilesInParallel(tree, grid, bounds, order, max_entries, total);
+    if (total > max_entries)
+        refuseTooManyEntries(grid, max_entries);
+
     TileLists lists;
     lists.grid = grid;
     const std::size_t tiles = grid.tileCount();
     std::vector<std::uint32_t> counts(tiles, 0);
-    std::vector<int> stack;
-    std::size_t total = 0;
-    for (const std::uint32_t k : order) {
-        if (bounds[k].everywhere && total + tiles > max_entries)
-            refuseTooManyEntries(grid, max_entries);
-        forEachTouchedTile(tree, grid, bounds[k], stack, [&](std::size_t t) {
-            ++counts[t];
-            ++total;
-        });
-        if (total > max_entries)
-            refuseTooManyEntries(grid, max_entries);
-    }
-
+    for (const auto& slice : slices)
+        for (const TouchedTile& touched : slice)
+            forEachTile(touched, tiles, [&](std::size_t t) { ++counts[t]; });
     lists.offsets.resize(tiles + 1);
     lists.offsets[0] = 0;
     for (std::size_t t = 0; t < tiles; ++t)
         lists.offsets[t + 1] = lists.offsets[t] + counts[t];
     lists.entries.resize(total);
     std::vector<std::uint32_t> cursor(lists.offsets.begin(), lists.offsets.end() - 1);
-    for (const std::uint32_t k : order)
-        forEachTouchedTile(tree, grid, bounds[k], stack, [&](std::size_t t) {
-            lists.entries[cursor[t]++] = {k, bounds[k].nearest_t};
-        });
+    for (const auto& slice : slices)
+        for (const TouchedTile& touched : slice)
+            forEachTile(touched, tiles, [&](std::size_t t) {
+                lists.entries[cursor[t]++] = {touched.sphere, bounds[touched.sphere].nearest_t};
+            });
 
     for (int ty = 0; ty < grid.rows; ++ty)
         for (int tx = 0; tx < grid.columns; ++tx)

@@ -22,7 +22,8 @@ Vec3 viewportPoint(const Camera& c, double u, double v)
 } // namespace
 
 TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin)
-    : grid_(grid), margin_(angular_margin)
+    : grid_(grid), cos_margin_(std::cos(std::min(angular_margin, kRightAngle))),
+      sin_margin_(std::sin(std::min(angular_margin, kRightAngle)))
 {
     const int nx = grid.columns + 1, ny = grid.rows + 1;
     corners_.resize(std::size_t(nx) * ny);
@@ -68,13 +69,13 @@ ViewCone TileConeTree::coneOver(int x0, int y0, int x1, int y1) const
     double min_cos = 1;
     for (const Vec3& c : corners)
         min_cos = std::min(min_cos, dot(cone.axis, c));
-    const double half = std::acos(std::clamp(min_cos, -1.0, 1.0)) + margin_;
-    if (half >= kRightAngle) {
+    // widen by the margin: cos and sin of (half-angle + margin), without trigonometry
+    const double cos_half = std::clamp(min_cos, -1.0, 1.0);
+    const double sin_half = std::sqrt(1 - cos_half * cos_half);
+    cone.cos_half = cos_half * cos_margin_ - sin_half * sin_margin_;
+    cone.sin_half = sin_half * cos_margin_ + cos_half * sin_margin_;
+    if (cone.cos_half <= 0) // 90 degrees or more: not a convex cone
         cone.unbounded = true;
-        return cone;
-    }
-    cone.cos_half = std::cos(half);
-    cone.sin_half = std::sin(half);
     return cone;
 }
 

@@ -49,8 +49,8 @@ private:
     Vec3 cornerDirection(int boundary_x, int boundary_y) const;
 
     TileGrid grid_;
-    double margin_;
-    std::vector<Vec3> corners_; // unit ray directions at tile-edge grid points
+    double cos_margin_, sin_margin_; // of the angular margin
+    std::vector<Vec3> corners_;      // unit ray directions at tile-edge grid points
     std::vector<TileConeNode> nodes_;
 };
 

@@ -100,5 +100,11 @@ vreal poly_exp2(vreal y)
 vreal specular_power(vreal cos_angle, vreal k)
 {
     const vreal x = fmax(cos_angle, (vreal)(0));
-    return select(RC_POW_EXP2(k * RC_POW_LOG2(x)), (vreal)(1), (vmask)(k == (vreal)(0)));
+    const vmask k_zero = (vmask)(k == (vreal)(0));
+    /* Where no lane faces the reflection (x = 0) and none has k = 0, every lane's power is
+     * exactly 0: a uniform branch skips the log and the exponential, which most of a
+     * sphere's pixels need for at least one of the lights. */
+    if (!RC_ANY((vmask)(x > (vreal)(0)) | k_zero))
+        return (vreal)(0);
+    return select(RC_POW_EXP2(k * RC_POW_LOG2(x)), (vreal)(1), k_zero);
 }
