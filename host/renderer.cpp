@@ -60,6 +60,8 @@ unsigned roundUp(unsigned value, unsigned multiple)
 
 constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
 constexpr unsigned kCpuGroupHeight = 1;
+constexpr unsigned kScalarGroupWidth = 16; // work-items, one pixel each
+constexpr unsigned kScalarGroupHeight = 8;
 
 // The cost rule of TileMode::Auto. A pixel's work is roughly proportional to the spheres
 // it tests, and a tested sphere costs about the same in both kernels (the list walk adds
@@ -258,23 +260,42 @@ void Renderer::readPadded(Image& out)
                                  out.rgba.data());
 }
 
-// On a CPU device (lanes > 1) the work-group is fixed, so that PoCL compiles one
-// work-group function for every image size (about 150 ms each time it meets a new
-// local size; a resizing window would pay it per size) and the global size is padded
-// to it; the kernel skips work-items past the image. Measured at 512x512 and 3840x2160,
-// 8x1 is as fast as PoCL's own choice. GPUs keep the driver's choice.
+// The launch shape. On a CPU device (lanes > 1) the work-group is fixed, so that PoCL
+// compiles one work-group function for every image size (about 150 ms each time it
+// meets a new local size; a resizing window would pay it per size) and the global size
+// is padded to it; the kernel skips work-items past the image. Measured at 512x512 and
+// 3840x2160, 8x1 is as fast as PoCL's own choice. Scalar work-items (GPUs) get 16x8
+// groups, which lie inside one tile of the default 16x16, so a group walks one list;
+// either shape only where the kernel's CL_KERNEL_WORK_GROUP_SIZE allows it, else the
+// driver's choice.
+cl::NDRange Renderer::workGroupShape(const cl::Kernel& kernel) const
+{
+    const std::size_t most = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);
+    if (config_.lanes > 1)
+        return most >= kCpuGroupWidth * kCpuGroupHeight
+                   ? cl::NDRange(kCpuGroupWidth, kCpuGroupHeight)
+                   : cl::NullRange;
+    const TileSize tile = options_.tile_size;
+    const bool inside_tiles =
+        tile.width % kScalarGroupWidth == 0 && tile.height % kScalarGroupHeight == 0;
+    return inside_tiles && most >= kScalarGroupWidth * kScalarGroupHeight
+               ? cl::NDRange(kScalarGroupWidth, kScalarGroupHeight)
+               : cl::NullRange;
+}
+
 void Renderer::enqueueFrame(unsigned height)
 {
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;
-    if (config_.lanes == 1) {
+    const cl::NDRange local = workGroupShape(kernel);
+    if (local.dimensions() == 0) {
         queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
                                     cl::NullRange);
         return;
     }
-    const cl::NDRange global(roundUp(columns, kCpuGroupWidth), roundUp(height, kCpuGroupHeight));
-    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, global,
-                                cl::NDRange(kCpuGroupWidth, kCpuGroupHeight));
+    const cl::NDRange global(roundUp(columns, unsigned(local[0])),
+                             roundUp(height, unsigned(local[1])));
+    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, global, local);
 }
 
 void Renderer::render(int width, int height, Image& out)

@@ -69,6 +69,7 @@ private:
     void readBound(Image& out);
     void readPadded(Image& out);
     void enqueueFrame(unsigned height);
+    cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
     void setFrameArgs(int width, int height);
     void setPixelsArg();
     void prepareTiles();

@@ -27,6 +27,8 @@ target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE
 if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench/
   raycaster_gtest(scene_generators_test scene_generators_test.cpp)
   target_link_libraries(scene_generators_test PRIVATE raycaster_scene_generators)
+  raycaster_gtest(tile_kernel_scenes_test tile_kernel_scenes_test.cpp)
+  target_link_libraries(tile_kernel_scenes_test PRIVATE raycaster_scene_generators)
   find_package(embree 3 QUIET)
   if(embree_FOUND)
     raycaster_gtest(embree_baseline_test embree_baseline_test.cpp)
