@@ -66,11 +66,15 @@ const std::map<std::string, DeviceKind> kDeviceKinds{
 const std::map<std::string, Precision> kPrecisions{
     {"precise", Precision::Precise}, {"fast", Precision::Fast}, {"double", Precision::Double}};
 
+const std::map<std::string, TileMode> kTileModes{
+    {"auto", TileMode::Auto}, {"on", TileMode::Always}, {"off", TileMode::Never}};
+
 // What CLI11 fills in before it is turned into a CommandLine.
 struct RawWords {
     std::optional<unsigned> platform, device;
     std::optional<std::string> kind;
     std::string precision = "precise";
+    std::string tiles = "auto";
 };
 
 void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
@@ -99,6 +103,11 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
                    "precise: float, and fp64 where the scene is beyond float; fast: native "
                    "functions and textbook roots; double: fp64 throughout")
         ->transform(oneOf(kPrecisions))
+        ->capture_default_str();
+    app.add_option("--tiles", raw.tiles,
+                   "per-tile sphere lists: auto (where they cut the work), on, or off (every "
+                   "sphere at every pixel)")
+        ->transform(oneOf(kTileModes))
         ->capture_default_str();
     app.add_option("--lanes", o.lanes,
                    "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
@@ -141,6 +150,7 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
     o.device.device = raw.device;
     o.device.kind = raw.kind ? kDeviceKinds.at(*raw.kind) : DeviceKind::Default;
     o.precision = kPrecisions.at(raw.precision);
+    o.tiles = kTileModes.at(raw.tiles);
     if (o.output && !o.headless)
         throw UsageError("--output needs --headless (in the window, press s to save)");
     if (o.frames != 1 && !o.headless)

@@ -4,6 +4,7 @@
 #include "host/device.h"
 #include "host/image_limits.h"
 #include "host/precision.h"
+#include "host/tile_mode.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -26,6 +27,7 @@ struct CommandLine {
     int frames = 1;
     Precision precision = Precision::Precise;
     unsigned lanes = 0; // 0: the device's preferred vector width
+    TileMode tiles = TileMode::Auto;
     DeviceRequest device;
     bool list_devices = false;
 };

@@ -32,6 +32,18 @@ void checkWritableFolder(const std::filesystem::path& file)
         throw RuntimeFailure("cannot write " + file.string() + ": it is a folder");
 }
 
+// What the frames walked: the tile lists (and what they cost) or every sphere.
+void logTiling(const TilingStats& t, std::ostream& log)
+{
+    log << "raycaster: ";
+    if (t.tiled)
+        log << "tile lists: " << t.tiles << " tiles, " << std::setprecision(3)
+            << t.mean_list_per_pixel << " spheres tested per pixel, binning " << t.binning_ms
+            << " ms\n";
+    else
+        log << "every sphere at every pixel (no tile lists)\n";
+}
+
 } // namespace
 
 void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& log)
@@ -61,6 +73,7 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
         log << "raycaster: " << width << "x" << height << ", " << options.frames
             << " frames, median " << std::fixed << std::setprecision(3) << ms << " ms/frame ("
             << std::setprecision(1) << mrays << " Mrays/s)\n";
+        logTiling(renderer.tiling(), log);
     }
 
     std::filesystem::path written;

@@ -39,7 +39,7 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
         options.precision, setup.scene, setup.width, setup.height, d.choice.device);
     if (!arithmetic.note.empty())
         log << "raycaster: " << arithmetic.note << std::endl;
-    d.renderer = {arithmetic.arithmetic, options.lanes};
+    d.renderer = {arithmetic.arithmetic, options.lanes, options.tiles};
     return d;
 }
 

@@ -302,13 +302,13 @@ void Renderer::render(int width, int height, Image& out)
 {
     if (width != width_ || height != height_)
         allocateFor(width, height);
+    if (tiles_stale_) // before the frame's memory, so lists that do not fit fail fast
+        prepareTiles();
     if (out.width != width || out.height != height)
         out = Image(width, height);
     const bool in_place = row_pitch_ == unsigned(width);
     if (in_place)
         bindFrame(out);
-    if (tiles_stale_)
-        prepareTiles();
 
     enqueueFrame(unsigned(height));
     if (in_place)

@@ -9,18 +9,12 @@
 #include "host/scene.h"
 #include "host/tile_binning.h"
 #include "host/tile_grid.h"
+#include "host/tile_mode.h"
 
 #include <cstddef>
 #include <string>
 
 namespace rc {
-
-// Whether a frame walks per-tile sphere lists or tests every sphere at every pixel.
-enum class TileMode {
-    Auto,   // the lists where the cost rule (renderer.cpp) says they pay, else every sphere
-    Always, // the lists; a scene whose lists do not fit is refused
-    Never,  // every sphere at every pixel
-};
 
 inline constexpr TileSize kDefaultTileSize{16, 16};
 
