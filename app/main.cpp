@@ -5,6 +5,7 @@
 #include "host/errors.h"
 #include "host/headless_run.h"
 #include "host/opencl.h"
+#include "host/signal_cleanup.h"
 #include "viewer/viewer.h"
 
 #include <iostream>
@@ -12,6 +13,7 @@
 
 int main(int argc, char** argv)
 {
+    rc::installSignalCleanup(); // Ctrl-C during a write must not leave its temporary file
     try {
         const rc::ParsedCommandLine parsed = rc::parseCommandLine(argc, argv, std::cout);
         if (parsed.exit_now)

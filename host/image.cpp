@@ -1,6 +1,7 @@
 #include "host/image.h"
 
 #include "host/errors.h"
+#include "host/signal_cleanup.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <random>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -26,7 +28,10 @@ namespace rc {
 namespace {
 
 constexpr int kRgbChannels = 3;
-constexpr mode_t kFileMode = 0644; // rw-r--r--, like any file the user writes
+constexpr mode_t kNewFileMode = 0666;     // less the umask, like any file the user creates
+constexpr mode_t kPermissionBits = 07777; // what a replaced file keeps
+constexpr int kTemporaryRandomChars = 8;
+constexpr int kTemporaryNameAttempts = 100;
 
 std::string lowercase(std::string s)
 {
@@ -49,17 +54,37 @@ std::vector<std::uint8_t> topDownRgb(const Image& image)
     return rgb;
 }
 
-// A file descriptor that is closed (and its file removed) unless committed.
+// A short name beside `target` that no other file has yet: ".raycaster-XXXXXXXX.tmp",
+// whatever the target's length, so a target name of up to NAME_MAX bytes still works.
+std::filesystem::path temporaryNameBeside(const std::filesystem::path& target)
+{
+    static const char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    static std::mt19937_64 random{std::random_device{}()};
+    std::string name = ".raycaster-";
+    for (int i = 0; i < kTemporaryRandomChars; ++i)
+        name += kAlphabet[random() % (sizeof kAlphabet - 1)];
+    return target.parent_path() / (name + ".tmp");
+}
+
+// A file descriptor that is closed (and its file removed) unless committed. While it
+// exists, a fatal signal removes the file too (host/signal_cleanup.h).
 class TemporaryFile {
 public:
     explicit TemporaryFile(const std::filesystem::path& target)
-        : path_(target.parent_path() / ("." + target.filename().string() + ".XXXXXX"))
     {
-        std::string name = path_.string();
-        fd_ = ::mkstemp(name.data());
-        if (fd_ < 0)
-            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
-        path_ = name;
+        for (int attempt = 0; fd_ < 0 && attempt < kTemporaryNameAttempts; ++attempt) {
+            path_ = temporaryNameBeside(target);
+            registerTemporaryFile(path_); // before it exists: a signal now unlinks nothing
+            // the umask applies to kNewFileMode, as for any file the user creates
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
+            if (fd_ < 0 && errno != EEXIST)
+                break;
+        }
+        if (fd_ < 0) {
+            const int error = errno;
+            unregisterTemporaryFile();
+            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(error));
+        }
     }
     TemporaryFile(const TemporaryFile&) = delete;
     TemporaryFile& operator=(const TemporaryFile&) = delete;
@@ -69,6 +94,7 @@ public:
             ::close(fd_);
         if (!committed_)
             ::unlink(path_.c_str());
+        unregisterTemporaryFile();
     }
 
     void append(const void* data, int size)
@@ -90,21 +116,24 @@ public:
 
     // Flushes and moves the file to `target`. With `overwrite` false an existing target
     // is left alone and false returned (link() refuses to replace, so no check can race).
+    // A replaced file's permission bits are kept.
     bool commit(const std::filesystem::path& target, bool overwrite)
     {
         if (failed_)
             throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(error_));
+        if (overwrite)
+            keepModeOf(target);
         const bool flushed = ::fsync(fd_) == 0;
         const bool closed = ::close(fd_) == 0;
         fd_ = -1;
         if (!flushed || !closed)
             throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
-        ::chmod(path_.c_str(), kFileMode);
         if (overwrite) {
             if (::rename(path_.c_str(), target.c_str()) != 0)
                 throw RuntimeFailure("cannot write " + target.string() + ": " +
                                      std::strerror(errno));
             committed_ = true; // renamed: nothing left to remove
+            unregisterTemporaryFile();
             return true;
         }
         // linked: the destructor removes the temporary name, the target keeps the data
@@ -116,6 +145,13 @@ public:
     }
 
 private:
+    void keepModeOf(const std::filesystem::path& target)
+    {
+        struct stat existing {};
+        if (::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
+            ::fchmod(fd_, existing.st_mode & kPermissionBits);
+    }
+
     std::filesystem::path path_;
     int fd_ = -1;
     bool committed_ = false;

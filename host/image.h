@@ -43,7 +43,9 @@ enum class ImageFormat { Bmp, Png };
 ImageFormat imageFormatFor(const std::filesystem::path& path);
 
 // Writes `image` to `path` atomically: into a temporary file in the same folder, then
-// renamed into place, so a failure leaves no partial file. BMP is 24-bit, rows bottom-up.
+// renamed into place, so a failure leaves no partial file (nor does a fatal signal, once
+// installSignalCleanup() has run). A new file gets 0666 less the umask; a replaced file
+// keeps its permission bits. BMP is 24-bit, rows bottom-up.
 // Throws RuntimeFailure naming the path and the reason.
 void writeImage(const std::filesystem::path& path, const Image& image);
 

@@ -10,11 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -76,6 +80,34 @@ protected:
                 << "'" << args << "': message lacks '" << m << "':\n"
                 << o.err;
         EXPECT_TRUE(workFiles().empty()) << args << " left a file";
+    }
+
+    // Starts the program in folder_/work with its output discarded; returns its pid.
+    pid_t start(const std::vector<std::string>& args) const
+    {
+        const pid_t child = ::fork();
+        if (child != 0)
+            return child;
+        std::vector<char*> argv{const_cast<char*>(RAYCASTER_EXE)};
+        for (const auto& a : args)
+            argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        const int null = ::open("/dev/null", O_RDWR);
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+        std::signal(SIGINT, SIG_DFL); // a background shell may have set it to "ignore"
+        if (::chdir((folder_ / "work").c_str()) == 0)
+            ::execv(RAYCASTER_EXE, argv.data());
+        ::_exit(127);
+    }
+
+    // Whether folder_/work holds a file whose name starts with a dot (a temporary).
+    bool hasHiddenFile() const
+    {
+        for (const auto& name : workFiles())
+            if (name.string().front() == '.')
+                return true;
+        return false;
     }
 
     fs::path folder_;
@@ -313,6 +345,30 @@ TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
     EXPECT_EQ(o.status, 0) << o.err;
     EXPECT_NE(o.out.find("platform 0: "), std::string::npos) << o.out;
     EXPECT_NE(o.out.find(device.getInfo<CL_DEVICE_NAME>()), std::string::npos) << o.out;
+}
+
+// Regression: Ctrl-C or SIGTERM while the image was being written left its temporary
+// file behind. A 8192x8192 PNG takes seconds to encode, with the temporary file open.
+TEST_F(RaycasterProgram, SignalDuringTheWriteLeavesNothing)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    for (int signal_number : {SIGINT, SIGTERM}) {
+        const pid_t child =
+            start({"--headless", "--width", "8192", "--height", "8192", "-o", "big.png"});
+        ASSERT_GT(child, 0);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (!hasHiddenFile() && std::chrono::steady_clock::now() < deadline &&
+               ::waitpid(child, nullptr, WNOHANG) == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        ASSERT_TRUE(hasHiddenFile()) << "the write never started";
+        ::kill(child, signal_number);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+        EXPECT_TRUE(workFiles().empty())
+            << "signal " << signal_number << " left " << workFiles().front();
+    }
 }
 
 } // namespace

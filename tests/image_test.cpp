@@ -1,13 +1,17 @@
 // BMP/PNG writing and reading, and the promise that a failed write leaves nothing.
 #include "host/errors.h"
 #include "host/image.h"
+#include "host/signal_cleanup.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -42,6 +46,23 @@ protected:
     }
 
     fs::path folder_;
+};
+
+mode_t permissionsOf(const fs::path& p)
+{
+    struct stat st {};
+    EXPECT_EQ(::stat(p.c_str(), &st), 0) << p;
+    return st.st_mode & 07777;
+}
+
+// Sets the umask for one scope.
+class ScopedUmask {
+public:
+    explicit ScopedUmask(mode_t mask) : old_(::umask(mask)) {}
+    ~ScopedUmask() { ::umask(old_); }
+
+private:
+    mode_t old_;
 };
 
 TEST_F(ImageFiles, BmpRoundTripKeepsEveryPixelAndTheRowOrder)
@@ -141,6 +162,61 @@ TEST_F(ImageFiles, NumberedFramesTakeTheFirstFreeNumberAndNeverOverwrite)
     EXPECT_EQ(fs::file_size(folder_ / "raycaster-0002.bmp"),
               std::string("someone else's file").size());
     EXPECT_EQ(entries().size(), 3u) << "no temporary file left behind";
+}
+
+// Regression: every output was chmod 0644, so under umask 077 it became world-readable.
+TEST_F(ImageFiles, NewFilesGetTheUmask)
+{
+    const ScopedUmask mask(077);
+    writeImage(folder_ / "private.bmp", randomImage(2, 2, 1));
+    EXPECT_EQ(permissionsOf(folder_ / "private.bmp"), 0600u);
+    EXPECT_EQ(writeNumberedImage(folder_, "raycaster", randomImage(2, 2, 1)).filename(),
+              "raycaster-0001.bmp");
+    EXPECT_EQ(permissionsOf(folder_ / "raycaster-0001.bmp"), 0600u);
+}
+
+// Regression: replacing a 0600 file made it 0644.
+TEST_F(ImageFiles, ReplacedFileKeepsItsMode)
+{
+    const ScopedUmask mask(022);
+    const fs::path path = folder_ / "frame.png";
+    writeImage(path, randomImage(2, 2, 1));
+    ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+    writeImage(path, randomImage(3, 3, 2));
+    EXPECT_EQ(permissionsOf(path), 0600u);
+    EXPECT_EQ(readImage(path).width, 3);
+}
+
+// Regression: the temporary name was the target's plus 8 bytes, so a legal name of
+// 249-255 bytes failed (after the render).
+TEST_F(ImageFiles, LongestLegalFileNameWorks)
+{
+    const std::string name = std::string(255 - 4, 'n') + ".bmp"; // NAME_MAX on Linux
+    writeImage(folder_ / name, randomImage(2, 2, 1));
+    EXPECT_EQ(entries(), std::vector<fs::path>{name});
+}
+
+// A fatal signal while a temporary file is registered removes it, and the process still
+// dies of that signal.
+TEST_F(ImageFiles, FatalSignalRemovesTheRegisteredTemporaryFile)
+{
+    for (int signal_number : {SIGINT, SIGTERM}) {
+        const fs::path temporary = folder_ / ".raycaster-test.tmp";
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            std::signal(signal_number, SIG_DFL);
+            installSignalCleanup();
+            std::ofstream(temporary) << "half";
+            registerTemporaryFile(temporary);
+            std::raise(signal_number);
+            ::_exit(0); // not reached
+        }
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+        EXPECT_TRUE(entries().empty()) << "signal " << signal_number;
+    }
 }
 
 } // namespace
