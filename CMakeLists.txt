@@ -57,6 +57,7 @@ add_library(raycaster_host STATIC
   host/frame_timer.cpp
   host/headless_run.cpp
   host/image.cpp
+  host/message_text.cpp
   host/opencl_errors.cpp
   host/program.cpp
   host/reference.cpp

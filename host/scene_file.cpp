@@ -2,6 +2,7 @@
 
 #include "host/errors.h"
 #include "host/image_limits.h"
+#include "host/message_text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,14 +44,14 @@ std::string typeName(const Json& j)
     return (t == "object" || t == "array" ? "an " : "a ") + t;
 }
 
-// Shows a value the way the user wrote it, shortened if long.
+// Shows a value the way the user wrote it, escaped (non-ASCII too) and shortened if long.
 std::string shown(const Json& j)
 {
-    constexpr std::size_t kMaxShown = 40;
-    std::string s = j.dump();
-    if (s.size() > kMaxShown)
-        s = s.substr(0, kMaxShown) + "...";
-    return s;
+    if (j.is_string())
+        return quotedEscaped(j.get_ref<const std::string&>());
+    constexpr int kCompact = -1;
+    constexpr bool kEnsureAscii = true;
+    return shortened(j.dump(kCompact, ' ', kEnsureAscii));
 }
 
 // A JSON value together with where it is, so every complaint can say so.
@@ -93,7 +94,7 @@ public:
             std::string list;
             for (const auto& a : allowed)
                 list += (list.empty() ? "" : ", ") + a;
-            fail("has unknown key \"" + key + "\"; allowed keys: " + list);
+            fail("has unknown key " + quotedEscaped(key) + "; allowed keys: " + list);
         }
     }
 
@@ -211,7 +212,7 @@ Light readLight(const Node& n)
         n.onlyKeys({"type", "position", "color"});
         return PointLight{n.member("position").vector(), n.member("color").vector()};
     }
-    type.fail("is \"" + kind + "\"; allowed: \"ambient\", \"directional\" or \"point\"");
+    type.fail("is " + quotedEscaped(kind) + "; allowed: \"ambient\", \"directional\" or \"point\"");
 }
 
 SceneFile readDocument(const Node& root)

@@ -195,5 +195,21 @@ TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
     }
 }
 
+// Regression: unknown keys and light types were echoed whole and raw: a 5 MB key gave a
+// 5 MB message, and a newline in a key could forge a "raycaster:" line.
+TEST(SceneFile, EchoedTextIsQuotedEscapedAndCut)
+{
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["x\nraycaster: \x1b[2J"] = 1; }),
+              "bad.json: spheres[0] has unknown key \"x\\nraycaster: \\u001b[2J\"; allowed "
+              "keys: center, color, material, radius");
+    const std::string huge(5000000, 'k');
+    const std::string message = refusal([&](Json& j) { j["lights"][0]["type"] = huge; });
+    EXPECT_EQ(message, "bad.json: lights[0].type is \"" + std::string(40, 'k') +
+                           "\"... (5000000 bytes); allowed: \"ambient\", \"directional\" or "
+                           "\"point\"");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["radius"] = "\xc2\x9b"; }), // C1 CSI
+              "bad.json: spheres[0].radius is a string (\"\\u009b\"); allowed: a number");
+}
+
 } // namespace
 } // namespace rc
