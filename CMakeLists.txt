@@ -67,6 +67,7 @@ add_library(raycaster_host STATIC
   host/scene_file.cpp
   host/scene_layout.cpp
   host/signal_cleanup.cpp
+  host/strict_json.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads

@@ -3,6 +3,7 @@
 #include "host/errors.h"
 #include "host/image_limits.h"
 #include "host/message_text.h"
+#include "host/strict_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,11 +23,6 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr std::size_t kVectorLength = 3;
-
-// A scene is 4 levels deep (document, camera, viewport, corner array). nlohmann's parser
-// is iterative, but dump() (which shown() uses for messages) recurses once per level, so
-// a file of a few MB of "[[[[..." overflowed the stack; refuse such nesting while parsing.
-constexpr int kMaxNesting = 64;
 
 // True when `v` lies in [low, high]; compares across signedness without wrapping
 // (a JSON integer above INT64_MAX arrives as uint64).
@@ -244,29 +240,13 @@ std::string plainParseMessage(const std::string& what)
     return close == std::string::npos ? what : what.substr(close + 2);
 }
 
-// Parses `text`, refusing nesting deeper than kMaxNesting before it is built.
-Json parseLimitingDepth(const std::string& text, const std::string& origin)
-{
-    const Json::parser_callback_t limit_depth = [&origin](int depth, Json::parse_event_t event,
-                                                          Json&) {
-        const bool opens =
-            event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start;
-        if (opens && depth >= kMaxNesting)
-            throw UsageError(origin + ": nests arrays/objects deeper than " +
-                             std::to_string(kMaxNesting) + " levels; allowed: at most " +
-                             std::to_string(kMaxNesting) + " (a scene needs 4)");
-        return true; // keep every value
-    };
-    return Json::parse(text, limit_depth);
-}
-
 } // namespace
 
 SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 {
     Json doc;
     try {
-        doc = parseLimitingDepth(text, origin);
+        doc = parseStrictJson(text, origin);
     } catch (const Json::parse_error& e) {
         throw UsageError(origin + ": not valid JSON: " + plainParseMessage(e.what()));
     } catch (const Json::out_of_range& e) { // a number beyond double's range

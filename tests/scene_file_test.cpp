@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+
 namespace rc {
 namespace {
 
@@ -63,6 +65,17 @@ std::string refusal(const std::function<void(Json&)>& edit)
     edit(j);
     try {
         parseSceneFile(j.dump(), "bad.json");
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+// The message for `text` as a file called twice.json.
+std::string refusalOf(const std::string& text)
+{
+    try {
+        parseSceneFile(text, "twice.json");
     } catch (const UsageError& e) {
         return e.what();
     }
@@ -193,6 +206,39 @@ TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
     } catch (const UsageError& e) {
         EXPECT_NE(std::string(e.what()).find("/no/such/scene.json"), std::string::npos);
     }
+}
+
+// Regression: the depth-limiting callback parse was quadratic in an array's length
+// (100k lights took 4.8 s, so 200k about 20 s).
+TEST(SceneFile, LargeArrayParsesInLinearTime)
+{
+    constexpr int kLights = 200000;
+    std::string text = kMinimal;
+    std::string lights;
+    for (int i = 0; i < kLights; ++i)
+        lights += R"({"type": "ambient", "color": [0.1, 0.2, 0.3]},)";
+    const std::string anchor = "\"lights\": [";
+    text.insert(text.find(anchor) + anchor.size(), lights);
+    const auto start = std::chrono::steady_clock::now();
+    const SceneFile f = parseSceneFile(text, "many.json");
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    EXPECT_EQ(f.scene.lights.size(), std::size_t(kLights) + 1);
+    EXPECT_LT(took.count(), 5.0) << "parsing " << text.size() << " bytes";
+}
+
+// Regression: {"radius": 1, "radius": -1} was accepted, the last value winning.
+TEST(SceneFile, RepeatedKeysAreRefusedWithThePath)
+{
+    std::string text = kMinimal;
+    text.replace(text.find("\"radius\": 1"), 11, "\"radius\": 1, \"radius\": 2");
+    EXPECT_EQ(refusalOf(text), "twice.json: spheres[0] has the key \"radius\" twice; allowed: "
+                               "each key once");
+    text = kMinimal;
+    text.replace(text.find("\"ksm\": 0"), 9, "\"ksm\": 0, \"ksm\": 0");
+    EXPECT_EQ(refusalOf(text), "twice.json: spheres[0].material has the key \"ksm\" twice; "
+                               "allowed: each key once");
+    EXPECT_EQ(refusalOf(R"({"camera": 1, "camera": 2})"),
+              "twice.json: the document has the key \"camera\" twice; allowed: each key once");
 }
 
 // Regression: unknown keys and light types were echoed whole and raw: a 5 MB key gave a
