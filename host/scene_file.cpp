@@ -11,9 +11,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
 #include <set>
-#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <utility>
 
 namespace rc {
@@ -21,6 +22,15 @@ namespace rc {
 namespace {
 
 using Json = nlohmann::json;
+
+// Closes a file descriptor when it goes out of scope.
+struct FileDescriptor {
+    int fd;
+    explicit FileDescriptor(int descriptor) : fd(descriptor) {}
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    ~FileDescriptor() { ::close(fd); }
+};
 
 constexpr std::size_t kVectorLength = 3;
 
@@ -240,6 +250,43 @@ std::string plainParseMessage(const std::string& what)
     return close == std::string::npos ? what : what.substr(close + 2);
 }
 
+// A read that cannot block or grow without bound: only regular files (a FIFO or a device
+// would block forever or never end), opened without waiting for a writer, at most
+// kMaxSceneFileBytes.
+std::string readSceneText(const std::filesystem::path& path)
+{
+    const std::string name = "--scene " + path.string();
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        throw UsageError(name + " cannot be read: " + std::strerror(errno));
+    const FileDescriptor file{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        throw UsageError(name + " cannot be read: " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        throw UsageError(name + " is a folder; allowed: a JSON file");
+    if (!S_ISREG(st.st_mode))
+        throw UsageError(
+            name + " is not a regular file (a FIFO, socket or device); allowed: " + "a JSON file");
+    if (std::uintmax_t(st.st_size) > kMaxSceneFileBytes)
+        throw UsageError(name + " is " + std::to_string(st.st_size) + " bytes; allowed: at most " +
+                         std::to_string(kMaxSceneFileBytes) + " (64 MiB)");
+    std::string text(std::size_t(st.st_size), '\0');
+    std::size_t have = 0;
+    while (have < text.size()) {
+        const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            throw UsageError(name + " cannot be read: " + std::strerror(errno));
+        if (n == 0)
+            break; // it shrank while being read: parse what is there
+        have += std::size_t(n);
+    }
+    text.resize(have);
+    return text;
+}
+
 } // namespace
 
 SceneFile parseSceneFile(const std::string& text, const std::string& origin)
@@ -259,15 +306,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 
 SceneFile loadSceneFile(const std::filesystem::path& path)
 {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw UsageError("--scene " + path.string() + " is a folder; allowed: a JSON file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw UsageError("--scene " + path.string() + " cannot be read: " + std::strerror(errno));
-    std::ostringstream content;
-    content << in.rdbuf();
-    return parseSceneFile(content.str(), path.string());
+    return parseSceneFile(readSceneText(path), path.string());
 }
 
 } // namespace rc

@@ -5,6 +5,7 @@
 
 #include "host/scene.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,8 +20,11 @@ struct SceneFile {
 // Parses `text` as the content of a file called `origin`. Throws UsageError.
 SceneFile parseSceneFile(const std::string& text, const std::string& origin);
 
-// Reads and parses `path`; a missing or unreadable file is a UsageError too (the user
-// named it).
+// The largest scene file read (a scene of 200k lights is about 12 MB).
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20; // 64 MiB
+
+// Reads and parses `path`; a missing or unreadable file, a folder, a FIFO or device, or a
+// file over kMaxSceneFileBytes is a UsageError too (the user named it). Never blocks.
 SceneFile loadSceneFile(const std::filesystem::path& path);
 
 } // namespace rc

@@ -2,12 +2,17 @@
 // refused with one message naming the file, the JSON path, the value and what is allowed.
 #include "host/errors.h"
 #include "host/scene_file.h"
+#include "test_folder.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace rc {
 namespace {
@@ -208,6 +213,20 @@ TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
     }
 }
 
+// The message loadSceneFile gives for `path`, and how long it took.
+std::pair<std::string, double> loadRefusal(const std::string& path)
+{
+    const auto start = std::chrono::steady_clock::now();
+    std::string message = "(accepted)";
+    try {
+        loadSceneFile(path);
+    } catch (const UsageError& e) {
+        message = e.what();
+    }
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    return {message, took.count()};
+}
+
 // Regression: the depth-limiting callback parse was quadratic in an array's length
 // (100k lights took 4.8 s, so 200k about 20 s).
 TEST(SceneFile, LargeArrayParsesInLinearTime)
@@ -224,6 +243,36 @@ TEST(SceneFile, LargeArrayParsesInLinearTime)
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     EXPECT_EQ(f.scene.lights.size(), std::size_t(kLights) + 1);
     EXPECT_LT(took.count(), 5.0) << "parsing " << text.size() << " bytes";
+}
+
+// Regression: --scene /dev/zero read until memory ran out; a FIFO with no writer blocked
+// forever.
+TEST(SceneFile, FifosAndDevicesAreRefusedAtOnce)
+{
+    const auto folder = test::freshTestFolder("scene-file-test");
+    const std::string fifo = (folder / "scene.fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& path : {std::string("/dev/zero"), fifo}) {
+        const auto [message, seconds] = loadRefusal(path);
+        EXPECT_EQ(message, "--scene " + path +
+                               " is not a regular file (a FIFO, socket or device); allowed: a "
+                               "JSON file");
+        EXPECT_LT(seconds, 1.0) << path;
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST(SceneFile, FilesOverTheSizeLimitAreRefusedUnread)
+{
+    const auto folder = test::freshTestFolder("scene-file-test");
+    const auto big = folder / "big.json";
+    std::ofstream(big) << kMinimal;
+    std::filesystem::resize_file(big, kMaxSceneFileBytes + 1); // sparse: no 64 MiB written
+    EXPECT_EQ(loadRefusal(big.string()).first,
+              "--scene " + big.string() + " is 67108865 bytes; allowed: at most 67108864 (64 MiB)");
+    std::filesystem::resize_file(big, std::string(kMinimal).size());
+    EXPECT_EQ(loadRefusal(big.string()).first, "(accepted)");
+    std::filesystem::remove_all(folder);
 }
 
 // Regression: {"radius": 1, "radius": -1} was accepted, the last value winning.
