@@ -4,14 +4,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace rc {
 
 namespace {
+
+constexpr int kDecimal = 10;
+constexpr long kMaxDeviceIndex = 1000;
 
 // CLI11's Range lets NaN through (every comparison with NaN is false), so finite
 // numbers get a validator of their own.
@@ -29,15 +35,46 @@ CLI::Validator finiteWithin(double low, double high, const std::string& allowed)
         allowed);
 }
 
+// `text` as a decimal integer: an optional sign and digits only. CLI11's own conversion
+// reads 0512 as octal and 0x10 as hex, which no user of --width means.
+std::optional<long long> decimalInteger(const std::string& text)
+{
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+')
+        ++first; // from_chars takes '-' but not '+'
+    long long value = 0;
+    const auto [end, error] = std::from_chars(first, last, value, kDecimal);
+    if (first == last || error != std::errc() || end != last)
+        return std::nullopt;
+    return value;
+}
+
+// Passes the integer on in plain decimal, so CLI11's conversion cannot reinterpret it.
 CLI::Validator intWithin(long low, long high)
 {
     const std::string allowed =
-        "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+        "a decimal integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
     return CLI::Validator(
         [=](std::string& text) -> std::string {
-            long value = 0;
-            if (!CLI::detail::lexical_cast(text, value) || value < low || value > high)
+            const std::optional<long long> value = decimalInteger(text);
+            if (!value || *value < low || *value > high)
                 return "value " + text + " is not allowed; allowed: " + allowed;
+            text = std::to_string(*value);
+            return {};
+        },
+        allowed);
+}
+
+// One of `members`, written in decimal; `allowed` says what they are.
+CLI::Validator decimalMemberOf(const std::set<long long>& members, const std::string& allowed)
+{
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const std::optional<long long> value = decimalInteger(text);
+            if (!value || members.count(*value) == 0)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            text = std::to_string(*value);
             return {};
         },
         allowed);
@@ -83,9 +120,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
                    "scene file (JSON, see scenes/as4.json); default: the "
                    "built-in AS4 scene");
     app.add_option("--width", o.width, "image width in pixels (default: the scene's, 512)")
-        ->check(intWithin(1, kMaxImageSide));
+        ->transform(intWithin(1, kMaxImageSide));
     app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
-        ->check(intWithin(1, kMaxImageSide));
+        ->transform(intWithin(1, kMaxImageSide));
     app.add_option("--ksm", o.ksm, "sphere 1's metalness (default: the scene's, 1)")
         ->check(finiteWithin(0, 1, "a finite number in [0, 1]"));
     app.add_option("--ksp", o.ksp, "sphere 1's Phong exponent (default: the scene's, 150)")
@@ -93,7 +130,7 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("--frames", o.frames,
                    "render N times (kernel + read-back each), write the last, print the median "
                    "ms per frame")
-        ->check(intWithin(1, kMaxFrames))
+        ->transform(intWithin(1, kMaxFrames))
         ->capture_default_str();
     app.add_option("--precision", raw.precision,
                    "precise: float, and fp64 where the scene is beyond float; fast: native "
@@ -103,13 +140,14 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("--lanes", o.lanes,
                    "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
                    "preferred vector width")
-        ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u}))
+        ->transform(decimalMemberOf({0, 1, 2, 4, 8, 16},
+                                    "0 (the device's preferred width), 1, 2, 4, 8 or 16"))
         ->capture_default_str();
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
-        ->check(intWithin(0, 1000));
+        ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-d,--device", raw.device,
                    "device index within the platform, among devices of -t")
-        ->check(intWithin(0, 1000));
+        ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-t,--type", raw.kind,
                    "device type: cpu, gpu or all (default: first GPU, else CPU)")
         ->transform(oneOf(kDeviceKinds));

@@ -156,6 +156,25 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
     expectUsageError("--headless --output a.bmp extra", {"extra"});
 }
 
+// Regression: CLI11 read 0512 as octal (330 pixels), 010 frames as 8, and refused 09.
+TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
+{
+    expectUsageError("--headless --output a.bmp --width 0x10", {"--width", "0x10", "decimal"});
+    expectUsageError("--headless --output a.bmp --lanes 010", {"--lanes", "010", "8 or 16"});
+    expectUsageError("--headless --output a.bmp --lanes -1",
+                     {"--lanes", "-1",
+                      "allowed: 0 (the device's preferred width), 1, 2, 4, 8 or "
+                      "16"});
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --output a.bmp --width 010 --height 09 --frames 010");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("10 frames, median"), std::string::npos) << o.err;
+    const Image image = readImage(folder_ / "work" / "a.bmp");
+    EXPECT_EQ(image.width, 10);
+    EXPECT_EQ(image.height, 9);
+}
+
 TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
 {
     fs::create_directories(folder_ / "no-vendors");
