@@ -80,6 +80,20 @@ CLI::Validator decimalMemberOf(const std::set<long long>& members, const std::st
         allowed);
 }
 
+// "--scene=" with nothing after the '=' made CLI11 take the next word as the value.
+void refuseEmptyValues(int argc, const char* const* argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word == "--")
+            return;
+        const auto equals = word.find('=');
+        if (word.rfind("--", 0) == 0 && equals == word.size() - 1)
+            throw UsageError(word + " has an empty value; allowed: " + word + "VALUE or " +
+                             word.substr(0, equals) + " VALUE");
+    }
+}
+
 // A word from `names` (any case); the message lists them all.
 template <class T> CLI::Validator oneOf(const std::map<std::string, T>& names)
 {
@@ -166,6 +180,7 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
                  "raycaster"};
     RawWords raw;
     addOptions(app, o, raw);
+    refuseEmptyValues(argc, argv);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) { // --help, --version

@@ -175,6 +175,14 @@ TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
     EXPECT_EQ(image.height, 9);
 }
 
+// Regression: "--precision=" and "--scene=" took the next word as their value.
+TEST_F(RaycasterProgram, EmptyValuesAfterAnEqualsSignAreRefused)
+{
+    expectUsageError("--precision= --headless --output a.bmp",
+                     {"--precision= has an empty value", "--precision=VALUE"});
+    expectUsageError("--headless --scene= --output a.bmp", {"--scene= has an empty value"});
+}
+
 TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
 {
     fs::create_directories(folder_ / "no-vendors");
