@@ -1,9 +1,10 @@
 #include "host/scene.h"
 
 #include "host/errors.h"
+#include "host/message_text.h"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace rc {
 
@@ -29,6 +30,11 @@ Scene as4Scene()
 }
 
 namespace {
+
+constexpr double kMinVectorLength = 1e-150; // its square is still a normal double
+constexpr double kMaxVectorLength = 1e150;
+constexpr double kMinViewportEdge = 1e-100; // the area test multiplies two edges by 1e-9
+constexpr double kMaxViewportEdge = 1e100;
 
 class SceneChecker {
 public:
@@ -75,11 +81,18 @@ public:
         atLeast(path + "[2]", c.z, 0);
     }
 
-    void nonZero(const std::string& path, Vec3 v) const
+    // Non-zero, and of a length that double can normalise (1e-320 squares to 0).
+    void normalisable(const std::string& path, Vec3 v) const
     {
         finite(path, v);
-        if (dot(v, v) == 0)
-            throw UsageError(origin_ + ": " + path + " is [0, 0, 0]; allowed: a non-zero vector");
+        if (v.x == 0 && v.y == 0 && v.z == 0)
+            fail(path, "is [0, 0, 0]; allowed: a non-zero vector");
+        const double len = length(v);
+        if (!(len >= kMinVectorLength && len <= kMaxVectorLength))
+            fail(path, "is " + vectorText(v) +
+                           ", whose length is out of range; allowed: a "
+                           "vector of length in [" +
+                           number(kMinVectorLength) + ", " + number(kMaxVectorLength) + "]");
     }
 
     [[noreturn]] void fail(const std::string& path, double value, const std::string& allowed) const
@@ -92,12 +105,11 @@ public:
         throw UsageError(origin_ + ": " + path + " " + problem);
     }
 
-    static std::string number(double v)
+    static std::string number(double v) { return fullPrecision(v); }
+
+    static std::string vectorText(Vec3 v)
     {
-        std::ostringstream out;
-        out.precision(17);
-        out << v;
-        return out.str();
+        return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
     }
 
 private:
@@ -107,6 +119,27 @@ private:
 std::string indexed(const std::string& array, std::size_t i)
 {
     return array + "[" + std::to_string(i) + "]";
+}
+
+// The largest magnitude among v's components: a length that cannot overflow.
+double extent(Vec3 v)
+{
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// Edges so long or short that their squares leave double's range would look degenerate
+// (1e-200 squares to 0, 1e200 to infinity): say what is really wrong.
+void checkViewportRange(const SceneChecker& check, Vec3 across, Vec3 up)
+{
+    const auto outOfRange = [](double e) {
+        return e != 0 && (e < kMinViewportEdge || e > kMaxViewportEdge);
+    };
+    if (outOfRange(extent(across)) || outOfRange(extent(up)))
+        check.fail("camera.viewport",
+                   "is out of range (ll to lr spans " + SceneChecker::number(extent(across)) +
+                       ", ll to ul spans " + SceneChecker::number(extent(up)) +
+                       "); allowed: edges of length in [" + SceneChecker::number(kMinViewportEdge) +
+                       ", " + SceneChecker::number(kMaxViewportEdge) + "]");
 }
 
 void checkCamera(const SceneChecker& check, const Camera& c)
@@ -122,6 +155,7 @@ void checkCamera(const SceneChecker& check, const Camera& c)
     const Vec3 across = c.lower_right - c.lower_left;
     const Vec3 up = c.upper_left - c.lower_left;
     const Vec3 skew = c.upper_right - c.upper_left - across;
+    checkViewportRange(check, across, up);
     const double scale = std::max(length(across), length(up));
     constexpr double kRelativeTolerance = 1e-9;
     if (length(cross(across, up)) <= kRelativeTolerance * scale * scale)
@@ -147,7 +181,7 @@ void checkSphere(const SceneChecker& check, const std::string& path, const Spher
 void checkLight(const SceneChecker& check, const std::string& path, const Light& light)
 {
     if (const auto* d = std::get_if<DirectionalLight>(&light))
-        check.nonZero(path + ".direction", d->direction);
+        check.normalisable(path + ".direction", d->direction);
     if (const auto* p = std::get_if<PointLight>(&light))
         check.finite(path + ".position", p->position);
     std::visit([&](const auto& l) { check.colour(path + ".color", l.color); }, light);

@@ -78,5 +78,51 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
               std::string::npos);
 }
 
+// Regression: [1e-320, 0, 0] was reported as "is [0, 0, 0]", and numbers were printed at
+// 17 digits ("0.10000000000000001") or too few.
+TEST(SceneValidation, PrintsValuesAtFullPrecision)
+{
+    EXPECT_EQ(validationMessage([](Scene& s) {
+                  std::get<DirectionalLight>(s.lights[1]).direction = {1e-320, 0, 0};
+              }),
+              "scene.json: lights[1].direction is [1e-320, 0, 0], whose length is out of range; "
+              "allowed: a vector of length in [1e-150, 1e+150]");
+    EXPECT_EQ(validationMessage([](Scene& s) {
+                  std::get<DirectionalLight>(s.lights[1]).direction = {0, 1e200, -0.1};
+              }),
+              "scene.json: lights[1].direction is [0, 1e+200, -0.1], whose length is out of "
+              "range; allowed: a vector of length in [1e-150, 1e+150]");
+    EXPECT_EQ(validationMessage([](Scene& s) { s.spheres[0].material.ksm = 1.1; }),
+              "scene.json: spheres[0].material.ksm is 1.1; allowed: in [0, 1]");
+    EXPECT_EQ(validationMessage([](Scene& s) { s.spheres[0].radius = -4.9406564584124654e-324; }),
+              "scene.json: spheres[0].radius is -5e-324; allowed: > 0");
+}
+
+// Regression: a viewport scaled by 1e200 or 1e-200 was called "degenerate (its corners lie
+// on one line)" because its area overflowed or underflowed.
+TEST(SceneValidation, ViewportOutOfRangeIsSaidSo)
+{
+    for (double scale : {1e200, 1e-200}) {
+        const std::string message = validationMessage([&](Scene& s) {
+            Camera& c = s.camera;
+            for (Vec3* corner : {&c.lower_left, &c.upper_left, &c.lower_right, &c.upper_right})
+                *corner = scale * *corner;
+        });
+        EXPECT_EQ(message.find("degenerate"), std::string::npos) << message;
+        EXPECT_NE(message.find("camera.viewport is out of range (ll to lr spans "),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("allowed: edges of length in [1e-100, 1e+100]"), std::string::npos)
+            << message;
+    }
+    EXPECT_EQ(
+        validationMessage([](Scene& s) {
+            Camera& c = s.camera;
+            for (Vec3* corner : {&c.lower_left, &c.upper_left, &c.lower_right, &c.upper_right})
+                *corner = 1e50 * *corner;
+        }),
+        "(accepted)");
+}
+
 } // namespace
 } // namespace rc
