@@ -38,6 +38,19 @@ double angularPixelSize(const Camera& c, int width, int height)
     return std::min(across, up) / distance;
 }
 
+// An error estimate for the note: two digits, and past kLargestShownEstimate (or where the
+// model itself overflowed to inf or nan) only "over 1000", not "-nan" or "4.1e+13".
+std::string estimateText(double estimate)
+{
+    constexpr double kLargestShownEstimate = 1000;
+    if (!(estimate <= kLargestShownEstimate))
+        return "over 1000";
+    std::ostringstream out;
+    out.precision(2);
+    out << estimate;
+    return out.str();
+}
+
 } // namespace
 
 FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height)
@@ -92,8 +105,9 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
     std::ostringstream why;
     why.precision(2);
     why << "spheres[" << c.worst_sphere << "] is beyond float at " << width << "x" << height
-        << " (estimated normal error " << c.normal_error << ", silhouette error "
-        << c.silhouette_error << " px, clearance error " << c.clearance_error << ")";
+        << " (estimated normal error " << estimateText(c.normal_error) << ", silhouette error "
+        << estimateText(c.silhouette_error) << " px, clearance error "
+        << estimateText(c.clearance_error) << ")";
     if (has_double)
         return {KernelArithmetic::Double, "note: " + why.str() + "; rendering in fp64"};
     return {KernelArithmetic::Float,

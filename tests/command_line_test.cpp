@@ -354,6 +354,30 @@ TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
     EXPECT_EQ(run("--headless --output as4.bmp").err.find("fp64"), std::string::npos);
 }
 
+// Regression: the fp64 note printed "normal error inf, silhouette error -nan px" for a
+// radius of 1e200 at 2e200, and "normal error 4.8e+13" for a ksp of 1e38.
+TEST_F(RaycasterProgram, PrecisionNotesPrintNoNanOrAbsurdValues)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const std::string as4 = slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"\"center\": [0, 4, -25], \"radius\": 2.5",
+                                              "\"center\": [0, 0, -2e200], \"radius\": 1e200"},
+          {"\"ksp\": 20", "\"ksp\": 1e38"}}) {
+        std::string text = as4;
+        text.replace(text.find(from), from.size(), to);
+        {
+            std::ofstream(folder_ / "work" / "odd.json") << text;
+        }
+        const Outcome o = run("--headless --output odd.bmp --width 8 --height 8 --scene odd.json");
+        ASSERT_EQ(o.status, 0) << o.err;
+        EXPECT_NE(o.err.find("beyond float"), std::string::npos) << to << "\n" << o.err;
+        for (const char* absurd : {"nan", "inf", "e+"})
+            EXPECT_EQ(o.err.find(absurd), std::string::npos) << absurd << " in " << o.err;
+    }
+}
+
 TEST_F(RaycasterProgram, FastPrecisionRendersTheDefaultSceneClosely)
 {
     RC_REQUIRE_DEVICE(device);
