@@ -17,19 +17,43 @@ namespace {
 
 constexpr const char* kFramePrefix = "raycaster";
 
+// The deepest of `folder` and its ancestors that exists ("" if none does).
+std::filesystem::path deepestExisting(std::filesystem::path folder)
+{
+    std::error_code ec;
+    while (!folder.empty() && !std::filesystem::exists(folder, ec)) {
+        if (folder == folder.parent_path())
+            return {};
+        folder = folder.parent_path();
+    }
+    return folder;
+}
+
 // Fails before any rendering when the output cannot possibly be written.
 void checkWritableFolder(const std::filesystem::path& file)
 {
     const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+    const std::string cannot = "cannot write " + file.string() + ": ";
     std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec))
-        throw RuntimeFailure("cannot write " + file.string() + ": folder " + folder.string() +
-                             " does not exist");
+    if (!std::filesystem::is_directory(folder, ec)) {
+        const std::filesystem::path existing = deepestExisting(folder);
+        if (!existing.empty() && !std::filesystem::is_directory(existing, ec))
+            throw RuntimeFailure(cannot + existing.string() + " is not a folder");
+        throw RuntimeFailure(cannot + "folder " + folder.string() + " does not exist");
+    }
     if (::access(folder.c_str(), W_OK) != 0)
-        throw RuntimeFailure("cannot write " + file.string() + ": folder " + folder.string() +
-                             " is not writable");
+        throw RuntimeFailure(cannot + "folder " + folder.string() + " is not writable");
     if (std::filesystem::is_directory(file, ec))
-        throw RuntimeFailure("cannot write " + file.string() + ": it is a folder");
+        throw RuntimeFailure(cannot + "it is a folder");
+}
+
+// Without --output the image goes into the current folder, which the message names.
+void checkWritableCurrentFolder()
+{
+    if (::access(".", W_OK) != 0)
+        throw RuntimeFailure(std::string("cannot write ") + kFramePrefix +
+                             "-NNNN.bmp into the current folder " +
+                             std::filesystem::current_path().string() + ": it is not writable");
 }
 
 } // namespace
@@ -42,7 +66,7 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
         imageFormatFor(*options.output); // a bad extension is a usage error, found first
         checkWritableFolder(*options.output);
     } else {
-        checkWritableFolder(std::filesystem::path(".") / kFramePrefix);
+        checkWritableCurrentFolder();
     }
 
     const RenderDevice device = renderDeviceFor(options, setup, log);

@@ -1,6 +1,7 @@
 #include "host/image.h"
 
 #include "host/errors.h"
+#include "host/message_text.h"
 #include "host/signal_cleanup.h"
 
 #include <algorithm>
@@ -66,6 +67,16 @@ std::filesystem::path temporaryNameBeside(const std::filesystem::path& target)
     return target.parent_path() / (name + ".tmp");
 }
 
+// " (in folder /abs/path)" for a relative target, so a message names where it was.
+std::string folderNote(const std::filesystem::path& target)
+{
+    if (target.is_absolute())
+        return "";
+    std::error_code ec;
+    const auto folder = std::filesystem::absolute(target, ec).lexically_normal().parent_path();
+    return ec ? "" : " (in folder " + folder.string() + ")";
+}
+
 // A file descriptor that is closed (and its file removed) unless committed. While it
 // exists, a fatal signal removes the file too (host/signal_cleanup.h).
 class TemporaryFile {
@@ -83,7 +94,8 @@ public:
         if (fd_ < 0) {
             const int error = errno;
             unregisterTemporaryFile();
-            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(error));
+            throw RuntimeFailure("cannot write " + target.string() + folderNote(target) + ": " +
+                                 std::strerror(error));
         }
     }
     TemporaryFile(const TemporaryFile&) = delete;
@@ -184,13 +196,19 @@ bool writeImageFile(const std::filesystem::path& path, const Image& image, bool 
 
 ImageFormat imageFormatFor(const std::filesystem::path& path)
 {
+    const std::string name = "output file " + quotedEscaped(path.string());
     const std::string ext = lowercase(path.extension().string());
     if (ext == ".bmp")
         return ImageFormat::Bmp;
     if (ext == ".png")
         return ImageFormat::Png;
-    throw UsageError("output file " + path.string() + " has extension '" + ext +
-                     "'; allowed: .bmp or .png");
+    const std::string filename = lowercase(path.filename().string());
+    if (filename.empty())
+        throw UsageError(name + " has no file name; allowed: NAME.bmp or NAME.png");
+    if (filename == ".bmp" || filename == ".png") // a dot file: all name, no extension
+        throw UsageError(name + " has no name before its extension; allowed: NAME.bmp or " +
+                         "NAME.png");
+    throw UsageError(name + " has extension " + quotedEscaped(ext) + "; allowed: .bmp or .png");
 }
 
 void writeImage(const std::filesystem::path& path, const Image& image)

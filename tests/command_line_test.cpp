@@ -208,6 +208,37 @@ TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
     EXPECT_EQ(workFiles(), std::vector<fs::path>{"file"});
 }
 
+// Regression: "/etc/passwd/a.bmp" said "folder /etc/passwd does not exist" (it is a
+// file), and "-o .bmp" said "has extension ''".
+TEST_F(RaycasterProgram, OutputPathMessagesSayWhatIsWrong)
+{
+    expectUsageError("--headless --output .bmp", {"\".bmp\" has no name before its extension"});
+    expectUsageError("--headless --output sub/", {"\"sub/\" has no file name"});
+    {
+        std::ofstream(folder_ / "work" / "file") << "x";
+    }
+    Outcome o = run("--headless --output file/deeper/a.bmp");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("cannot write file/deeper/a.bmp: file is not a folder"), std::string::npos)
+        << o.err;
+    o = run("--headless --output a.jpg");
+    EXPECT_NE(o.err.find("output file \"a.jpg\" has extension \".jpg\"; allowed: .bmp or .png"),
+              std::string::npos)
+        << o.err;
+}
+
+// Regression: without --output, a folder that cannot be written was named "./raycaster"
+// or not at all ("cannot write ./raycaster-0001.bmp: No such file or directory").
+TEST_F(RaycasterProgram, UnwritableCurrentFolderIsNamed)
+{
+    RC_REQUIRE_DEVICE(device); // as root, /proc passes the access() check and fails later
+    (void)device;
+    const Outcome o = run("--width 4 --height 4 --headless", "cd /proc &&");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("/proc"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("raycaster-"), std::string::npos) << o.err;
+}
+
 TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)
 {
     RC_REQUIRE_DEVICE(device);
