@@ -373,6 +373,13 @@ TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
     EXPECT_FALSE(fs::exists(folder_ / "work" / "out.bmp"));
 }
 
+// Regression: --scene /dev/zero read until memory ran out.
+TEST_F(RaycasterProgram, SceneThatIsNotARegularFileIsABadArgument)
+{
+    expectUsageError("--headless --output out.bmp --scene /dev/zero",
+                     {"--scene /dev/zero is not a regular file"});
+}
+
 TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
 {
     RC_REQUIRE_DEVICE(device);
