@@ -60,10 +60,10 @@ std::vector<std::uint8_t> topDownRgb(const Image& image)
 std::filesystem::path temporaryNameBeside(const std::filesystem::path& target)
 {
     static const char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-    static std::mt19937_64 random{std::random_device{}()};
+    static std::mt19937_64 generator{std::random_device{}()};
     std::string name = ".raycaster-";
     for (int i = 0; i < kTemporaryRandomChars; ++i)
-        name += kAlphabet[random() % (sizeof kAlphabet - 1)];
+        name += kAlphabet[generator() % (sizeof kAlphabet - 1)];
     return target.parent_path() / (name + ".tmp");
 }
 
@@ -85,7 +85,6 @@ public:
     {
         for (int attempt = 0; fd_ < 0 && attempt < kTemporaryNameAttempts; ++attempt) {
             path_ = temporaryNameBeside(target);
-            registerTemporaryFile(path_); // before it exists: a signal now unlinks nothing
             // the umask applies to kNewFileMode, as for any file the user creates
             fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
             if (fd_ < 0 && errno != EEXIST)
@@ -93,10 +92,11 @@ public:
         }
         if (fd_ < 0) {
             const int error = errno;
-            unregisterTemporaryFile();
             throw RuntimeFailure("cannot write " + target.string() + folderNote(target) + ": " +
                                  std::strerror(error));
         }
+        // only once it is ours: an EEXIST name belongs to someone else
+        registerTemporaryFile(path_);
     }
     TemporaryFile(const TemporaryFile&) = delete;
     TemporaryFile& operator=(const TemporaryFile&) = delete;
