@@ -61,18 +61,28 @@ private:
         std::string key;     // an object's key awaiting its value
     };
 
-    // Where `value` goes, and the path segment that names it there.
-    std::pair<Json*, std::string> slotForNext()
+    // Where the next value goes: appended to the open array, or under the pending key.
+    Json* slotForNext()
     {
         if (open_.empty())
-            return {&root_, ""};
+            return &root_;
         Level& parent = open_.back();
         if (parent.value->is_array()) {
-            const std::size_t index = parent.value->size();
             parent.value->push_back(nullptr);
-            return {&parent.value->back(), "[" + std::to_string(index) + "]"};
+            return &parent.value->back();
         }
-        return {&(*parent.value)[parent.key], keySegment(parent.key)};
+        return &(*parent.value)[parent.key];
+    }
+
+    // The path segment that names the next value in its parent: "[3]" or ".radius".
+    std::string segmentForNext() const
+    {
+        if (open_.empty())
+            return "";
+        const Level& parent = open_.back();
+        if (parent.value->is_array())
+            return "[" + std::to_string(parent.value->size()) + "]";
+        return keySegment(parent.key);
     }
 
     // ".radius", or ["odd key"] for a key that is not a plain word
@@ -86,7 +96,7 @@ private:
 
     template <class Value> bool add(Value&& v)
     {
-        *slotForNext().first = std::forward<Value>(v);
+        *slotForNext() = std::forward<Value>(v);
         return true;
     }
 
@@ -98,7 +108,8 @@ private:
                        " (a scene needs 4)";
             return false;
         }
-        auto [slot, segment] = slotForNext();
+        std::string segment = segmentForNext();
+        Json* slot = slotForNext();
         *slot = std::move(container);
         open_.push_back({slot, std::move(segment), {}});
         return true;

@@ -9,8 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iostream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -227,22 +230,42 @@ std::pair<std::string, double> loadRefusal(const std::string& path)
     return {message, took.count()};
 }
 
-// Regression: the depth-limiting callback parse was quadratic in an array's length
-// (100k lights took 4.8 s, so 200k about 20 s).
+// Seconds that `parse` takes, the best of a few runs.
+double bestSeconds(const std::function<void()>& parse)
+{
+    constexpr int kRuns = 2;
+    double best = HUGE_VAL;
+    for (int i = 0; i < kRuns; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        parse();
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+        best = std::min(best, took.count());
+    }
+    return best;
+}
+
+// Regression: the depth-limiting callback parse grew much faster than the file (100k
+// lights took 4.8 s). Compared with nlohmann's plain DOM parse of the same text, which is
+// linear, so the bound holds in Debug and sanitizer builds too: the old parse took
+// dozens of times as long at 100k lights.
 TEST(SceneFile, LargeArrayParsesInLinearTime)
 {
-    constexpr int kLights = 200000;
+    constexpr int kLights = 100000;
     std::string text = kMinimal;
     std::string lights;
     for (int i = 0; i < kLights; ++i)
         lights += R"({"type": "ambient", "color": [0.1, 0.2, 0.3]},)";
     const std::string anchor = "\"lights\": [";
     text.insert(text.find(anchor) + anchor.size(), lights);
-    const auto start = std::chrono::steady_clock::now();
-    const SceneFile f = parseSceneFile(text, "many.json");
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-    EXPECT_EQ(f.scene.lights.size(), std::size_t(kLights) + 1);
-    EXPECT_LT(took.count(), 5.0) << "parsing " << text.size() << " bytes";
+    std::size_t parsed_lights = 0;
+    const double ours =
+        bestSeconds([&] { parsed_lights = parseSceneFile(text, "many.json").scene.lights.size(); });
+    const double plain = bestSeconds([&] { EXPECT_TRUE(Json::parse(text).is_object()); });
+    EXPECT_EQ(parsed_lights, std::size_t(kLights) + 1);
+    constexpr double kMaxRatio = 10;
+    EXPECT_LT(ours, kMaxRatio * plain) << "ours " << ours << " s, plain parse " << plain << " s";
+    std::cout << "parse of " << text.size() << " bytes: " << ours << " s (plain " << plain
+              << " s)\n";
 }
 
 // Regression: --scene /dev/zero read until memory ran out; a FIFO with no writer blocked
