@@ -45,6 +45,12 @@ void checkWritableFolder(const std::filesystem::path& file)
         throw RuntimeFailure(cannot + "folder " + folder.string() + " is not writable");
     if (std::filesystem::is_directory(file, ec))
         throw RuntimeFailure(cannot + "it is a folder");
+    const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+    const std::size_t name_bytes = file.filename().native().size();
+    if (name_max > 0 && name_bytes > std::size_t(name_max))
+        throw RuntimeFailure(cannot + "its name is " + std::to_string(name_bytes) +
+                             " bytes; allowed: at most " + std::to_string(name_max) +
+                             " in folder " + folder.string());
 }
 
 // Without --output the image goes into the current folder, which the message names.

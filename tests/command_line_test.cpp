@@ -239,6 +239,18 @@ TEST_F(RaycasterProgram, UnwritableCurrentFolderIsNamed)
     EXPECT_NE(o.err.find("raycaster-"), std::string::npos) << o.err;
 }
 
+// A name over the folder's limit (255 bytes here) fails before rendering, not after it;
+// one of exactly 255 bytes is written (tests/image_test.cpp).
+TEST_F(RaycasterProgram, OverlongOutputNameFailsBeforeRendering)
+{
+    const std::string name = std::string(256 - 4, 'n') + ".bmp";
+    const Outcome o = run("--headless --output " + name, "OCL_ICD_VENDORS=/nonexistent");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("its name is 256 bytes; allowed: at most 255"), std::string::npos)
+        << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
 TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)
 {
     RC_REQUIRE_DEVICE(device);
