@@ -60,6 +60,7 @@ add_library(raycaster_host STATIC
   host/frame_timer.cpp
   host/headless_run.cpp
   host/image.cpp
+  host/message_text.cpp
   host/opencl_errors.cpp
   host/program.cpp
   host/reference.cpp
@@ -68,6 +69,8 @@ add_library(raycaster_host STATIC
   host/scene.cpp
   host/scene_file.cpp
   host/scene_layout.cpp
+  host/signal_cleanup.cpp
+  host/strict_json.cpp
   host/tile_binning.cpp
   host/tile_cone_tree.cpp
   host/tile_grid.cpp

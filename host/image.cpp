@@ -1,6 +1,8 @@
 #include "host/image.h"
 
 #include "host/errors.h"
+#include "host/message_text.h"
+#include "host/signal_cleanup.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <random>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -26,7 +29,10 @@ namespace rc {
 namespace {
 
 constexpr int kRgbChannels = 3;
-constexpr mode_t kFileMode = 0644; // rw-r--r--, like any file the user writes
+constexpr mode_t kNewFileMode = 0666;     // less the umask, like any file the user creates
+constexpr mode_t kPermissionBits = 07777; // what a replaced file keeps
+constexpr int kTemporaryRandomChars = 8;
+constexpr int kTemporaryNameAttempts = 100;
 
 std::string lowercase(std::string s)
 {
@@ -49,17 +55,48 @@ std::vector<std::uint8_t> topDownRgb(const Image& image)
     return rgb;
 }
 
-// A file descriptor that is closed (and its file removed) unless committed.
+// A short name beside `target` that no other file has yet: ".raycaster-XXXXXXXX.tmp",
+// whatever the target's length, so a target name of up to NAME_MAX bytes still works.
+std::filesystem::path temporaryNameBeside(const std::filesystem::path& target)
+{
+    static const char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    static std::mt19937_64 generator{std::random_device{}()};
+    std::string name = ".raycaster-";
+    for (int i = 0; i < kTemporaryRandomChars; ++i)
+        name += kAlphabet[generator() % (sizeof kAlphabet - 1)];
+    return target.parent_path() / (name + ".tmp");
+}
+
+// " (in folder /abs/path)" for a relative target, so a message names where it was.
+std::string folderNote(const std::filesystem::path& target)
+{
+    if (target.is_absolute())
+        return "";
+    std::error_code ec;
+    const auto folder = std::filesystem::absolute(target, ec).lexically_normal().parent_path();
+    return ec ? "" : " (in folder " + folder.string() + ")";
+}
+
+// A file descriptor that is closed (and its file removed) unless committed. While it
+// exists, a fatal signal removes the file too (host/signal_cleanup.h).
 class TemporaryFile {
 public:
     explicit TemporaryFile(const std::filesystem::path& target)
-        : path_(target.parent_path() / ("." + target.filename().string() + ".XXXXXX"))
     {
-        std::string name = path_.string();
-        fd_ = ::mkstemp(name.data());
-        if (fd_ < 0)
-            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
-        path_ = name;
+        for (int attempt = 0; fd_ < 0 && attempt < kTemporaryNameAttempts; ++attempt) {
+            path_ = temporaryNameBeside(target);
+            // the umask applies to kNewFileMode, as for any file the user creates
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
+            if (fd_ < 0 && errno != EEXIST)
+                break;
+        }
+        if (fd_ < 0) {
+            const int error = errno;
+            throw RuntimeFailure("cannot write " + target.string() + folderNote(target) + ": " +
+                                 std::strerror(error));
+        }
+        // only once it is ours: an EEXIST name belongs to someone else
+        registerTemporaryFile(path_);
     }
     TemporaryFile(const TemporaryFile&) = delete;
     TemporaryFile& operator=(const TemporaryFile&) = delete;
@@ -69,6 +106,7 @@ public:
             ::close(fd_);
         if (!committed_)
             ::unlink(path_.c_str());
+        unregisterTemporaryFile();
     }
 
     void append(const void* data, int size)
@@ -90,21 +128,24 @@ public:
 
     // Flushes and moves the file to `target`. With `overwrite` false an existing target
     // is left alone and false returned (link() refuses to replace, so no check can race).
+    // A replaced file's permission bits are kept.
     bool commit(const std::filesystem::path& target, bool overwrite)
     {
         if (failed_)
             throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(error_));
+        if (overwrite)
+            keepModeOf(target);
         const bool flushed = ::fsync(fd_) == 0;
         const bool closed = ::close(fd_) == 0;
         fd_ = -1;
         if (!flushed || !closed)
             throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
-        ::chmod(path_.c_str(), kFileMode);
         if (overwrite) {
             if (::rename(path_.c_str(), target.c_str()) != 0)
                 throw RuntimeFailure("cannot write " + target.string() + ": " +
                                      std::strerror(errno));
             committed_ = true; // renamed: nothing left to remove
+            unregisterTemporaryFile();
             return true;
         }
         // linked: the destructor removes the temporary name, the target keeps the data
@@ -116,6 +157,13 @@ public:
     }
 
 private:
+    void keepModeOf(const std::filesystem::path& target)
+    {
+        struct stat existing {};
+        if (::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
+            ::fchmod(fd_, existing.st_mode & kPermissionBits);
+    }
+
     std::filesystem::path path_;
     int fd_ = -1;
     bool committed_ = false;
@@ -148,13 +196,19 @@ bool writeImageFile(const std::filesystem::path& path, const Image& image, bool 
 
 ImageFormat imageFormatFor(const std::filesystem::path& path)
 {
+    const std::string name = "output file " + quotedEscaped(path.string());
     const std::string ext = lowercase(path.extension().string());
     if (ext == ".bmp")
         return ImageFormat::Bmp;
     if (ext == ".png")
         return ImageFormat::Png;
-    throw UsageError("output file " + path.string() + " has extension '" + ext +
-                     "'; allowed: .bmp or .png");
+    const std::string filename = lowercase(path.filename().string());
+    if (filename.empty())
+        throw UsageError(name + " has no file name; allowed: NAME.bmp or NAME.png");
+    if (filename == ".bmp" || filename == ".png") // a dot file: all name, no extension
+        throw UsageError(name + " has no name before its extension; allowed: NAME.bmp or " +
+                         "NAME.png");
+    throw UsageError(name + " has extension " + quotedEscaped(ext) + "; allowed: .bmp or .png");
 }
 
 void writeImage(const std::filesystem::path& path, const Image& image)

@@ -2,6 +2,8 @@
 
 #include "host/errors.h"
 #include "host/image_limits.h"
+#include "host/message_text.h"
+#include "host/strict_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -9,9 +11,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
 #include <set>
-#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <utility>
 
 namespace rc {
@@ -20,12 +23,16 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr std::size_t kVectorLength = 3;
+// Closes a file descriptor when it goes out of scope.
+struct FileDescriptor {
+    int fd;
+    explicit FileDescriptor(int descriptor) : fd(descriptor) {}
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    ~FileDescriptor() { ::close(fd); }
+};
 
-// A scene is 4 levels deep (document, camera, viewport, corner array). nlohmann's parser
-// is iterative, but dump() (which shown() uses for messages) recurses once per level, so
-// a file of a few MB of "[[[[..." overflowed the stack; refuse such nesting while parsing.
-constexpr int kMaxNesting = 64;
+constexpr std::size_t kVectorLength = 3;
 
 // True when `v` lies in [low, high]; compares across signedness without wrapping
 // (a JSON integer above INT64_MAX arrives as uint64).
@@ -43,14 +50,14 @@ std::string typeName(const Json& j)
     return (t == "object" || t == "array" ? "an " : "a ") + t;
 }
 
-// Shows a value the way the user wrote it, shortened if long.
+// Shows a value the way the user wrote it, escaped (non-ASCII too) and shortened if long.
 std::string shown(const Json& j)
 {
-    constexpr std::size_t kMaxShown = 40;
-    std::string s = j.dump();
-    if (s.size() > kMaxShown)
-        s = s.substr(0, kMaxShown) + "...";
-    return s;
+    if (j.is_string())
+        return quotedEscaped(j.get_ref<const std::string&>());
+    constexpr int kCompact = -1;
+    constexpr bool kEnsureAscii = true;
+    return shortened(j.dump(kCompact, ' ', kEnsureAscii));
 }
 
 // A JSON value together with where it is, so every complaint can say so.
@@ -93,7 +100,7 @@ public:
             std::string list;
             for (const auto& a : allowed)
                 list += (list.empty() ? "" : ", ") + a;
-            fail("has unknown key \"" + key + "\"; allowed keys: " + list);
+            fail("has unknown key " + quotedEscaped(key) + "; allowed keys: " + list);
         }
     }
 
@@ -211,7 +218,7 @@ Light readLight(const Node& n)
         n.onlyKeys({"type", "position", "color"});
         return PointLight{n.member("position").vector(), n.member("color").vector()};
     }
-    type.fail("is \"" + kind + "\"; allowed: \"ambient\", \"directional\" or \"point\"");
+    type.fail("is " + quotedEscaped(kind) + "; allowed: \"ambient\", \"directional\" or \"point\"");
 }
 
 SceneFile readDocument(const Node& root)
@@ -243,20 +250,41 @@ std::string plainParseMessage(const std::string& what)
     return close == std::string::npos ? what : what.substr(close + 2);
 }
 
-// Parses `text`, refusing nesting deeper than kMaxNesting before it is built.
-Json parseLimitingDepth(const std::string& text, const std::string& origin)
+// A read that cannot block or grow without bound: only regular files (a FIFO or a device
+// would block forever or never end), opened without waiting for a writer, at most
+// kMaxSceneFileBytes.
+std::string readSceneText(const std::filesystem::path& path)
 {
-    const Json::parser_callback_t limit_depth = [&origin](int depth, Json::parse_event_t event,
-                                                          Json&) {
-        const bool opens =
-            event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start;
-        if (opens && depth >= kMaxNesting)
-            throw UsageError(origin + ": nests arrays/objects deeper than " +
-                             std::to_string(kMaxNesting) + " levels; allowed: at most " +
-                             std::to_string(kMaxNesting) + " (a scene needs 4)");
-        return true; // keep every value
-    };
-    return Json::parse(text, limit_depth);
+    const std::string name = "--scene " + path.string();
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        throw UsageError(name + " cannot be read: " + std::strerror(errno));
+    const FileDescriptor file{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        throw UsageError(name + " cannot be read: " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        throw UsageError(name + " is a folder; allowed: a JSON file");
+    if (!S_ISREG(st.st_mode))
+        throw UsageError(
+            name + " is not a regular file (a FIFO, socket or device); allowed: " + "a JSON file");
+    if (std::uintmax_t(st.st_size) > kMaxSceneFileBytes)
+        throw UsageError(name + " is " + std::to_string(st.st_size) + " bytes; allowed: at most " +
+                         std::to_string(kMaxSceneFileBytes) + " (64 MiB)");
+    std::string text(std::size_t(st.st_size), '\0');
+    std::size_t have = 0;
+    while (have < text.size()) {
+        const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            throw UsageError(name + " cannot be read: " + std::strerror(errno));
+        if (n == 0)
+            break; // it shrank while being read: parse what is there
+        have += std::size_t(n);
+    }
+    text.resize(have);
+    return text;
 }
 
 } // namespace
@@ -265,7 +293,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 {
     Json doc;
     try {
-        doc = parseLimitingDepth(text, origin);
+        doc = parseStrictJson(text, origin);
     } catch (const Json::parse_error& e) {
         throw UsageError(origin + ": not valid JSON: " + plainParseMessage(e.what()));
     } catch (const Json::out_of_range& e) { // a number beyond double's range
@@ -278,15 +306,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 
 SceneFile loadSceneFile(const std::filesystem::path& path)
 {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw UsageError("--scene " + path.string() + " is a folder; allowed: a JSON file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw UsageError("--scene " + path.string() + " cannot be read: " + std::strerror(errno));
-    std::ostringstream content;
-    content << in.rdbuf();
-    return parseSceneFile(content.str(), path.string());
+    return parseSceneFile(readSceneText(path), path.string());
 }
 
 } // namespace rc

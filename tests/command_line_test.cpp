@@ -10,11 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -78,6 +82,34 @@ protected:
         EXPECT_TRUE(workFiles().empty()) << args << " left a file";
     }
 
+    // Starts the program in folder_/work with its output discarded; returns its pid.
+    pid_t start(const std::vector<std::string>& args) const
+    {
+        const pid_t child = ::fork();
+        if (child != 0)
+            return child;
+        std::vector<char*> argv{const_cast<char*>(RAYCASTER_EXE)};
+        for (const auto& a : args)
+            argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        const int null = ::open("/dev/null", O_RDWR);
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+        std::signal(SIGINT, SIG_DFL); // a background shell may have set it to "ignore"
+        if (::chdir((folder_ / "work").c_str()) == 0)
+            ::execv(RAYCASTER_EXE, argv.data());
+        ::_exit(127);
+    }
+
+    // Whether folder_/work holds a file whose name starts with a dot (a temporary).
+    bool hasHiddenFile() const
+    {
+        for (const auto& name : workFiles())
+            if (name.string().front() == '.')
+                return true;
+        return false;
+    }
+
     fs::path folder_;
 };
 
@@ -124,6 +156,33 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
     expectUsageError("--headless --output a.bmp extra", {"extra"});
 }
 
+// Regression: CLI11 read 0512 as octal (330 pixels), 010 frames as 8, and refused 09.
+TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
+{
+    expectUsageError("--headless --output a.bmp --width 0x10", {"--width", "0x10", "decimal"});
+    expectUsageError("--headless --output a.bmp --lanes 010", {"--lanes", "010", "8 or 16"});
+    expectUsageError("--headless --output a.bmp --lanes -1",
+                     {"--lanes", "-1",
+                      "allowed: 0 (the device's preferred width), 1, 2, 4, 8 or "
+                      "16"});
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --output a.bmp --width 010 --height 09 --frames 010");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("10 frames, median"), std::string::npos) << o.err;
+    const Image image = readImage(folder_ / "work" / "a.bmp");
+    EXPECT_EQ(image.width, 10);
+    EXPECT_EQ(image.height, 9);
+}
+
+// Regression: "--precision=" and "--scene=" took the next word as their value.
+TEST_F(RaycasterProgram, EmptyValuesAfterAnEqualsSignAreRefused)
+{
+    expectUsageError("--precision= --headless --output a.bmp",
+                     {"--precision= has an empty value", "--precision=VALUE"});
+    expectUsageError("--headless --scene= --output a.bmp", {"--scene= has an empty value"});
+}
+
 TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
 {
     fs::create_directories(folder_ / "no-vendors");
@@ -147,6 +206,49 @@ TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
         EXPECT_NE(o.err.find(target), std::string::npos) << o.err;
     }
     EXPECT_EQ(workFiles(), std::vector<fs::path>{"file"});
+}
+
+// Regression: "/etc/passwd/a.bmp" said "folder /etc/passwd does not exist" (it is a
+// file), and "-o .bmp" said "has extension ''".
+TEST_F(RaycasterProgram, OutputPathMessagesSayWhatIsWrong)
+{
+    expectUsageError("--headless --output .bmp", {"\".bmp\" has no name before its extension"});
+    expectUsageError("--headless --output sub/", {"\"sub/\" has no file name"});
+    {
+        std::ofstream(folder_ / "work" / "file") << "x";
+    }
+    Outcome o = run("--headless --output file/deeper/a.bmp");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("cannot write file/deeper/a.bmp: file is not a folder"), std::string::npos)
+        << o.err;
+    o = run("--headless --output a.jpg");
+    EXPECT_NE(o.err.find("output file \"a.jpg\" has extension \".jpg\"; allowed: .bmp or .png"),
+              std::string::npos)
+        << o.err;
+}
+
+// Regression: without --output, a folder that cannot be written was named "./raycaster"
+// or not at all ("cannot write ./raycaster-0001.bmp: No such file or directory").
+TEST_F(RaycasterProgram, UnwritableCurrentFolderIsNamed)
+{
+    RC_REQUIRE_DEVICE(device); // as root, /proc passes the access() check and fails later
+    (void)device;
+    const Outcome o = run("--width 4 --height 4 --headless", "cd /proc &&");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("/proc"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("raycaster-"), std::string::npos) << o.err;
+}
+
+// A name over the folder's limit (255 bytes here) fails before rendering, not after it;
+// one of exactly 255 bytes is written (tests/image_test.cpp).
+TEST_F(RaycasterProgram, OverlongOutputNameFailsBeforeRendering)
+{
+    const std::string name = std::string(256 - 4, 'n') + ".bmp";
+    const Outcome o = run("--headless --output " + name, "OCL_ICD_VENDORS=/nonexistent");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("its name is 256 bytes; allowed: at most 255"), std::string::npos)
+        << o.err;
+    EXPECT_TRUE(workFiles().empty());
 }
 
 TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)
@@ -283,6 +385,13 @@ TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
     EXPECT_FALSE(fs::exists(folder_ / "work" / "out.bmp"));
 }
 
+// Regression: --scene /dev/zero read until memory ran out.
+TEST_F(RaycasterProgram, SceneThatIsNotARegularFileIsABadArgument)
+{
+    expectUsageError("--headless --output out.bmp --scene /dev/zero",
+                     {"--scene /dev/zero is not a regular file"});
+}
+
 TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
 {
     RC_REQUIRE_DEVICE(device);
@@ -293,6 +402,30 @@ TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
     ASSERT_EQ(o.status, 0) << o.err;
     EXPECT_NE(o.err.find("rendering in fp64"), std::string::npos) << o.err;
     EXPECT_EQ(run("--headless --output as4.bmp").err.find("fp64"), std::string::npos);
+}
+
+// Regression: the fp64 note printed "normal error inf, silhouette error -nan px" for a
+// radius of 1e200 at 2e200, and "normal error 4.8e+13" for a ksp of 1e38.
+TEST_F(RaycasterProgram, PrecisionNotesPrintNoNanOrAbsurdValues)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const std::string as4 = slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"\"center\": [0, 4, -25], \"radius\": 2.5",
+                                              "\"center\": [0, 0, -2e200], \"radius\": 1e200"},
+          {"\"ksp\": 20", "\"ksp\": 1e38"}}) {
+        std::string text = as4;
+        text.replace(text.find(from), from.size(), to);
+        {
+            std::ofstream(folder_ / "work" / "odd.json") << text;
+        }
+        const Outcome o = run("--headless --output odd.bmp --width 8 --height 8 --scene odd.json");
+        ASSERT_EQ(o.status, 0) << o.err;
+        EXPECT_NE(o.err.find("beyond float"), std::string::npos) << to << "\n" << o.err;
+        for (const char* absurd : {"nan", "inf", "e+"})
+            EXPECT_EQ(o.err.find(absurd), std::string::npos) << absurd << " in " << o.err;
+    }
 }
 
 TEST_F(RaycasterProgram, FastPrecisionRendersTheDefaultSceneClosely)
@@ -313,6 +446,30 @@ TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
     EXPECT_EQ(o.status, 0) << o.err;
     EXPECT_NE(o.out.find("platform 0: "), std::string::npos) << o.out;
     EXPECT_NE(o.out.find(device.getInfo<CL_DEVICE_NAME>()), std::string::npos) << o.out;
+}
+
+// Regression: Ctrl-C or SIGTERM while the image was being written left its temporary
+// file behind. A 8192x8192 PNG takes seconds to encode, with the temporary file open.
+TEST_F(RaycasterProgram, SignalDuringTheWriteLeavesNothing)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    for (int signal_number : {SIGINT, SIGTERM}) {
+        const pid_t child =
+            start({"--headless", "--width", "8192", "--height", "8192", "-o", "big.png"});
+        ASSERT_GT(child, 0);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (!hasHiddenFile() && std::chrono::steady_clock::now() < deadline &&
+               ::waitpid(child, nullptr, WNOHANG) == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        ASSERT_TRUE(hasHiddenFile()) << "the write never started";
+        ::kill(child, signal_number);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+        EXPECT_TRUE(workFiles().empty())
+            << "signal " << signal_number << " left " << workFiles().front();
+    }
 }
 
 } // namespace

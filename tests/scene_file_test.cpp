@@ -2,10 +2,20 @@
 // refused with one message naming the file, the JSON path, the value and what is allowed.
 #include "host/errors.h"
 #include "host/scene_file.h"
+#include "test_folder.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace rc {
 namespace {
@@ -63,6 +73,17 @@ std::string refusal(const std::function<void(Json&)>& edit)
     edit(j);
     try {
         parseSceneFile(j.dump(), "bad.json");
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+// The message for `text` as a file called twice.json.
+std::string refusalOf(const std::string& text)
+{
+    try {
+        parseSceneFile(text, "twice.json");
     } catch (const UsageError& e) {
         return e.what();
     }
@@ -193,6 +214,119 @@ TEST(SceneFile, MissingFileIsAUsageErrorNamingIt)
     } catch (const UsageError& e) {
         EXPECT_NE(std::string(e.what()).find("/no/such/scene.json"), std::string::npos);
     }
+}
+
+// The message loadSceneFile gives for `path`, and how long it took.
+std::pair<std::string, double> loadRefusal(const std::string& path)
+{
+    const auto start = std::chrono::steady_clock::now();
+    std::string message = "(accepted)";
+    try {
+        loadSceneFile(path);
+    } catch (const UsageError& e) {
+        message = e.what();
+    }
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    return {message, took.count()};
+}
+
+// Seconds that `parse` takes, the best of a few runs.
+double bestSeconds(const std::function<void()>& parse)
+{
+    constexpr int kRuns = 2;
+    double best = HUGE_VAL;
+    for (int i = 0; i < kRuns; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        parse();
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+        best = std::min(best, took.count());
+    }
+    return best;
+}
+
+// Regression: the depth-limiting callback parse grew much faster than the file (100k
+// lights took 4.8 s). Compared with nlohmann's plain DOM parse of the same text, which is
+// linear, so the bound holds in Debug and sanitizer builds too: the old parse took
+// dozens of times as long at 100k lights.
+TEST(SceneFile, LargeArrayParsesInLinearTime)
+{
+    constexpr int kLights = 100000;
+    std::string text = kMinimal;
+    std::string lights;
+    for (int i = 0; i < kLights; ++i)
+        lights += R"({"type": "ambient", "color": [0.1, 0.2, 0.3]},)";
+    const std::string anchor = "\"lights\": [";
+    text.insert(text.find(anchor) + anchor.size(), lights);
+    std::size_t parsed_lights = 0;
+    const double ours =
+        bestSeconds([&] { parsed_lights = parseSceneFile(text, "many.json").scene.lights.size(); });
+    const double plain = bestSeconds([&] { EXPECT_TRUE(Json::parse(text).is_object()); });
+    EXPECT_EQ(parsed_lights, std::size_t(kLights) + 1);
+    constexpr double kMaxRatio = 10;
+    EXPECT_LT(ours, kMaxRatio * plain) << "ours " << ours << " s, plain parse " << plain << " s";
+    std::cout << "parse of " << text.size() << " bytes: " << ours << " s (plain " << plain
+              << " s)\n";
+}
+
+// Regression: --scene /dev/zero read until memory ran out; a FIFO with no writer blocked
+// forever.
+TEST(SceneFile, FifosAndDevicesAreRefusedAtOnce)
+{
+    const auto folder = test::freshTestFolder("scene-file-test");
+    const std::string fifo = (folder / "scene.fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& path : {std::string("/dev/zero"), fifo}) {
+        const auto [message, seconds] = loadRefusal(path);
+        EXPECT_EQ(message, "--scene " + path +
+                               " is not a regular file (a FIFO, socket or device); allowed: a "
+                               "JSON file");
+        EXPECT_LT(seconds, 1.0) << path;
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST(SceneFile, FilesOverTheSizeLimitAreRefusedUnread)
+{
+    const auto folder = test::freshTestFolder("scene-file-test");
+    const auto big = folder / "big.json";
+    std::ofstream(big) << kMinimal;
+    std::filesystem::resize_file(big, kMaxSceneFileBytes + 1); // sparse: no 64 MiB written
+    EXPECT_EQ(loadRefusal(big.string()).first,
+              "--scene " + big.string() + " is 67108865 bytes; allowed: at most 67108864 (64 MiB)");
+    std::filesystem::resize_file(big, std::string(kMinimal).size());
+    EXPECT_EQ(loadRefusal(big.string()).first, "(accepted)");
+    std::filesystem::remove_all(folder);
+}
+
+// Regression: {"radius": 1, "radius": -1} was accepted, the last value winning.
+TEST(SceneFile, RepeatedKeysAreRefusedWithThePath)
+{
+    std::string text = kMinimal;
+    text.replace(text.find("\"radius\": 1"), 11, "\"radius\": 1, \"radius\": 2");
+    EXPECT_EQ(refusalOf(text), "twice.json: spheres[0] has the key \"radius\" twice; allowed: "
+                               "each key once");
+    text = kMinimal;
+    text.replace(text.find("\"ksm\": 0"), 9, "\"ksm\": 0, \"ksm\": 0");
+    EXPECT_EQ(refusalOf(text), "twice.json: spheres[0].material has the key \"ksm\" twice; "
+                               "allowed: each key once");
+    EXPECT_EQ(refusalOf(R"({"camera": 1, "camera": 2})"),
+              "twice.json: the document has the key \"camera\" twice; allowed: each key once");
+}
+
+// Regression: unknown keys and light types were echoed whole and raw: a 5 MB key gave a
+// 5 MB message, and a newline in a key could forge a "raycaster:" line.
+TEST(SceneFile, EchoedTextIsQuotedEscapedAndCut)
+{
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["x\nraycaster: \x1b[2J"] = 1; }),
+              "bad.json: spheres[0] has unknown key \"x\\nraycaster: \\u001b[2J\"; allowed "
+              "keys: center, color, material, radius");
+    const std::string huge(5000000, 'k');
+    const std::string message = refusal([&](Json& j) { j["lights"][0]["type"] = huge; });
+    EXPECT_EQ(message, "bad.json: lights[0].type is \"" + std::string(40, 'k') +
+                           "\"... (5000000 bytes); allowed: \"ambient\", \"directional\" or "
+                           "\"point\"");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["radius"] = "\xc2\x9b"; }), // C1 CSI
+              "bad.json: spheres[0].radius is a string (\"\\u009b\"); allowed: a number");
 }
 
 } // namespace
