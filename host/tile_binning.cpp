@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -75,29 +76,29 @@ SphereBound boundOf(const Sphere& s, Vec3 eye, const BinningTolerance& tol)
 }
 
 // Whether some ray of the cone can pass within the sphere's angular radius of its centre:
-// angle(axis, centre) <= half-angle + angular radius, as cosines.
-bool mayTouch(const ViewCone& cone, const SphereBound& b)
+// angle(axis, centre) <= half-angle + angular radius, as cosines. An unbounded cone (axis
+// 0, cos_half -1) always passes.
+bool mayTouch(const PackedCone& cone, const SphereBound& b)
 {
-    if (cone.unbounded)
-        return true;
-    return dot(cone.axis, b.direction) >=
-           cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
+    const double cos_angle =
+        cone.axis_x * b.direction.x + cone.axis_y * b.direction.y + cone.axis_z * b.direction.z;
+    return cos_angle >= cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
 }
 
 // Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
 template <class Visit>
-void forEachTouchedTile(const TileConeTree& tree, const TileGrid& grid, const SphereBound& b,
-                        std::vector<int>& stack, Visit visit)
+void forEachTouchedTile(const TileConeTree& tree, const SphereBound& b, std::vector<int>& stack,
+                        Visit visit)
 {
-    const auto& nodes = tree.nodes();
+    const auto& nodes = tree.packed();
     stack.assign(1, 0);
     while (!stack.empty()) {
-        const TileConeNode& n = nodes[std::size_t(stack.back())];
+        const PackedCone& n = nodes[std::size_t(stack.back())];
         stack.pop_back();
-        if (!mayTouch(n.cone, b))
+        if (!mayTouch(n, b))
             continue;
-        if (n.isLeaf()) {
-            visit(grid.index(n.tile_x0, n.tile_y0));
+        if (n.first_child < 0) {
+            visit(std::size_t(n.tile));
             continue;
         }
         stack.push_back(n.first_child + 1);
@@ -121,14 +122,21 @@ std::string mebibytes(std::size_t entries)
 }
 
 // Sphere indices, nearest possible hit first (ties by index), so that filling the lists
-// in this order leaves every tile's list sorted for the kernel's early exit.
+// in this order leaves every tile's list sorted for the kernel's early exit. Sorted as one
+// 64-bit key each: the bound's bits made order-preserving, then the index.
 std::vector<std::uint32_t> frontToBack(const std::vector<SphereBound>& bounds)
 {
+    std::vector<std::uint64_t> keys(bounds.size());
+    for (std::size_t k = 0; k < bounds.size(); ++k) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &bounds[k].nearest_t, sizeof bits);
+        bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u); // total order of floats
+        keys[k] = (std::uint64_t(bits) << 32) | k;
+    }
+    std::sort(keys.begin(), keys.end());
     std::vector<std::uint32_t> order(bounds.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return bounds[a].nearest_t < bounds[b].nearest_t;
-    });
+    for (std::size_t k = 0; k < keys.size(); ++k)
+        order[k] = std::uint32_t(keys[k]);
     return order;
 }
 
@@ -188,7 +196,7 @@ std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& 
             out.push_back({kEveryTile, *k});
             added = grid.tileCount();
         } else {
-            forEachTouchedTile(tree, grid, b, stack, [&](std::size_t t) {
+            forEachTouchedTile(tree, b, stack, [&](std::size_t t) {
                 out.push_back({std::uint32_t(t), *k});
                 ++added;
             });

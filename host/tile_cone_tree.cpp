@@ -40,6 +40,9 @@ TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double an
     nodes_.reserve(2 * grid.tileCount());
     nodes_.push_back(nodeOver(0, 0, grid.columns, grid.rows));
     split(0);
+    packed_.reserve(nodes_.size());
+    for (const TileConeNode& n : nodes_)
+        packed_.push_back(pack(n));
 }
 
 Vec3 TileConeTree::cornerDirection(int bx, int by) const
@@ -77,6 +80,15 @@ ViewCone TileConeTree::coneOver(int x0, int y0, int x1, int y1) const
     if (cone.cos_half <= 0) // 90 degrees or more: not a convex cone
         cone.unbounded = true;
     return cone;
+}
+
+PackedCone TileConeTree::pack(const TileConeNode& n) const
+{
+    const int tile = n.isLeaf() ? int(grid_.index(n.tile_x0, n.tile_y0)) : -1;
+    if (n.cone.unbounded)
+        return {0, 0, 0, -1, 0, n.first_child, tile};
+    const ViewCone& c = n.cone;
+    return {c.axis.x, c.axis.y, c.axis.z, c.cos_half, c.sin_half, n.first_child, tile};
 }
 
 TileConeNode TileConeTree::nodeOver(int x0, int y0, int x1, int y1) const

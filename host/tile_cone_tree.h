@@ -33,6 +33,14 @@ struct TileConeNode {
     bool isLeaf() const { return first_child < 0; }
 };
 
+// What the traversal reads of a node, packed small (48 bytes) for the cache. An unbounded
+// cone is stored as one every sphere passes: axis 0, cos_half -1, sin_half 0.
+struct PackedCone {
+    double axis_x, axis_y, axis_z, cos_half, sin_half;
+    int first_child; // -1 for a leaf
+    int tile;        // a leaf's tile index (row-major), else -1
+};
+
 class TileConeTree {
 public:
     // `angular_margin` (radians) widens every cone, for the kernel's own rounding of its
@@ -40,10 +48,12 @@ public:
     TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin);
 
     const std::vector<TileConeNode>& nodes() const { return nodes_; }
+    const std::vector<PackedCone>& packed() const { return packed_; }
     const TileConeNode& root() const { return nodes_.front(); }
 
 private:
     TileConeNode nodeOver(int x0, int y0, int x1, int y1) const;
+    PackedCone pack(const TileConeNode& n) const;
     void split(int index);
     ViewCone coneOver(int x0, int y0, int x1, int y1) const;
     Vec3 cornerDirection(int boundary_x, int boundary_y) const;
@@ -52,6 +62,7 @@ private:
     double cos_margin_, sin_margin_; // of the angular margin
     std::vector<Vec3> corners_;      // unit ray directions at tile-edge grid points
     std::vector<TileConeNode> nodes_;
+    std::vector<PackedCone> packed_;
 };
 
 } // namespace rc
