@@ -54,41 +54,42 @@ add_custom_command(
 
 # ---- host library -----------------------------------------------------------------
 add_library(raycaster_host STATIC
-  host/command_line.cpp
-  host/conditioning.cpp
-  host/device.cpp
-  host/frame_timer.cpp
-  host/headless_run.cpp
-  host/image.cpp
   host/message_text.cpp
-  host/opencl_errors.cpp
-  host/program.cpp
-  host/reference.cpp
-  host/render_setup.cpp
-  host/renderer.cpp
-  host/scene.cpp
-  host/scene_file.cpp
-  host/scene_layout.cpp
-  host/signal_cleanup.cpp
-  host/strict_json.cpp
-  host/tile_binning.cpp
-  host/tile_cone_tree.cpp
-  host/tile_grid.cpp
+  host/image/image.cpp
+  host/image/signal_cleanup.cpp
+  host/opencl/device.cpp
+  host/opencl/opencl_errors.cpp
+  host/opencl/program.cpp
+  host/reference/reference.cpp
+  host/render/conditioning.cpp
+  host/render/frame_timer.cpp
+  host/render/renderer.cpp
+  host/render/scene_layout.cpp
+  host/scene/scene.cpp
+  host/scene/scene_file.cpp
+  host/scene/strict_json.cpp
+  host/tiles/tile_binning.cpp
+  host/tiles/tile_cone_tree.cpp
+  host/tiles/tile_grid.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json)
 # stb's implementation lives in image.cpp; its own code is not ours to warn about.
-set_source_files_properties(host/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
+set_source_files_properties(host/image/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
+
+# ---- the command line (app/): parsing, what to render, the headless run -----------------
+add_library(raycaster_app STATIC app/command_line.cpp app/headless_run.cpp app/render_setup.cpp)
+target_link_libraries(raycaster_app PUBLIC raycaster_host)
 
 # ---- the program --------------------------------------------------------------------
 if(RAYCASTER_BUILD_VIEWER)
   add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/window_title.cpp)
-  target_link_libraries(raycaster_viewer PUBLIC raycaster_host glfw OpenGL::GL PkgConfig::EPOXY)
+  target_link_libraries(raycaster_viewer PUBLIC raycaster_app glfw OpenGL::GL PkgConfig::EPOXY)
   set(VIEWER_LIB raycaster_viewer)
 else()
   add_library(raycaster_viewer STATIC viewer/viewer_unavailable.cpp)
-  target_link_libraries(raycaster_viewer PUBLIC raycaster_host)
+  target_link_libraries(raycaster_viewer PUBLIC raycaster_app)
 endif()
 add_executable(raycaster app/main.cpp)
 target_link_libraries(raycaster PRIVATE raycaster_viewer)

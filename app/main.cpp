@@ -1,11 +1,11 @@
 // raycaster: parse the command line, run the window or the headless renderer, and turn
 // every failure into one message and an exit status. The only catch site.
-#include "host/command_line.h"
-#include "host/device.h"
+#include "app/command_line.h"
+#include "app/headless_run.h"
 #include "host/errors.h"
-#include "host/headless_run.h"
-#include "host/opencl.h"
-#include "host/signal_cleanup.h"
+#include "host/image/signal_cleanup.h"
+#include "host/opencl/device.h"
+#include "host/opencl/opencl.h"
 #include "viewer/viewer.h"
 
 #include <iostream>

@@ -6,8 +6,8 @@
 // clamp and round to 8 bits) in float, one short SIMD loop per step.
 #pragma once
 
-#include "host/image.h"
-#include "host/scene.h"
+#include "host/image/image.h"
+#include "host/scene/scene.h"
 
 #include <embree3/rtcore.h>
 

@@ -4,8 +4,8 @@
 // estimated FLOP rate by this.
 //
 //   build/bench/fp32_peak --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "host/device.h"
-#include "host/opencl.h"
+#include "host/opencl/device.h"
+#include "host/opencl/opencl.h"
 
 #include <benchmark/benchmark.h>
 

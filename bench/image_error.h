@@ -1,7 +1,7 @@
 // How far a rendered frame is from the double-precision reference.
 #pragma once
 
-#include "host/image.h"
+#include "host/image/image.h"
 
 namespace rc::bench {
 

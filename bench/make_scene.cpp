@@ -7,7 +7,7 @@
 #include "bench/scene_generators.h"
 #include "bench/scene_json.h"
 #include "host/errors.h"
-#include "host/image_limits.h"
+#include "host/image/image_limits.h"
 
 #include <CLI/CLI.hpp>
 

@@ -13,9 +13,9 @@
 //   build/bench/many_spheres_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > many_spheres.json
 #include "bench/scene_generators.h"
-#include "host/device.h"
-#include "host/renderer.h"
-#include "host/scene.h"
+#include "host/opencl/device.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene.h"
 
 #ifdef RAYCASTER_HAVE_EMBREE
 #include "bench/embree_baseline.h"

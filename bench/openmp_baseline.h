@@ -9,8 +9,8 @@
 // It handles the AS4 structure only (that is what it is measured on).
 #pragma once
 
-#include "host/image.h"
-#include "host/scene.h"
+#include "host/image/image.h"
+#include "host/scene/scene.h"
 
 #include <vector>
 

@@ -7,10 +7,10 @@
 //       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
 #include "bench/image_error.h"
 #include "bench/openmp_baseline.h"
-#include "host/device.h"
-#include "host/reference.h"
-#include "host/renderer.h"
-#include "host/scene.h"
+#include "host/opencl/device.h"
+#include "host/reference/reference.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene.h"
 
 #include <benchmark/benchmark.h>
 

@@ -5,7 +5,7 @@
 // ambient, one directional, one point light).
 #pragma once
 
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 namespace rc::scenes {
 

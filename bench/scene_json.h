@@ -2,7 +2,7 @@
 // `build/raycaster --scene FILE` renders what a generator made.
 #pragma once
 
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 #include <filesystem>
 #include <string>

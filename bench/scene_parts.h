@@ -2,7 +2,7 @@
 // palette of the AS4 scene's three materials.
 #pragma once
 
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 #include <cstddef>
 

@@ -2,7 +2,7 @@
 // distributions of <random> are implementation-defined; the engine is not).
 #pragma once
 
-#include "host/vec3.h"
+#include "host/scene/vec3.h"
 
 #include <cstdint>
 #include <random>

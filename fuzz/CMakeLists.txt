@@ -1,16 +1,16 @@
 # The scene-file fuzzer (libFuzzer, clang only), added by the root CMakeLists.txt when
 # RAYCASTER_BUILD_FUZZER is ON. It compiles the loader's sources itself instead of
 # linking raycaster_host, so it needs no OpenCL library (only its headers, which
-# host/command_line.h pulls in for kMaxImageSide) and every line it runs is instrumented.
+# app/command_line.h pulls in for kMaxImageSide) and every line it runs is instrumented.
 set(RAYCASTER_FUZZ_SANITIZERS "fuzzer,address,undefined" CACHE STRING
     "-fsanitize= list for the fuzzer")
 
 add_executable(scene_file_fuzzer
   scene_file_fuzzer.cpp
-  ${PROJECT_SOURCE_DIR}/host/scene_file.cpp
-  ${PROJECT_SOURCE_DIR}/host/strict_json.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/strict_json.cpp
   ${PROJECT_SOURCE_DIR}/host/message_text.cpp
-  ${PROJECT_SOURCE_DIR}/host/scene.cpp)
+  ${PROJECT_SOURCE_DIR}/host/scene/scene.cpp)
 target_include_directories(scene_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(scene_file_fuzzer PRIVATE nlohmann_json::nlohmann_json)
 # -fno-sanitize-recover: a UBSan finding must stop the run like an ASan one, or libFuzzer

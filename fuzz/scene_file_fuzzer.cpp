@@ -3,7 +3,7 @@
 // exception caught here; anything else escaping (nlohmann's own exceptions, bad_alloc,
 // std::out_of_range ...), a crash, or a sanitizer report is a finding.
 #include "host/errors.h"
-#include "host/scene_file.h"
+#include "host/scene/scene_file.h"
 
 #include <cstddef>
 #include <cstdint>

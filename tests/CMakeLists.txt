@@ -3,7 +3,7 @@ include(GoogleTest)
 
 function(raycaster_gtest name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE raycaster_host GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE raycaster_app GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # PoCL's first kernel build is slow; give discovery and each test room.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

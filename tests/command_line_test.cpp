@@ -1,9 +1,9 @@
 // The raycaster program as a user runs it: exit statuses, messages, files on disk.
 // Exit 0 done, 2 bad arguments (message names flag, value, allowed range), 1 runtime
 // failure with one line of explanation; never a file left behind on failure.
-#include "host/image.h"
-#include "host/reference.h"
-#include "host/scene.h"
+#include "host/image/image.h"
+#include "host/reference/reference.h"
+#include "host/scene/scene.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "test_folder.h"

@@ -4,7 +4,7 @@
 // such pixel is allowed beyond that share.
 #include "bench/embree_baseline.h"
 #include "bench/scene_generators.h"
-#include "host/reference.h"
+#include "host/reference/reference.h"
 #include "image_compare.h"
 
 #include <gtest/gtest.h>

@@ -7,10 +7,10 @@
 // The tests also show that they can tell a good kernel from a bad one: the textbook
 // quadratic in float (fast mode) fails them, and so does plain float on the scenes the
 // conditioning model sends to fp64.
-#include "host/conditioning.h"
-#include "host/reference.h"
-#include "host/renderer.h"
-#include "host/scene_file.h"
+#include "host/reference/reference.h"
+#include "host/render/conditioning.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene_file.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 

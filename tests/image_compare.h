@@ -1,7 +1,7 @@
 // Comparing two RGBA8 frames channel by channel.
 #pragma once
 
-#include "host/image.h"
+#include "host/image/image.h"
 
 #include <cstdlib>
 #include <string>

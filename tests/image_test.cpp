@@ -1,7 +1,7 @@
 // BMP/PNG writing and reading, and the promise that a failed write leaves nothing.
 #include "host/errors.h"
-#include "host/image.h"
-#include "host/signal_cleanup.h"
+#include "host/image/image.h"
+#include "host/image/signal_cleanup.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // The kernel on the OpenCL device against the double-precision scalar reference, with
 // the tolerance of tests/reference_agreement.h.
-#include "host/reference.h"
-#include "host/renderer.h"
-#include "host/scene.h"
+#include "host/reference/reference.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "reference_agreement.h"

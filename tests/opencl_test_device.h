@@ -3,7 +3,7 @@
 // missing device fails the test (CI always has PoCL).
 #pragma once
 
-#include "host/device.h"
+#include "host/opencl/device.h"
 
 #include <gtest/gtest.h>
 

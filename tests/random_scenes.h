@@ -4,7 +4,7 @@
 // input, so a failure names its scene.
 #pragma once
 
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 #include <random>
 

@@ -9,8 +9,8 @@
 // a thousand, and the test prints each one.
 #pragma once
 
-#include "host/reference.h"
-#include "host/scene.h"
+#include "host/reference/reference.h"
+#include "host/scene/scene.h"
 #include "image_compare.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The oracle checked against pixels worked out by hand from the formulas, so that the
 // kernel is not judged by a reference that is itself wrong.
-#include "host/reference.h"
-#include "host/scene.h"
+#include "host/reference/reference.h"
+#include "host/scene/scene.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Scene files: the shipped AS4 file equals the built-in scene, and malformed files are
 // refused with one message naming the file, the JSON path, the value and what is allowed.
 #include "host/errors.h"
-#include "host/scene_file.h"
+#include "host/scene/scene_file.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>

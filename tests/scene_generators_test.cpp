@@ -3,8 +3,8 @@
 // make_scene's file reads back as the same scene.
 #include "bench/scene_generators.h"
 #include "bench/scene_json.h"
-#include "host/reference.h"
-#include "host/scene_file.h"
+#include "host/reference/reference.h"
+#include "host/scene/scene_file.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The scene model: the AS4 default as spec-notes tabulates it, and validation messages
 // that name the field, the value and what is allowed.
 #include "host/errors.h"
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // with a nearest_t no greater than the hit's t; lists are sorted front to back; and what
 // cannot be seen is left out. Plus the hard geometry the issue names and the limits.
 #include "host/errors.h"
-#include "host/reference.h"
-#include "host/tile_binning.h"
+#include "host/reference/reference.h"
+#include "host/tiles/tile_binning.h"
 #include "random_scenes.h"
 
 #include <gtest/gtest.h>

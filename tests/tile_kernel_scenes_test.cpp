@@ -3,7 +3,7 @@
 // reference. These are the scenes the tile lists were built for: a grid field, a depth
 // stack (the early exit), Haines' sphereflake over a huge ground, and clutter.
 #include "bench/scene_generators.h"
-#include "host/renderer.h"
+#include "host/render/renderer.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "reference_agreement.h"

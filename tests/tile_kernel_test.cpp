@@ -4,8 +4,8 @@
 // every arithmetic, every hard-case scene and random scenes of hundreds of spheres with
 // bilinear viewports and eyes inside spheres.
 #include "host/errors.h"
-#include "host/renderer.h"
-#include "host/scene_file.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene_file.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"

@@ -1,7 +1,7 @@
 // Keeping the spheres round when the window's shape changes.
 #pragma once
 
-#include "host/scene.h"
+#include "host/scene/scene.h"
 
 namespace rc {
 

@@ -5,10 +5,10 @@
 // rebuild, and only when the aspect ratio changes.
 #pragma once
 
-#include "host/device.h"
-#include "host/image.h"
-#include "host/renderer.h"
-#include "host/scene.h"
+#include "host/image/image.h"
+#include "host/opencl/device.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene.h"
 #include "viewer/drag_mapping.h"
 #include "viewer/frame_size.h"
 

@@ -1,7 +1,7 @@
 // `s`: the frame on screen, at render resolution, as the next free raycaster-NNNN.bmp.
 #pragma once
 
-#include "host/image.h"
+#include "host/image/image.h"
 
 #include <iosfwd>
 

@@ -4,7 +4,7 @@
 // Xvfb and on real drivers.
 #pragma once
 
-#include "host/image.h"
+#include "host/image/image.h"
 #include "viewer/frame_size.h"
 #include "viewer/gl.h"
 

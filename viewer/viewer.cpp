@@ -5,10 +5,10 @@
 // and save it if asked. So a burst of cursor motion costs one kernel run, not one per event.
 #include "viewer/viewer.h"
 
-#include "host/device.h"
-#include "host/frame_timer.h"
-#include "host/image.h"
-#include "host/render_setup.h"
+#include "app/render_setup.h"
+#include "host/image/image.h"
+#include "host/opencl/device.h"
+#include "host/render/frame_timer.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
 #include "viewer/glfw_window.h"

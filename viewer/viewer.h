@@ -1,7 +1,7 @@
 // The interactive window: the kernel's frame on screen, right-drag edits sphere 1, s saves.
 #pragma once
 
-#include "host/command_line.h"
+#include "app/command_line.h"
 
 #include <iosfwd>
 

@@ -1,0 +1,214 @@
+#include "app/command_line.h"
+
+#include "host/errors.h"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+namespace rc {
+
+namespace {
+
+constexpr int kDecimal = 10;
+constexpr long kMaxDeviceIndex = 1000;
+
+// CLI11's Range lets NaN through (every comparison with NaN is false), so finite
+// numbers get a validator of their own.
+CLI::Validator finiteWithin(double low, double high, const std::string& allowed)
+{
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double value = 0;
+            if (!CLI::detail::lexical_cast(text, value))
+                return "value " + text + " is not a number; allowed: " + allowed;
+            if (!std::isfinite(value) || value < low || value > high)
+                return "value " + text + " is out of range; allowed: " + allowed;
+            return {};
+        },
+        allowed);
+}
+
+// `text` as a decimal integer: an optional sign and digits only. CLI11's own conversion
+// reads 0512 as octal and 0x10 as hex, which no user of --width means.
+std::optional<long long> decimalInteger(const std::string& text)
+{
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+')
+        ++first; // from_chars takes '-' but not '+'
+    long long value = 0;
+    const auto [end, error] = std::from_chars(first, last, value, kDecimal);
+    if (first == last || error != std::errc() || end != last)
+        return std::nullopt;
+    return value;
+}
+
+// Passes the integer on in plain decimal, so CLI11's conversion cannot reinterpret it.
+CLI::Validator intWithin(long low, long high)
+{
+    const std::string allowed =
+        "a decimal integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const std::optional<long long> value = decimalInteger(text);
+            if (!value || *value < low || *value > high)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            text = std::to_string(*value);
+            return {};
+        },
+        allowed);
+}
+
+// One of `members`, written in decimal; `allowed` says what they are.
+CLI::Validator decimalMemberOf(const std::set<long long>& members, const std::string& allowed)
+{
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const std::optional<long long> value = decimalInteger(text);
+            if (!value || members.count(*value) == 0)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            text = std::to_string(*value);
+            return {};
+        },
+        allowed);
+}
+
+// "--scene=" with nothing after the '=' made CLI11 take the next word as the value.
+void refuseEmptyValues(int argc, const char* const* argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word == "--")
+            return;
+        const auto equals = word.find('=');
+        if (word.rfind("--", 0) == 0 && equals == word.size() - 1)
+            throw UsageError(word + " has an empty value; allowed: " + word + "VALUE or " +
+                             word.substr(0, equals) + " VALUE");
+    }
+}
+
+// A word from `names` (any case); the message lists them all.
+template <class T> CLI::Validator oneOf(const std::map<std::string, T>& names)
+{
+    std::string allowed;
+    for (const auto& [name, value] : names)
+        allowed += (allowed.empty() ? "" : ", ") + name;
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            std::string lower = CLI::detail::to_lower(text);
+            if (names.count(lower) == 0)
+                return "value " + text + " is not allowed; allowed: " + allowed;
+            text = lower;
+            return {};
+        },
+        allowed);
+}
+
+const std::map<std::string, DeviceKind> kDeviceKinds{
+    {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
+
+const std::map<std::string, Precision> kPrecisions{
+    {"precise", Precision::Precise}, {"fast", Precision::Fast}, {"double", Precision::Double}};
+
+const std::map<std::string, TileMode> kTileModes{
+    {"auto", TileMode::Auto}, {"on", TileMode::Always}, {"off", TileMode::Never}};
+
+// What CLI11 fills in before it is turned into a CommandLine.
+struct RawWords {
+    std::optional<unsigned> platform, device;
+    std::optional<std::string> kind;
+    std::string precision = "precise";
+    std::string tiles = "auto";
+};
+
+void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
+{
+    app.add_flag("--headless", o.headless, "render without a window and write an image file");
+    app.add_option("-o,--output", o.output,
+                   "image to write with --headless (.bmp or .png); default raycaster-NNNN.bmp, "
+                   "the first free number");
+    app.add_option("--scene", o.scene,
+                   "scene file (JSON, see scenes/as4.json); default: the "
+                   "built-in AS4 scene");
+    app.add_option("--width", o.width, "image width in pixels (default: the scene's, 512)")
+        ->transform(intWithin(1, kMaxImageSide));
+    app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
+        ->transform(intWithin(1, kMaxImageSide));
+    app.add_option("--ksm", o.ksm, "sphere 1's metalness (default: the scene's, 1)")
+        ->check(finiteWithin(0, 1, "a finite number in [0, 1]"));
+    app.add_option("--ksp", o.ksp, "sphere 1's Phong exponent (default: the scene's, 150)")
+        ->check(finiteWithin(0, HUGE_VAL, "a finite number >= 0"));
+    app.add_option("--frames", o.frames,
+                   "render N times (kernel + read-back each), write the last, print the median "
+                   "ms per frame")
+        ->transform(intWithin(1, kMaxFrames))
+        ->capture_default_str();
+    app.add_option("--precision", raw.precision,
+                   "precise: float, and fp64 where the scene is beyond float; fast: native "
+                   "functions and textbook roots; double: fp64 throughout")
+        ->transform(oneOf(kPrecisions))
+        ->capture_default_str();
+    app.add_option("--tiles", raw.tiles,
+                   "per-tile sphere lists: auto (where they cut the work), on, or off (every "
+                   "sphere at every pixel)")
+        ->transform(oneOf(kTileModes))
+        ->capture_default_str();
+    app.add_option("--lanes", o.lanes,
+                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
+                   "preferred vector width")
+        ->transform(decimalMemberOf({0, 1, 2, 4, 8, 16},
+                                    "0 (the device's preferred width), 1, 2, 4, 8 or 16"))
+        ->capture_default_str();
+    app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
+        ->transform(intWithin(0, kMaxDeviceIndex));
+    app.add_option("-d,--device", raw.device,
+                   "device index within the platform, among devices of -t")
+        ->transform(intWithin(0, kMaxDeviceIndex));
+    app.add_option("-t,--type", raw.kind,
+                   "device type: cpu, gpu or all (default: first GPU, else CPU)")
+        ->transform(oneOf(kDeviceKinds));
+    app.add_flag("--list-devices", o.list_devices, "list OpenCL platforms and devices, then exit");
+    app.set_version_flag("--version", std::string("raycaster ") + kVersion);
+}
+
+} // namespace
+
+ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostream& out)
+{
+    ParsedCommandLine parsed;
+    CommandLine& o = parsed.options;
+    CLI::App app{"raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
+                 "Window: right-drag changes sphere 1 (x: ksm, y: ksp), s saves a BMP, Esc/q quit.",
+                 "raycaster"};
+    RawWords raw;
+    addOptions(app, o, raw);
+    refuseEmptyValues(argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) { // --help, --version
+        std::ostringstream err;
+        parsed.exit_now = app.exit(e, out, err);
+        return parsed;
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(e.what());
+    }
+    o.device.platform = raw.platform;
+    o.device.device = raw.device;
+    o.device.kind = raw.kind ? kDeviceKinds.at(*raw.kind) : DeviceKind::Default;
+    o.precision = kPrecisions.at(raw.precision);
+    o.tiles = kTileModes.at(raw.tiles);
+    if (o.output && !o.headless)
+        throw UsageError("--output needs --headless (in the window, press s to save)");
+    if (o.frames != 1 && !o.headless)
+        throw UsageError("--frames needs --headless");
+    return parsed;
+}
+
+} // namespace rc

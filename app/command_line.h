@@ -1,0 +1,43 @@
+// The raycaster's command line: flags, their ranges and defaults.
+#pragma once
+
+#include "host/image/image_limits.h"
+#include "host/opencl/device.h"
+#include "host/render/precision.h"
+#include "host/tiles/tile_mode.h"
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace rc {
+
+inline constexpr int kMaxFrames = 100000;
+inline constexpr const char* kVersion = "0.1.0";
+
+struct CommandLine {
+    bool headless = false;
+    std::optional<std::filesystem::path> output; // headless: default raycaster-NNNN.bmp
+    std::optional<std::filesystem::path> scene;  // default: the built-in AS4 scene
+    std::optional<int> width;                    // default: the scene file's, else 512
+    std::optional<int> height;
+    std::optional<double> ksm; // sphere 1's, overriding the scene's
+    std::optional<double> ksp;
+    int frames = 1;
+    Precision precision = Precision::Precise;
+    unsigned lanes = 0; // 0: the device's preferred vector width
+    TileMode tiles = TileMode::Auto;
+    DeviceRequest device;
+    bool list_devices = false;
+};
+
+struct ParsedCommandLine {
+    CommandLine options;
+    std::optional<int> exit_now; // set after --help / --version have been printed
+};
+
+// Throws UsageError naming the flag, the value and the allowed range.
+ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostream& out);
+
+} // namespace rc

@@ -1,0 +1,46 @@
+#include "app/render_setup.h"
+
+#include "host/render/conditioning.h"
+#include "host/scene/scene_file.h"
+
+#include <ostream>
+
+namespace rc {
+
+RenderSetup renderSetupFor(const CommandLine& options)
+{
+    RenderSetup setup;
+    std::string origin = "the built-in AS4 scene";
+    if (options.scene) {
+        SceneFile file = loadSceneFile(*options.scene);
+        setup.scene = std::move(file.scene);
+        setup.width = file.width.value_or(setup.width);
+        setup.height = file.height.value_or(setup.height);
+        origin = options.scene->string();
+    } else {
+        setup.scene = as4Scene();
+    }
+    setup.width = options.width.value_or(setup.width);
+    setup.height = options.height.value_or(setup.height);
+
+    Material& first = setup.scene.spheres.front().material;
+    first.ksm = options.ksm.value_or(first.ksm);
+    first.ksp = options.ksp.value_or(first.ksp);
+    validateScene(setup.scene, origin);
+    return setup;
+}
+
+RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setup,
+                             std::ostream& log)
+{
+    RenderDevice d{selectDevice(options.device), {}};
+    log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
+    const ArithmeticChoice arithmetic = chooseArithmetic(
+        options.precision, setup.scene, setup.width, setup.height, d.choice.device);
+    if (!arithmetic.note.empty())
+        log << "raycaster: " << arithmetic.note << std::endl;
+    d.renderer = {arithmetic.arithmetic, options.lanes, options.tiles};
+    return d;
+}
+
+} // namespace rc

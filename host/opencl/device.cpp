@@ -1,0 +1,188 @@
+#include "host/opencl/device.h"
+
+#include "host/errors.h"
+
+#include <sstream>
+
+namespace rc {
+
+namespace {
+
+constexpr cl_int kPlatformNotFoundKhr = -1001;
+
+cl_device_type clTypeFor(DeviceKind kind)
+{
+    switch (kind) {
+    case DeviceKind::Cpu:
+        return CL_DEVICE_TYPE_CPU;
+    case DeviceKind::Gpu:
+        return CL_DEVICE_TYPE_GPU;
+    case DeviceKind::Default:
+    case DeviceKind::All:
+        break;
+    }
+    return CL_DEVICE_TYPE_ALL;
+}
+
+std::string kindName(DeviceKind kind)
+{
+    switch (kind) {
+    case DeviceKind::Cpu:
+        return "cpu";
+    case DeviceKind::Gpu:
+        return "gpu";
+    case DeviceKind::Default:
+    case DeviceKind::All:
+        break;
+    }
+    return "any";
+}
+
+// A platform's devices of `type`; none (rather than an exception) when it has none.
+std::vector<cl::Device> devicesOf(const cl::Platform& platform, cl_device_type type)
+{
+    std::vector<cl::Device> devices;
+    try {
+        platform.getDevices(type, &devices);
+    } catch (const cl::Error& e) {
+        if (e.err() != CL_DEVICE_NOT_FOUND)
+            throw;
+        devices.clear();
+    }
+    return devices;
+}
+
+std::optional<DeviceChoice> firstOfType(const std::vector<cl::Platform>& platforms,
+                                        cl_device_type type)
+{
+    for (unsigned p = 0; p < platforms.size(); ++p) {
+        auto devices = devicesOf(platforms[p], type);
+        if (!devices.empty())
+            return DeviceChoice{devices.front(), p, 0, platforms[p].getInfo<CL_PLATFORM_NAME>()};
+    }
+    return std::nullopt;
+}
+
+std::string platformsHint()
+{
+    return "no OpenCL platform found (install an ICD such as pocl-opencl-icd, or check "
+           "OCL_ICD_VENDORS)";
+}
+
+} // namespace
+
+std::vector<cl::Platform> findPlatforms()
+{
+    std::vector<cl::Platform> platforms;
+    try {
+        cl::Platform::get(&platforms);
+    } catch (const cl::Error& e) {
+        if (e.err() != kPlatformNotFoundKhr)
+            throw;
+        platforms.clear();
+    }
+    return platforms;
+}
+
+DeviceChoice selectDevice(const DeviceRequest& request)
+{
+    const auto platforms = findPlatforms();
+    if (platforms.empty())
+        throw RuntimeFailure(platformsHint());
+
+    if (request.platform || request.device) {
+        const unsigned p = request.platform.value_or(0);
+        if (p >= platforms.size())
+            throw RuntimeFailure("platform index " + std::to_string(p) + " is out of range: " +
+                                 std::to_string(platforms.size()) + " platform(s), indices 0.." +
+                                 std::to_string(platforms.size() - 1) + " (see --list-devices)");
+        const auto devices = devicesOf(platforms[p], clTypeFor(request.kind));
+        const unsigned d = request.device.value_or(0);
+        if (devices.empty())
+            throw RuntimeFailure("platform " + std::to_string(p) + " has no " +
+                                 kindName(request.kind) + " device (see --list-devices)");
+        if (d >= devices.size())
+            throw RuntimeFailure("device index " + std::to_string(d) +
+                                 " is out of range: platform " + std::to_string(p) + " has " +
+                                 std::to_string(devices.size()) + " " + kindName(request.kind) +
+                                 " device(s), indices 0.." + std::to_string(devices.size() - 1) +
+                                 " (see --list-devices)");
+        return DeviceChoice{devices[d], p, d, platforms[p].getInfo<CL_PLATFORM_NAME>()};
+    }
+
+    std::optional<DeviceChoice> choice;
+    if (request.kind == DeviceKind::Default) {
+        choice = firstOfType(platforms, CL_DEVICE_TYPE_GPU);
+        if (!choice)
+            choice = firstOfType(platforms, CL_DEVICE_TYPE_CPU);
+    } else {
+        choice = firstOfType(platforms, clTypeFor(request.kind));
+    }
+    if (!choice)
+        throw RuntimeFailure("no OpenCL " + kindName(request.kind) + " device on any of the " +
+                             std::to_string(platforms.size()) +
+                             " platform(s) (see --list-devices)");
+    return *choice;
+}
+
+std::string deviceTypeName(cl_device_type type)
+{
+    if (type & CL_DEVICE_TYPE_GPU)
+        return "GPU";
+    if (type & CL_DEVICE_TYPE_CPU)
+        return "CPU";
+    if (type & CL_DEVICE_TYPE_ACCELERATOR)
+        return "accelerator";
+    return "other";
+}
+
+std::string describeChoice(const DeviceChoice& choice)
+{
+    std::ostringstream out;
+    out << choice.device.getInfo<CL_DEVICE_NAME>() << " (" << choice.platform_name << "), "
+        << deviceTypeName(choice.device.getInfo<CL_DEVICE_TYPE>()) << ", platform "
+        << choice.platform_index << " device " << choice.device_index;
+    return out.str();
+}
+
+bool deviceHasExtension(const cl::Device& device, const std::string& extension)
+{
+    std::istringstream names(device.getInfo<CL_DEVICE_EXTENSIONS>());
+    std::string name;
+    while (names >> name)
+        if (name == extension)
+            return true;
+    return false;
+}
+
+bool deviceSupportsDouble(const cl::Device& device)
+{
+    return device.getInfo<CL_DEVICE_DOUBLE_FP_CONFIG>() != 0 ||
+           deviceHasExtension(device, "cl_khr_fp64");
+}
+
+std::string listDevices()
+{
+    const auto platforms = findPlatforms();
+    if (platforms.empty())
+        throw RuntimeFailure(platformsHint());
+    std::ostringstream out;
+    for (unsigned p = 0; p < platforms.size(); ++p) {
+        out << "platform " << p << ": " << platforms[p].getInfo<CL_PLATFORM_NAME>() << " ("
+            << platforms[p].getInfo<CL_PLATFORM_VERSION>() << ")\n";
+        const auto devices = devicesOf(platforms[p], CL_DEVICE_TYPE_ALL);
+        for (unsigned d = 0; d < devices.size(); ++d) {
+            const auto& dev = devices[d];
+            out << "  device " << d << ": " << dev.getInfo<CL_DEVICE_NAME>() << ", "
+                << deviceTypeName(dev.getInfo<CL_DEVICE_TYPE>()) << ", "
+                << dev.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>()
+                << " compute units, float vector width "
+                << dev.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>()
+                << (deviceSupportsDouble(dev) ? ", fp64" : ", no fp64")
+                << (deviceHasExtension(dev, "cl_khr_gl_sharing") ? ", gl sharing" : "") << "\n";
+        }
+    }
+    return out.str();
+}
+
+} // namespace rc

@@ -1,0 +1,49 @@
+// Finding OpenCL platforms and devices and picking one, as the command line asks.
+#pragma once
+
+#include "host/opencl/opencl.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rc {
+
+enum class DeviceKind {
+    Default, // the first GPU, else the first CPU device
+    Cpu,
+    Gpu,
+    All, // the first device of any type
+};
+
+// -p / -d / -t on the command line.
+struct DeviceRequest {
+    std::optional<unsigned> platform; // index into the platform list
+    std::optional<unsigned> device;   // index into that platform's devices of `kind`
+    DeviceKind kind = DeviceKind::Default;
+};
+
+struct DeviceChoice {
+    cl::Device device;
+    unsigned platform_index = 0;
+    unsigned device_index = 0;
+    std::string platform_name;
+};
+
+// All platforms; an empty list (not an error) when the ICD loader finds none.
+std::vector<cl::Platform> findPlatforms();
+
+// Throws RuntimeFailure with a one-line reason when nothing matches.
+DeviceChoice selectDevice(const DeviceRequest& request);
+
+// "pthread-skylake (Portable Computing Language), CPU, platform 0 device 0"
+std::string describeChoice(const DeviceChoice& choice);
+
+// The --list-devices text: every platform and device with the facts that matter here.
+std::string listDevices();
+
+bool deviceSupportsDouble(const cl::Device& device);
+bool deviceHasExtension(const cl::Device& device, const std::string& extension);
+std::string deviceTypeName(cl_device_type type);
+
+} // namespace rc

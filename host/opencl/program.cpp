@@ -1,0 +1,142 @@
+#include "host/opencl/program.h"
+
+#include "host/errors.h"
+#include "host/opencl/device.h"
+#include "host/opencl/kernel_source.h"
+
+#include "kernels/raycaster_types.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace rc {
+
+std::string arithmeticName(KernelArithmetic a)
+{
+    switch (a) {
+    case KernelArithmetic::FastFloat:
+        return "fast float";
+    case KernelArithmetic::Double:
+        return "fp64";
+    case KernelArithmetic::Float:
+        break;
+    }
+    return "float";
+}
+
+namespace {
+
+bool isSupportedLaneCount(unsigned lanes)
+{
+    return lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8 || lanes == 16;
+}
+
+// The largest supported lane count not above `preferred`.
+unsigned laneCountFor(cl_uint preferred)
+{
+    unsigned lanes = 1;
+    while (lanes * 2 <= preferred && lanes * 2 <= kMaxLanes)
+        lanes *= 2;
+    return lanes;
+}
+
+} // namespace
+
+namespace {
+
+// Bytes of the camera block, the spheres and the lights in the kernels' layout.
+struct SceneBytes {
+    std::size_t camera, spheres, lights;
+};
+
+SceneBytes sceneBytes(const Scene& scene, KernelArithmetic arithmetic)
+{
+    const bool fp64 = arithmetic == KernelArithmetic::Double;
+    const std::size_t lights = std::max<std::size_t>(1, lightsOf<DirectionalLight>(scene).size() +
+                                                            lightsOf<PointLight>(scene).size());
+    return {fp64 ? sizeof(rc_camera_f64) : sizeof(rc_camera_f32),
+            scene.spheres.size() * (fp64 ? sizeof(rc_sphere_f64) : sizeof(rc_sphere_f32)),
+            lights * (fp64 ? sizeof(rc_light_f64) : sizeof(rc_light_f32))};
+}
+
+// __constant for each array while the camera and what else is there still fit the
+// device's constant memory (CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE; NVIDIA's is 64 KiB).
+void placeSceneArrays(ProgramConfig& c, const SceneBytes& bytes, std::size_t limit)
+{
+    c.lights_in_constant = bytes.camera + bytes.lights <= limit;
+    const std::size_t lights_there = c.lights_in_constant ? bytes.lights : 0;
+    c.spheres_in_constant = bytes.camera + lights_there + bytes.spheres <= limit;
+}
+
+} // namespace
+
+ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
+                               const ProgramRequest& request)
+{
+    const KernelArithmetic arithmetic = request.arithmetic;
+    unsigned lanes = request.lanes;
+    if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
+        throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
+                             " does not have it");
+    ProgramConfig c;
+    c.arithmetic = arithmetic;
+    if (lanes == 0) {
+        // GPUs report 1 and are fastest scalar; CPUs report their SIMD width.
+        const cl_uint preferred = arithmetic == KernelArithmetic::Double
+                                      ? device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE>()
+                                      : device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>();
+        lanes = laneCountFor(preferred);
+    }
+    if (!isSupportedLaneCount(lanes))
+        throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
+    c.lanes = lanes;
+    c.unrolled_spheres =
+        scene.spheres.size() <= kMaxUnrolledSpheres ? unsigned(scene.spheres.size()) : 0;
+    c.directional_count = unsigned(lightsOf<DirectionalLight>(scene).size());
+    c.point_count = unsigned(lightsOf<PointLight>(scene).size());
+    const std::size_t limit =
+        request.constant_memory_limit
+            ? request.constant_memory_limit
+            : std::size_t(device.getInfo<CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE>());
+    placeSceneArrays(c, sceneBytes(scene, arithmetic), limit);
+    return c;
+}
+
+std::string buildOptions(const ProgramConfig& config)
+{
+    std::ostringstream o;
+    o << "-DRC_LANES=" << config.lanes
+      << " -DRC_USE_DOUBLE=" << (config.arithmetic == KernelArithmetic::Double ? 1 : 0)
+      << " -DRC_FAST=" << (config.arithmetic == KernelArithmetic::FastFloat ? 1 : 0)
+      << " -DRC_DIRECTIONAL_COUNT=" << config.directional_count
+      << " -DRC_POINT_COUNT=" << config.point_count
+      << " -DRC_SPHERES_CONSTANT=" << (config.spheres_in_constant ? 1 : 0)
+      << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0);
+    if (config.unrolled_spheres > 0)
+        o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
+    if (config.arithmetic == KernelArithmetic::FastFloat)
+        o << " -cl-fast-relaxed-math";
+    return o.str();
+}
+
+cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
+                         const ProgramConfig& config)
+{
+    const std::string options = buildOptions(config);
+    cl::Program program(context, kernelSource());
+    try {
+        program.build({device}, options.c_str());
+    } catch (const cl::Error& e) {
+        if (e.err() != CL_BUILD_PROGRAM_FAILURE && e.err() != CL_INVALID_BUILD_OPTIONS)
+            throw;
+        std::ostringstream msg;
+        msg << "kernel build failed with " << clStatusName(e.err()) << "\n  options: " << options;
+        for (const auto& dev : context.getInfo<CL_CONTEXT_DEVICES>())
+            msg << "\n  build log for " << dev.getInfo<CL_DEVICE_NAME>() << ":\n"
+                << program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(dev);
+        throw RuntimeFailure(msg.str());
+    }
+    return program;
+}
+
+} // namespace rc

@@ -1,0 +1,51 @@
+// Turning a scene's structure and a device's abilities into a built OpenCL program.
+#pragma once
+
+#include "host/opencl/opencl.h"
+#include "host/render/precision.h"
+#include "host/scene/scene.h"
+
+#include <string>
+
+namespace rc {
+
+// Everything the program is specialised on. Per-frame values (sphere 1's ksm/ksp, the
+// image size) are kernel arguments instead, so changing them never rebuilds.
+// The sphere count is not among them beyond a handful (the all-spheres loop is unrolled
+// for up to kMaxUnrolledSpheres), so build time does not grow with the scene.
+struct ProgramConfig {
+    unsigned lanes = 1; // pixels per work-item, 1/2/4/8/16
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
+    unsigned unrolled_spheres = 0; // the all-spheres loop's count at build time; 0: an argument
+    unsigned directional_count = 0;
+    unsigned point_count = 0;
+    bool spheres_in_constant = true; // __constant where it fits the device, else __global
+    bool lights_in_constant = true;
+
+    bool operator==(const ProgramConfig&) const = default;
+};
+
+inline constexpr unsigned kMaxLanes = 16;
+inline constexpr unsigned kMaxUnrolledSpheres = 8;
+
+// What a program is asked for; the rest comes from the scene and the device.
+struct ProgramRequest {
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
+    unsigned lanes = 0;                    // 0: the device's preferred vector width
+    std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
+};
+
+// The configuration for `scene` on `device`. Double throws RuntimeFailure where the
+// device has no fp64.
+ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
+                               const ProgramRequest& request);
+
+// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ..." (plus -cl-fast-relaxed-math for FastFloat)
+std::string buildOptions(const ProgramConfig& config);
+
+// Builds the kernels for `device`. On failure throws RuntimeFailure whose message holds
+// the options and every device's build log.
+cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
+                         const ProgramConfig& config);
+
+} // namespace rc

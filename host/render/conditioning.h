@@ -1,0 +1,38 @@
+// Whether float is enough for a scene: "model only what a scene needs". The default
+// (precise) mode renders in float unless this says the scene is beyond it; then it uses
+// fp64 where the device has it, or warns.
+#pragma once
+
+#include "host/opencl/opencl.h"
+#include "host/render/precision.h"
+#include "host/scene/scene.h"
+
+#include <string>
+
+namespace rc {
+
+// How far float rounding in the kernel can move what a pixel shows, worst sphere first.
+// Both are estimates from the scene's geometry (see conditioning.cpp for the model);
+// each is compared with a limit that the hard-case scenes calibrate.
+struct FloatConditioning {
+    double normal_error = 0;     // error of a hit's normal, radians, amplified by the highlight
+    double silhouette_error = 0; // error of a silhouette's position, in pixels
+    double clearance_error = 0;  // relative error of |e - c|^2 - r^2 (eye close to the surface)
+    std::size_t worst_sphere = 0;
+    bool beyond_float = false;
+};
+
+FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height);
+
+struct ArithmeticChoice {
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
+    std::string note; // one line for the log when the choice is not the obvious one
+};
+
+// Resolves --precision for this scene, image size and device. Double without fp64 is a
+// RuntimeFailure; a precise scene beyond float on a device without fp64 stays float with
+// a warning in `note`.
+ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
+                                  const cl::Device& device);
+
+} // namespace rc

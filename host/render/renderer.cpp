@@ -1,0 +1,320 @@
+#include "host/render/renderer.h"
+
+#include "host/errors.h"
+#include "host/render/scene_layout.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace rc {
+
+namespace {
+
+enum FrameKernelArg : cl_uint {
+    kFrameCamera,
+    kFrameSpheres,
+    kFrameLights,
+    kFrameSphereCount,
+    kFrameFirstKsm,
+    kFrameFirstKsp,
+    kFrameWidth,
+    kFrameHeight,
+    kFrameRowPitch,
+    kFramePixels,
+};
+
+enum TileKernelArg : cl_uint {
+    kTileCamera,
+    kTileSpheres,
+    kTileLights,
+    kTileOffsets,
+    kTileEntries,
+    kTileFirstKsm,
+    kTileFirstKsp,
+    kTileWidth,
+    kTileHeight,
+    kTileRowPitch,
+    kTileTileWidth,
+    kTileTileHeight,
+    kTileTileColumns,
+    kTilePixels,
+};
+
+template <class T>
+cl::Buffer readOnlyBuffer(const cl::Context& context, const std::vector<T>& items)
+{
+    // OpenCL has no empty buffers: an empty array (no lights of a kind, no list entries)
+    // still gets one slot.
+    std::vector<T> data = items.empty() ? std::vector<T>(1) : items;
+    return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * data.size(),
+                      data.data());
+}
+
+unsigned roundUp(unsigned value, unsigned multiple)
+{
+    return (value + multiple - 1) / multiple * multiple;
+}
+
+constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
+constexpr unsigned kCpuGroupHeight = 1;
+constexpr unsigned kScalarGroupWidth = 16; // work-items, one pixel each
+constexpr unsigned kScalarGroupHeight = 8;
+
+// The cost rule of TileMode::Auto. A pixel's work is roughly proportional to the spheres
+// it tests, and a tested sphere costs about the same in both kernels (the list walk adds
+// one load and one compare), so the lists win when they cut the sphere tests below this
+// share of the all-spheres loop's pixels x spheres. See docs/performance.md for the
+// measurement behind it.
+constexpr double kTiledShareOfTests = 0.9;
+
+} // namespace
+
+Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
+    : device_(device), context_(device), queue_(context_, device), options_(options), scene_(scene)
+{
+    validateTileSize(options.tile_size);
+    config_ = configureProgram(scene, device,
+                               {options.arithmetic, options.lanes, options.constant_memory_limit});
+    program_ = buildProgram(context_, device_, config_);
+    frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
+    tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
+
+    if (config_.arithmetic == KernelArithmetic::Double)
+        uploadScene<double>();
+    else
+        uploadScene<float>();
+    frame_kernel_.setArg(kFrameCamera, camera_);
+    frame_kernel_.setArg(kFrameSpheres, spheres_);
+    frame_kernel_.setArg(kFrameLights, lights_);
+    tile_kernel_.setArg(kTileCamera, camera_);
+    tile_kernel_.setArg(kTileSpheres, spheres_);
+    tile_kernel_.setArg(kTileLights, lights_);
+    frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
+    setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
+}
+
+void Renderer::setFirstSphereMaterial(double ksm, double ksp)
+{
+    if (!(ksm >= 0 && ksm <= 1))
+        throw UsageError("ksm " + std::to_string(ksm) + "; allowed: [0, 1]");
+    if (!(std::isfinite(ksp) && ksp >= 0))
+        throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
+    frame_kernel_.setArg(kFrameFirstKsm, float(ksm));
+    frame_kernel_.setArg(kFrameFirstKsp, float(ksp));
+    tile_kernel_.setArg(kTileFirstKsm, float(ksm));
+    tile_kernel_.setArg(kTileFirstKsp, float(ksp));
+}
+
+template <class Real> void Renderer::uploadScene()
+{
+    DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
+    const std::size_t sphere_bytes = sizeof(laid_out.spheres[0]) * laid_out.spheres.size();
+    if (sphere_bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
+        throw RuntimeFailure("the scene's " + std::to_string(laid_out.spheres.size()) +
+                             " spheres need " + std::to_string(sphere_bytes >> 20) +
+                             " MiB, more than this device allocates at once");
+    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(laid_out.camera),
+                         &laid_out.camera);
+    spheres_ = readOnlyBuffer(context_, laid_out.spheres);
+    lights_ = readOnlyBuffer(context_, laid_out.lights);
+}
+
+void Renderer::uploadCamera()
+{
+    auto write = [this](const auto& camera) {
+        queue_.enqueueWriteBuffer(camera_, CL_TRUE, 0, sizeof(camera), &camera);
+    };
+    if (config_.arithmetic == KernelArithmetic::Double)
+        write(layOutCamera<double>(scene_));
+    else
+        write(layOutCamera<float>(scene_));
+}
+
+void Renderer::setCamera(const Camera& camera)
+{
+    scene_.camera = camera;
+    uploadCamera();
+    tiles_stale_ = true;
+}
+
+std::size_t Renderer::maxTileEntries() const
+{
+    const std::size_t by_device =
+        std::size_t(device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>()) / sizeof(rc_tile_entry);
+    std::size_t limit = std::min(
+        {kMaxTileEntries, by_device, std::size_t(std::numeric_limits<std::uint32_t>::max())});
+    if (options_.max_tile_entries)
+        limit = std::min(limit, options_.max_tile_entries);
+    return limit;
+}
+
+// New lists for the current camera and size, and the choice of kernel for them.
+void Renderer::prepareTiles()
+{
+    tiles_stale_ = false;
+    tiling_ = {};
+    if (options_.tiles == TileMode::Never)
+        return;
+    const TileGrid grid(width_, height_, options_.tile_size);
+    const auto start = std::chrono::steady_clock::now();
+    TileLists lists;
+    try {
+        lists = binSpheres(scene_, grid, binningToleranceFor(config_.arithmetic), maxTileEntries());
+    } catch (const RuntimeFailure&) {
+        if (options_.tiles == TileMode::Always)
+            throw;
+        return; // Auto: lists that do not fit cannot beat the all-spheres loop either
+    }
+    tiling_.binning_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    tiling_.entries = lists.entries.size();
+    tiling_.tiles = grid.tileCount();
+    const double pixels = double(width_) * double(height_);
+    tiling_.mean_list_per_pixel = double(lists.pixel_sphere_pairs) / pixels;
+    const double all_spheres_tests = pixels * double(scene_.spheres.size());
+    tiling_.tiled = options_.tiles == TileMode::Always ||
+                    double(lists.pixel_sphere_pairs) <= kTiledShareOfTests * all_spheres_tests;
+    if (!tiling_.tiled)
+        return;
+    tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
+    tile_entries_ = readOnlyBuffer(context_, lists.entries);
+    tile_kernel_.setArg(kTileOffsets, tile_offsets_);
+    tile_kernel_.setArg(kTileEntries, tile_entries_);
+    tile_kernel_.setArg(kTileTileWidth, cl_uint(grid.tile.width));
+    tile_kernel_.setArg(kTileTileHeight, cl_uint(grid.tile.height));
+    tile_kernel_.setArg(kTileTileColumns, cl_uint(grid.columns));
+}
+
+void Renderer::setFrameArgs(int width, int height)
+{
+    frame_kernel_.setArg(kFrameWidth, cl_uint(width));
+    frame_kernel_.setArg(kFrameHeight, cl_uint(height));
+    frame_kernel_.setArg(kFrameRowPitch, cl_uint(row_pitch_));
+    tile_kernel_.setArg(kTileWidth, cl_uint(width));
+    tile_kernel_.setArg(kTileHeight, cl_uint(height));
+    tile_kernel_.setArg(kTileRowPitch, cl_uint(row_pitch_));
+}
+
+void Renderer::setPixelsArg()
+{
+    frame_kernel_.setArg(kFramePixels, pixels_);
+    tile_kernel_.setArg(kTilePixels, pixels_);
+}
+
+void Renderer::allocateFor(int width, int height)
+{
+    const unsigned pitch = roundUp(unsigned(width), config_.lanes);
+    const std::size_t bytes = std::size_t(pitch) * std::size_t(height) * kBytesPerPixel;
+    const auto max_alloc = device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+    if (bytes > max_alloc)
+        throw RuntimeFailure("a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " frame needs " + std::to_string(bytes >> 20) +
+                             " MiB, more than this device allocates at once (" +
+                             std::to_string(max_alloc >> 20) + " MiB)");
+    width_ = width;
+    height_ = height;
+    row_pitch_ = pitch;
+    bound_frame_ = nullptr;
+    // Rows padded to the lanes cannot be the frame's own: render into the device's memory.
+    pixels_ =
+        pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
+    setFrameArgs(width, height);
+    if (pixels_())
+        setPixelsArg();
+    tiles_stale_ = true;
+}
+
+// Where the device's rows are the frame's rows, the kernel writes into the frame's own
+// memory through a CL_MEM_USE_HOST_PTR buffer, and reading back is a map: no copy on a
+// CPU device (the frame is page-aligned for that), the same transfer as a read on a GPU.
+void Renderer::bindFrame(Image& out)
+{
+    if (bound_frame_ == out.rgba.data())
+        return;
+    pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, out.rgba.size(),
+                         out.rgba.data());
+    setPixelsArg();
+    bound_frame_ = out.rgba.data();
+}
+
+void Renderer::readBound(Image& out)
+{
+    const std::size_t bytes = out.rgba.size();
+    void* mapped = queue_.enqueueMapBuffer(pixels_, CL_TRUE, CL_MAP_READ, 0, bytes);
+    if (mapped != out.rgba.data()) // allowed by the specification, not seen on PoCL
+        std::memcpy(out.rgba.data(), mapped, bytes);
+    queue_.enqueueUnmapMemObject(pixels_, mapped);
+    queue_.finish();
+}
+
+void Renderer::readPadded(Image& out)
+{
+    const std::size_t row_bytes = std::size_t(out.width) * kBytesPerPixel;
+    const std::array<cl::size_type, 3> origin{0, 0, 0};
+    const std::array<cl::size_type, 3> region{row_bytes, cl::size_type(out.height), 1};
+    queue_.enqueueReadBufferRect(pixels_, CL_TRUE, origin, origin, region,
+                                 std::size_t(row_pitch_) * kBytesPerPixel, 0, row_bytes, 0,
+                                 out.rgba.data());
+}
+
+// The launch shape. On a CPU device (lanes > 1) the work-group is fixed, so that PoCL
+// compiles one work-group function for every image size (about 150 ms each time it
+// meets a new local size; a resizing window would pay it per size) and the global size
+// is padded to it; the kernel skips work-items past the image. Measured at 512x512 and
+// 3840x2160, 8x1 is as fast as PoCL's own choice. Scalar work-items (GPUs) get 16x8
+// groups, which lie inside one tile of the default 16x16, so a group walks one list;
+// either shape only where the kernel's CL_KERNEL_WORK_GROUP_SIZE allows it, else the
+// driver's choice.
+cl::NDRange Renderer::workGroupShape(const cl::Kernel& kernel) const
+{
+    const std::size_t most = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);
+    if (config_.lanes > 1)
+        return most >= kCpuGroupWidth * kCpuGroupHeight
+                   ? cl::NDRange(kCpuGroupWidth, kCpuGroupHeight)
+                   : cl::NullRange;
+    const TileSize tile = options_.tile_size;
+    const bool inside_tiles =
+        tile.width % kScalarGroupWidth == 0 && tile.height % kScalarGroupHeight == 0;
+    return inside_tiles && most >= kScalarGroupWidth * kScalarGroupHeight
+               ? cl::NDRange(kScalarGroupWidth, kScalarGroupHeight)
+               : cl::NullRange;
+}
+
+void Renderer::enqueueFrame(unsigned height)
+{
+    const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
+    const unsigned columns = row_pitch_ / config_.lanes;
+    const cl::NDRange local = workGroupShape(kernel);
+    if (local.dimensions() == 0) {
+        queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
+                                    cl::NullRange);
+        return;
+    }
+    const cl::NDRange global(roundUp(columns, unsigned(local[0])),
+                             roundUp(height, unsigned(local[1])));
+    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, global, local);
+}
+
+void Renderer::render(int width, int height, Image& out)
+{
+    if (width != width_ || height != height_)
+        allocateFor(width, height);
+    if (tiles_stale_) // before the frame's memory, so lists that do not fit fail fast
+        prepareTiles();
+    if (out.width != width || out.height != height)
+        out = Image(width, height);
+    const bool in_place = row_pitch_ == unsigned(width);
+    if (in_place)
+        bindFrame(out);
+
+    enqueueFrame(unsigned(height));
+    if (in_place)
+        readBound(out);
+    else
+        readPadded(out);
+}
+
+} // namespace rc

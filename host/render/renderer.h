@@ -1,0 +1,94 @@
+// Runs the frame kernel: one program per scene structure and device, buffers and tile
+// lists per camera and image size, and per frame only sphere 1's ksm/ksp and the output.
+#pragma once
+
+#include "host/image/image.h"
+#include "host/opencl/device.h"
+#include "host/opencl/opencl.h"
+#include "host/opencl/program.h"
+#include "host/scene/scene.h"
+#include "host/tiles/tile_binning.h"
+#include "host/tiles/tile_grid.h"
+#include "host/tiles/tile_mode.h"
+
+#include <cstddef>
+#include <string>
+
+namespace rc {
+
+inline constexpr TileSize kDefaultTileSize{16, 16};
+
+struct RendererOptions {
+    KernelArithmetic arithmetic = KernelArithmetic::Float;
+    unsigned lanes = 0; // 0: the device's preferred float vector width
+    TileMode tiles = TileMode::Auto;
+    TileSize tile_size = kDefaultTileSize;
+    std::size_t constant_memory_limit = 0; // 0: the device's; tests simulate a small one
+    std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
+};
+
+// The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.
+inline constexpr std::size_t kMaxTileEntries = std::size_t(1) << 26;
+
+// What the last binning found, for the log and the benchmarks.
+struct TilingStats {
+    bool tiled = false;      // the last frame walked tile lists
+    double binning_ms = 0;   // host time of the last binning
+    std::size_t entries = 0; // list entries over all tiles
+    std::size_t tiles = 0;
+    double mean_list_per_pixel = 0; // spheres a pixel tests, averaged (the all-spheres loop: N)
+};
+
+class Renderer {
+public:
+    Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options = {});
+
+    // Sphere 1's metalness and Phong exponent for the frames that follow; no rebuild.
+    void setFirstSphereMaterial(double ksm, double ksp);
+
+    // The eye and viewport for the frames that follow (the viewer fits the viewport to the
+    // window's shape); a small buffer write and new tile lists, no rebuild.
+    void setCamera(const Camera& camera);
+
+    // Renders a width x height frame into `out` (resized as needed) and waits for it.
+    void render(int width, int height, Image& out);
+
+    const ProgramConfig& config() const { return config_; }
+    const cl::Device& device() const { return device_; }
+    const TilingStats& tiling() const { return tiling_; }
+
+private:
+    void allocateFor(int width, int height);
+    void bindFrame(Image& out);
+    void readBound(Image& out);
+    void readPadded(Image& out);
+    void enqueueFrame(unsigned height);
+    cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
+    void setFrameArgs(int width, int height);
+    void setPixelsArg();
+    void prepareTiles();
+    std::size_t maxTileEntries() const;
+
+    cl::Device device_;
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    RendererOptions options_;
+    ProgramConfig config_;
+    cl::Program program_;
+    cl::Kernel frame_kernel_; // every sphere
+    cl::Kernel tile_kernel_;  // the tile lists
+    template <class Real> void uploadScene();
+    void uploadCamera();
+
+    Scene scene_; // as given, with the camera setCamera last set
+    cl::Buffer camera_, spheres_, lights_;
+    cl::Buffer tile_offsets_, tile_entries_;
+    bool tiles_stale_ = true; // the camera or size changed since the lists were made
+    TilingStats tiling_;
+    cl::Buffer pixels_; // the device's own, or a CL_MEM_USE_HOST_PTR over bound_frame_
+    const std::uint8_t* bound_frame_ = nullptr;
+    int width_ = 0, height_ = 0;
+    unsigned row_pitch_ = 0; // pixels per row in the device buffer, a multiple of the lanes
+};
+
+} // namespace rc

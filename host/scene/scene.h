@@ -1,0 +1,79 @@
+// The scene model: what the assignment describes, as plain validated data.
+#pragma once
+
+#include "host/scene/vec3.h"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace rc {
+
+using Rgb = Vec3; // linear colour, components usually in [0, 1]
+
+struct Material {
+    double ka = 0;  // ambient reflectance
+    double kd = 0;  // diffuse reflectance
+    double ks = 0;  // specular reflectance
+    double ksp = 1; // Phong exponent (smoothness), >= 0
+    double ksm = 0; // metalness in [0, 1]: 0 highlight takes the light's colour, 1 the object's
+};
+
+struct Sphere {
+    Vec3 center;
+    double radius = 1;
+    Rgb color;
+    Material material;
+};
+
+struct AmbientLight {
+    Rgb color;
+};
+
+// Photons travel along `direction` (spec-notes: the incidence vector is -direction).
+struct DirectionalLight {
+    Vec3 direction;
+    Rgb color;
+};
+
+// No distance fall-off.
+struct PointLight {
+    Vec3 position;
+    Rgb color;
+};
+
+// The eye and the four viewport corners of the assignment's formula (4).
+using Light = std::variant<AmbientLight, DirectionalLight, PointLight>;
+
+struct Camera {
+    Vec3 eye;
+    Vec3 lower_left, upper_left, lower_right, upper_right;
+};
+
+struct Scene {
+    Camera camera;
+    Rgb background;              // what a ray that hits nothing shows
+    std::vector<Sphere> spheres; // spheres[0] is "sphere 1", the one the viewer's drag edits
+    std::vector<Light> lights;   // in the order the scene lists them
+};
+
+// The scene's lights of one kind, in order.
+template <class Kind> std::vector<Kind> lightsOf(const Scene& scene)
+{
+    std::vector<Kind> out;
+    for (const Light& l : scene.lights)
+        if (const Kind* k = std::get_if<Kind>(&l))
+            out.push_back(*k);
+    return out;
+}
+
+// The AS4 scene of spec-notes' "The default scene".
+Scene as4Scene();
+
+inline constexpr int kAs4ImageSize = 512;
+
+// Throws UsageError naming `origin`, the field and the allowed range for the first
+// value that breaks the model (non-finite numbers, radius <= 0, ksm outside [0,1] ...).
+void validateScene(const Scene& scene, const std::string& origin);
+
+} // namespace rc

@@ -1,0 +1,289 @@
+#include "host/tiles/tile_binning.h"
+
+#include "host/errors.h"
+#include "host/tiles/tile_cone_tree.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <thread>
+
+namespace rc {
+
+namespace {
+
+constexpr double kFloatUnitRoundoff = 0x1p-24;
+// Slack, in units of float's rounding, for positions and for a hit's t: the kernel rounds
+// a few times per value (host/render/conditioning.cpp counts 4); these leave four times that.
+constexpr double kPositionRoundings = 16;
+constexpr double kDepthRoundings = 256;
+// Fast mode's t = b - sqrt(b^2 - c) loses up to sqrt(epsilon) of b to cancellation.
+constexpr double kFastDepthRelative = 1e-3;
+constexpr double kMinAngularMargin = 1e-6; // radians
+// The eye's nearest distance to the viewport is estimated from its corners and centre;
+// this factor covers a bilinear viewport that bulges nearer in between.
+constexpr double kNearestViewportFactor = 0.5;
+
+// |v| without overflow or underflow of the squares (|v| itself may still be infinite).
+double safeLength(Vec3 v)
+{
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > 0) || !std::isfinite(m))
+        return m;
+    return m * length((1 / m) * v);
+}
+
+float roundedDown(double x)
+{
+    float f = float(x);
+    if (double(f) > x)
+        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+
+// What the cone test needs of a sphere: the direction of its centre from the eye and the
+// angular radius of its (slack-widened) silhouette.
+struct SphereBound {
+    Vec3 direction;        // unit, eye to centre
+    double sin_radius = 1; // of the angular radius
+    double cos_radius = 0;
+    bool everywhere = false; // the eye is inside it, on it or too close: every tile
+    float nearest_t = -std::numeric_limits<float>::infinity();
+};
+
+SphereBound boundOf(const Sphere& s, Vec3 eye, const BinningTolerance& tol)
+{
+    SphereBound b;
+    const Vec3 to_center = s.center - eye;
+    const double d = safeLength(to_center);
+    double slack = tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
+    if (tol.cancelling_roots)
+        slack += tol.relative * (d + s.radius) / s.radius * (d + s.radius);
+    const double r = s.radius + slack;
+    if (!(d > r) || !std::isfinite(d) || !std::isfinite(r)) {
+        b.everywhere = true;
+        return b;
+    }
+    b.direction = (1 / d) * to_center;
+    b.sin_radius = r / d;
+    b.cos_radius = std::sqrt((d - r) / d * ((d + r) / d));
+    b.nearest_t = roundedDown(d - r - tol.depth_relative * (d + s.radius));
+    return b;
+}
+
+// Whether some ray of the cone can pass within the sphere's angular radius of its centre:
+// angle(axis, centre) <= half-angle + angular radius, as cosines. An unbounded cone (axis
+// 0, cos_half -1) always passes.
+bool mayTouch(const PackedCone& cone, const SphereBound& b)
+{
+    const double cos_angle =
+        cone.axis_x * b.direction.x + cone.axis_y * b.direction.y + cone.axis_z * b.direction.z;
+    return cos_angle >= cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
+}
+
+// Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
+template <class Visit>
+void forEachTouchedTile(const TileConeTree& tree, const SphereBound& b, std::vector<int>& stack,
+                        Visit visit)
+{
+    const auto& nodes = tree.packed();
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+        const PackedCone& n = nodes[std::size_t(stack.back())];
+        stack.pop_back();
+        if (!mayTouch(n, b))
+            continue;
+        if (n.first_child < 0) {
+            visit(std::size_t(n.tile));
+            continue;
+        }
+        stack.push_back(n.first_child + 1);
+        stack.push_back(n.first_child);
+    }
+}
+
+std::string mebibytes(std::size_t entries)
+{
+    return std::to_string((entries * sizeof(rc_tile_entry)) >> 20) + " MiB";
+}
+
+[[noreturn]] void refuseTooManyEntries(const TileGrid& grid, std::size_t max_entries)
+{
+    throw RuntimeFailure(
+        "the per-tile sphere lists of this scene at " + std::to_string(grid.image_width) + "x" +
+        std::to_string(grid.image_height) + " need more than " + std::to_string(max_entries) +
+        " entries (" + mebibytes(max_entries) +
+        "), the most this device and program take: render a smaller image, or a scene with "
+        "fewer spheres covering the view");
+}
+
+// Sphere indices, nearest possible hit first (ties by index), so that filling the lists
+// in this order leaves every tile's list sorted for the kernel's early exit. Sorted as one
+// 64-bit key each: the bound's bits made order-preserving, then the index.
+std::vector<std::uint32_t> frontToBack(const std::vector<SphereBound>& bounds)
+{
+    std::vector<std::uint64_t> keys(bounds.size());
+    for (std::size_t k = 0; k < bounds.size(); ++k) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &bounds[k].nearest_t, sizeof bits);
+        bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u); // total order of floats
+        keys[k] = (std::uint64_t(bits) << 32) | k;
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::uint32_t> order(bounds.size());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+        order[k] = std::uint32_t(keys[k]);
+    return order;
+}
+
+} // namespace
+
+BinningTolerance binningToleranceFor(KernelArithmetic arithmetic)
+{
+    BinningTolerance t;
+    t.relative = kPositionRoundings * kFloatUnitRoundoff;
+    t.depth_relative = kDepthRoundings * kFloatUnitRoundoff;
+    if (arithmetic == KernelArithmetic::FastFloat) {
+        t.depth_relative = kFastDepthRelative;
+        t.cancelling_roots = true;
+    }
+    return t;
+}
+
+double rayAngularMargin(const Camera& c, const BinningTolerance& tolerance)
+{
+    const Vec3 corners[] = {c.lower_left, c.upper_left, c.lower_right, c.upper_right};
+    double scale = safeLength(c.eye);
+    Vec3 centre;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : corners) {
+        scale += safeLength(p);
+        centre = centre + 0.25 * p;
+        nearest = std::min(nearest, safeLength(p - c.eye));
+    }
+    nearest = kNearestViewportFactor * std::min(nearest, safeLength(centre - c.eye));
+    const double margin = tolerance.relative * scale / nearest;
+    return std::isfinite(margin) ? std::max(margin, kMinAngularMargin) : HUGE_VAL;
+}
+
+namespace {
+
+// One sphere's entry before the lists are laid out: its tile (or kEveryTile) and index.
+struct TouchedTile {
+    std::uint32_t tile;
+    std::uint32_t sphere;
+};
+constexpr std::uint32_t kEveryTile = std::numeric_limits<std::uint32_t>::max();
+constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
+
+// Finds the tiles of order[begin, end), in that order, adding to `total`; stops early
+// once `total` passes `max_entries` (the caller then refuses the scene).
+std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& grid,
+                                      const std::vector<SphereBound>& bounds,
+                                      const std::uint32_t* begin, const std::uint32_t* end,
+                                      std::size_t max_entries, std::atomic<std::size_t>& total)
+{
+    std::vector<TouchedTile> out;
+    std::vector<int> stack;
+    for (const std::uint32_t* k = begin; k != end; ++k) {
+        const SphereBound& b = bounds[*k];
+        std::size_t added = 0;
+        if (b.everywhere) {
+            out.push_back({kEveryTile, *k});
+            added = grid.tileCount();
+        } else {
+            forEachTouchedTile(tree, b, stack, [&](std::size_t t) {
+                out.push_back({std::uint32_t(t), *k});
+                ++added;
+            });
+        }
+        if (total.fetch_add(added) + added > max_entries)
+            break;
+    }
+    return out;
+}
+
+// The spheres' touched tiles, front to back, found by one worker per slice of `order`.
+std::vector<std::vector<TouchedTile>> touchedTilesInParallel(
+    const TileConeTree& tree, const TileGrid& grid, const std::vector<SphereBound>& bounds,
+    const std::vector<std::uint32_t>& order, std::size_t max_entries, std::size_t& total)
+{
+    const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t workers =
+        std::clamp<std::size_t>(order.size() / kSpheresPerWorker, 1, hardware);
+    std::vector<std::vector<TouchedTile>> slices(workers);
+    std::atomic<std::size_t> shared_total{0};
+    std::vector<std::thread> threads;
+    const std::size_t per = (order.size() + workers - 1) / workers;
+    for (std::size_t w = 0; w < workers; ++w) {
+        const std::uint32_t* begin = order.data() + std::min(order.size(), w * per);
+        const std::uint32_t* end = order.data() + std::min(order.size(), (w + 1) * per);
+        threads.emplace_back([&, w, begin, end] {
+            slices[w] = touchedTiles(tree, grid, bounds, begin, end, max_entries, shared_total);
+        });
+    }
+    for (auto& t : threads)
+        t.join();
+    total = shared_total;
+    return slices;
+}
+
+template <class Visit> void forEachTile(const TouchedTile& touched, std::size_t tiles, Visit visit)
+{
+    if (touched.tile != kEveryTile) {
+        visit(touched.tile);
+        return;
+    }
+    for (std::size_t t = 0; t < tiles; ++t)
+        visit(t);
+}
+
+} // namespace
+
+TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
+                     std::size_t max_entries)
+{
+    max_entries = std::min<std::size_t>(max_entries, std::numeric_limits<std::uint32_t>::max());
+    const TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
+    std::vector<SphereBound> bounds;
+    bounds.reserve(scene.spheres.size());
+    for (const Sphere& s : scene.spheres)
+        bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
+    const std::vector<std::uint32_t> order = frontToBack(bounds);
+
+    std::size_t total = 0;
+    const auto slices = touchedTilesInParallel(tree, grid, bounds, order, max_entries, total);
+    if (total > max_entries)
+        refuseTooManyEntries(grid, max_entries);
+
+    TileLists lists;
+    lists.grid = grid;
+    const std::size_t tiles = grid.tileCount();
+    std::vector<std::uint32_t> counts(tiles, 0);
+    for (const auto& slice : slices)
+        for (const TouchedTile& touched : slice)
+            forEachTile(touched, tiles, [&](std::size_t t) { ++counts[t]; });
+    lists.offsets.resize(tiles + 1);
+    lists.offsets[0] = 0;
+    for (std::size_t t = 0; t < tiles; ++t)
+        lists.offsets[t + 1] = lists.offsets[t] + counts[t];
+    lists.entries.resize(total);
+    std::vector<std::uint32_t> cursor(lists.offsets.begin(), lists.offsets.end() - 1);
+    for (const auto& slice : slices)
+        for (const TouchedTile& touched : slice)
+            forEachTile(touched, tiles, [&](std::size_t t) {
+                lists.entries[cursor[t]++] = {touched.sphere, bounds[touched.sphere].nearest_t};
+            });
+
+    for (int ty = 0; ty < grid.rows; ++ty)
+        for (int tx = 0; tx < grid.columns; ++tx)
+            lists.pixel_sphere_pairs += std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty) *
+                                        lists.listLength(grid.index(tx, ty));
+    return lists;
+}
+
+} // namespace rc

@@ -1,0 +1,46 @@
+// Per-tile sphere lists: for each screen tile, the spheres whose silhouette can touch it,
+// found conservatively in double from bounding cones (host/tiles/tile_cone_tree.h), so that a
+// kernel walking only its tile's list computes the very pixels of the all-spheres loop.
+// Computed once per scene, camera and image size; never per frame.
+#pragma once
+
+#include "host/render/precision.h"
+#include "host/scene/scene.h"
+#include "host/tiles/tile_grid.h"
+#include "kernels/raycaster_types.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rc {
+
+// How far the kernel's float rounding can move what it sees, so the bounds can leave
+// room for it. Derived from the arithmetic the program is built with.
+struct BinningTolerance {
+    double relative = 0;           // rounding of positions, relative to the coordinates
+    double depth_relative = 0;     // of a hit's t, relative to |e - c| + r
+    bool cancelling_roots = false; // the textbook discriminant b^2 - c (fast mode)
+};
+
+BinningTolerance binningToleranceFor(KernelArithmetic arithmetic);
+
+struct TileLists {
+    TileGrid grid;
+    std::vector<std::uint32_t> offsets;   // tile k's entries are [offsets[k], offsets[k+1])
+    std::vector<rc_tile_entry> entries;   // each tile's in ascending nearest_t, then index
+    std::uint64_t pixel_sphere_pairs = 0; // sum over tiles of pixels x list length
+
+    std::size_t listLength(std::size_t tile) const { return offsets[tile + 1] - offsets[tile]; }
+};
+
+// The lists for `scene` seen through its camera at the grid's image size. Throws
+// RuntimeFailure, before allocating them, when they would exceed `max_entries`.
+TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
+                     std::size_t max_entries);
+
+// The angular margin (radians) the kernel's float rays need: their rounding, relative to
+// the camera's coordinates.
+double rayAngularMargin(const Camera& camera, const BinningTolerance& tolerance);
+
+} // namespace rc
