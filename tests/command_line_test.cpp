@@ -339,6 +339,24 @@ TEST_F(RaycasterProgram, SceneFileAs4RendersLikeTheBuiltInScene)
     EXPECT_EQ(slurp(folder_ / "work" / "builtin.bmp"), slurp(folder_ / "work" / "file.bmp"));
 }
 
+// --tiles picks the kernel: the lists and the all-spheres loop give the same file, a
+// timing run says which ran, and a bad value is a usage error.
+TEST_F(RaycasterProgram, TilesOnAndOffRenderTheSameImage)
+{
+    expectUsageError("--headless --tiles sometimes", {"--tiles", "sometimes", "auto, off, on"});
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome on = run("--headless --output on.bmp --width 200 --height 120 --tiles on "
+                           "--frames 2");
+    ASSERT_EQ(on.status, 0) << on.err;
+    EXPECT_NE(on.err.find("tile lists: 104 tiles"), std::string::npos) << on.err;
+    const Outcome off = run("--headless --output off.bmp --width 200 --height 120 --tiles off "
+                            "--frames 2");
+    ASSERT_EQ(off.status, 0) << off.err;
+    EXPECT_NE(off.err.find("every sphere at every pixel"), std::string::npos) << off.err;
+    EXPECT_EQ(slurp(folder_ / "work" / "on.bmp"), slurp(folder_ / "work" / "off.bmp"));
+}
+
 TEST_F(RaycasterProgram, SceneFileImageSizeAndFlagsOverrideIt)
 {
     RC_REQUIRE_DEVICE(device);

@@ -57,7 +57,7 @@ TEST(TileKernel, As4IsBitIdenticalAtEverySizeLaneCountAndArithmetic)
     RC_REQUIRE_DEVICE(device);
     const Scene scene = as4Scene();
     for (const auto& [w, h] : {std::pair{1, 1}, std::pair{17, 13}, std::pair{512, 512},
-                               std::pair{1920, 1080}, std::pair{333, 77}})
+                               std::pair{1920, 1080}, std::pair{333, 77}, std::pair{16384, 2}})
         for (const unsigned lanes : {1u, 4u, 16u}) {
             SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " lanes " +
                          std::to_string(lanes));
