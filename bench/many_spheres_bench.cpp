@@ -1,7 +1,8 @@
 // Frame time against sphere count (issue 8): our renderer and the Embree baseline side by
 // side on the generated scenes of bench/scene_generators.h, at 1920x1080 and 3840x2160.
-// Names: ours|ours_all_spheres|embree / field|stack|sphereflake|clutter / count or level / WxH, for
-// example ours/field/1000/1920x1080 or embree/sphereflake/4/3840x2160; pick with
+// Names: ours|ours_all_spheres|embree / field|stack|sphereflake|clutter|around_eye|covering /
+// field|stack|sphereflake|clutter / count or level / WxH, for example ours/field/1000/1920x1080 or
+// embree/sphereflake/4/3840x2160; pick with
 // --benchmark_filter. ours is the default renderer, ours_all_spheres the all-spheres loop
 // (TileMode::Never). Counters: Mrays_per_s, spheres; for ours binning_ms, tests_per_pixel and
 // tiled; for Embree build_ms (its BVH build).
@@ -70,7 +71,9 @@ public:
     Renderer& ours(TileMode mode)
     {
         static const cl::Device device = selectDevice(DeviceRequest{}).device;
-        auto& slot = mode == TileMode::Never ? all_spheres_ : ours_;
+        auto& slot = mode == TileMode::Never    ? all_spheres_
+                     : mode == TileMode::Always ? tiles_on_
+                                                : ours_;
         if (!slot) {
             RendererOptions options;
             options.tiles = mode;
@@ -92,11 +95,32 @@ private:
     std::string name_;
     std::function<Scene()> make_;
     std::optional<Scene> scene_;
-    std::unique_ptr<Renderer> ours_, all_spheres_;
+    std::unique_ptr<Renderer> ours_, all_spheres_, tiles_on_;
 #ifdef RAYCASTER_HAVE_EMBREE
     std::unique_ptr<EmbreeBaseline> embree_;
 #endif
 };
+
+// The cost rule's two extremes (renderer.cpp): `count` spheres that each cover the whole
+// view, either around the eye (every tile lists every sphere and the early exit can never
+// fire: the lists' worst case) or one behind another in front of it (every tile lists
+// every sphere, but the first one hit ends the walk).
+Scene coveringSpheres(int count, bool around_eye)
+{
+    constexpr double kAroundRadius = 5, kAroundStep = 1, kAroundOffset = -0.5;
+    constexpr double kFrontRadius = 150, kFrontDepth = -200, kFrontStep = -10;
+    constexpr double kJitter = 0.01; // no two exactly concentric
+    Scene s = as4Scene();
+    const Sphere proto = s.spheres.front();
+    s.spheres.clear();
+    for (int k = 0; k < count; ++k) {
+        Sphere sphere = proto;
+        sphere.center = {kJitter * k, 0, around_eye ? kAroundOffset : kFrontDepth + kFrontStep * k};
+        sphere.radius = around_eye ? kAroundRadius + kAroundStep * k : kFrontRadius;
+        s.spheres.push_back(sphere);
+    }
+    return s;
+}
 
 std::vector<std::shared_ptr<BenchScene>> benchScenes()
 {
@@ -111,6 +135,10 @@ std::vector<std::shared_ptr<BenchScene>> benchScenes()
     for (int level : {3, 4})
         add("sphereflake/" + std::to_string(level), [level] { return scenes::sphereflake(level); });
     add("clutter/1000", [] { return scenes::clutter(1000, kClutterSeed); });
+    for (int n : {1, 3, 8}) {
+        add("around_eye/" + std::to_string(n), [n] { return coveringSpheres(n, true); });
+        add("covering/" + std::to_string(n), [n] { return coveringSpheres(n, false); });
+    }
     return out;
 }
 
@@ -189,6 +217,16 @@ void registerAll(double max_seconds)
                 [=](benchmark::State& st) { oursFrame(st, *s, size, TileMode::Auto, max_seconds); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
+            const bool crossover =
+                s->name().rfind("around_eye", 0) == 0 || s->name().rfind("covering", 0) == 0;
+            if (crossover)
+                benchmark::RegisterBenchmark(("ours_tiles_on" + suffix).c_str(),
+                                             [=](benchmark::State& st) {
+                                                 oursFrame(st, *s, size, TileMode::Always,
+                                                           max_seconds);
+                                             })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
             benchmark::RegisterBenchmark(("ours_all_spheres" + suffix).c_str(),
                                          [=](benchmark::State& st) {
                                              oursFrame(st, *s, size, TileMode::Never, max_seconds);
