@@ -294,6 +294,34 @@ TEST(TileBinning, FastModeBoundsLeaveRoomForItsCancellingRoots)
     EXPECT_LT(fast.entries[0].nearest_t, precise.entries[0].nearest_t);
 }
 
+// The cost rule's estimate of the tests left after the early exit: behind a sphere that
+// covers a whole tile, entries that start beyond its farthest hit are not counted; around
+// the eye (no tile is covered from outside) every entry is.
+TEST(TileBinning, EarlyExitEstimateCountsOnlyEntriesBeforeACoveringSphere)
+{
+    Scene front = as4Scene();
+    const Sphere proto = front.spheres.front();
+    front.spheres.clear();
+    for (int k = 0; k < 8; ++k) {
+        Sphere s = proto;
+        s.center = {0.01 * k, 0, -200.0 - 10 * k};
+        s.radius = 150;
+        front.spheres.push_back(s);
+    }
+    const TileLists stacked = bin(front, 64, 48);
+    EXPECT_EQ(stacked.pixel_sphere_pairs, 8u * 64 * 48);
+    EXPECT_EQ(stacked.pixel_sphere_tests, 1u * 64 * 48);
+
+    Scene around = front;
+    for (std::size_t k = 0; k < around.spheres.size(); ++k) {
+        around.spheres[k].center = {0.01 * double(k), 0, -0.5};
+        around.spheres[k].radius = 5 + double(k);
+    }
+    const TileLists nested = bin(around, 64, 48);
+    EXPECT_EQ(nested.entries.front().nearest_t, -INFINITY); // a hit can come at any t > 0
+    EXPECT_EQ(nested.pixel_sphere_tests, 8u * 64 * 48);
+}
+
 TEST(TileBinning, TileSizesAreValidated)
 {
     EXPECT_NO_THROW(validateTileSize({16, 1}));

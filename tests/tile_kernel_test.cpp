@@ -174,8 +174,9 @@ TEST(TileKernel, EmptyTilesShowTheBackgroundAndNewCamerasGetNewLists)
     test::expectMatchesReference(image, scene);
 }
 
-// The cost rule keeps the lists for the sparse AS4 scene and gives them up where every
-// tile sees every sphere (three spheres around the eye).
+// The cost rule keeps the lists for the sparse AS4 scene, gives them up where every tile
+// sees every sphere and no walk can stop early (three spheres around the eye), and keeps
+// them where the early exit will cut the walk (covering spheres in front of the eye).
 TEST(TileKernel, AutoChoosesByTheCostRule)
 {
     RC_REQUIRE_DEVICE(device);
@@ -194,6 +195,23 @@ TEST(TileKernel, AutoChoosesByTheCostRule)
     dense.render(64, 64, image);
     EXPECT_FALSE(dense.tiling().tiled);
     EXPECT_DOUBLE_EQ(dense.tiling().mean_list_per_pixel, 3.0);
+
+    // Eight spheres one behind another, each covering the whole view: every tile lists all
+    // eight, but the first one ends every walk, so the lists are worth it.
+    Scene stacked = as4Scene();
+    const Sphere proto = stacked.spheres.front();
+    stacked.spheres.clear();
+    for (int k = 0; k < 8; ++k) {
+        Sphere s = proto;
+        s.center = {0.01 * k, 0, -200.0 - 10 * k};
+        s.radius = 150;
+        stacked.spheres.push_back(s);
+    }
+    Renderer front(device, stacked);
+    front.render(64, 64, image);
+    EXPECT_DOUBLE_EQ(front.tiling().mean_list_per_pixel, 8.0);
+    EXPECT_TRUE(front.tiling().tiled);
+    test::expectMatchesReference(image, stacked);
 }
 
 } // namespace

@@ -65,9 +65,10 @@ constexpr unsigned kScalarGroupHeight = 8;
 
 // The cost rule of TileMode::Auto. A pixel's work is roughly proportional to the spheres
 // it tests, and a tested sphere costs about the same in both kernels (the list walk adds
-// one load and one compare), so the lists win when they cut the sphere tests below this
-// share of the all-spheres loop's pixels x spheres. See docs/performance.md for the
-// measurement behind it.
+// one load and one compare: 4 to 15% measured where nothing else differs), so the lists
+// win when the tests they leave, counting the early exit behind spheres that cover a
+// whole tile, are at most this share of the all-spheres loop's pixels x spheres. See
+// docs/performance.md for the measurement behind it.
 constexpr double kTiledShareOfTests = 0.9;
 
 } // namespace
@@ -176,7 +177,7 @@ void Renderer::prepareTiles()
     tiling_.mean_list_per_pixel = double(lists.pixel_sphere_pairs) / pixels;
     const double all_spheres_tests = pixels * double(scene_.spheres.size());
     tiling_.tiled = options_.tiles == TileMode::Always ||
-                    double(lists.pixel_sphere_pairs) <= kTiledShareOfTests * all_spheres_tests;
+                    double(lists.pixel_sphere_tests) <= kTiledShareOfTests * all_spheres_tests;
     if (!tiling_.tiled)
         return;
     tile_offsets_ = readOnlyBuffer(context_, lists.offsets);

@@ -242,6 +242,48 @@ template <class Visit> void forEachTile(const TouchedTile& touched, std::size_t 
         visit(t);
 }
 
+// The farthest near hit t of sphere `s` over the rays of `cone`, with room for the
+// kernel's rounding, where every ray of the cone surely hits `s`; infinity where not.
+double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
+                        const BinningTolerance& tol)
+{
+    const Vec3 to_center = s.center - eye;
+    const double d = safeLength(to_center);
+    const double slack = tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
+    const double r = s.radius - slack; // smaller: every ray that meets it meets the sphere
+    const double depth_slack = tol.depth_relative * (d + s.radius);
+    const double infinity = std::numeric_limits<double>::infinity();
+    if (cone.first_child >= 0 || cone.cos_half < 0 || !(r > 0) || !std::isfinite(d))
+        return infinity; // not a leaf, or an unbounded cone
+    if (d < r)
+        return d + s.radius + depth_slack; // the eye inside: every ray leaves by the far side
+    const Vec3 axis{cone.axis_x, cone.axis_y, cone.axis_z};
+    const double angle_to_center = std::acos(std::clamp(dot(axis, (1 / d) * to_center), -1.0, 1.0));
+    const double farthest = angle_to_center + std::atan2(cone.sin_half, cone.cos_half);
+    if (farthest > std::asin(r / d))
+        return infinity;
+    const double across = d * std::sin(farthest);
+    return d * std::cos(farthest) - std::sqrt(std::max(0.0, r * r - across * across)) + depth_slack;
+}
+
+// Entries of tile `t` a ray can reach: after a sphere that covers the whole tile has been
+// tested, every ray's hit lies before its bound, so entries starting beyond are skipped.
+std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene& scene,
+                              const TileConeTree& tree, const BinningTolerance& tol)
+{
+    double bound = std::numeric_limits<double>::infinity();
+    std::size_t reached = 0;
+    for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k) {
+        const rc_tile_entry& e = lists.entries[k];
+        if (double(e.nearest_t) > bound)
+            break;
+        ++reached;
+        bound = std::min(bound, coveringHitBound(scene.spheres[e.sphere], scene.camera.eye,
+                                                 tree.tileCone(t), tol));
+    }
+    return reached;
+}
+
 } // namespace
 
 TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
@@ -280,9 +322,13 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
             });
 
     for (int ty = 0; ty < grid.rows; ++ty)
-        for (int tx = 0; tx < grid.columns; ++tx)
-            lists.pixel_sphere_pairs += std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty) *
-                                        lists.listLength(grid.index(tx, ty));
+        for (int tx = 0; tx < grid.columns; ++tx) {
+            const std::size_t t = grid.index(tx, ty);
+            const std::uint64_t pixels = std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty);
+            lists.pixel_sphere_pairs += pixels * lists.listLength(t);
+            lists.pixel_sphere_tests +=
+                pixels * entriesBeforeExit(lists, t, scene, tree, tolerance);
+        }
     return lists;
 }
 

@@ -30,6 +30,9 @@ struct TileLists {
     std::vector<std::uint32_t> offsets;   // tile k's entries are [offsets[k], offsets[k+1])
     std::vector<rc_tile_entry> entries;   // each tile's in ascending nearest_t, then index
     std::uint64_t pixel_sphere_pairs = 0; // sum over tiles of pixels x list length
+    // The same, counting in each tile only the entries before the point where the early
+    // exit must stop every ray (an estimate for the cost rule; the kernel decides itself).
+    std::uint64_t pixel_sphere_tests = 0;
 
     std::size_t listLength(std::size_t tile) const { return offsets[tile + 1] - offsets[tile]; }
 };

@@ -41,8 +41,12 @@ TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double an
     nodes_.push_back(nodeOver(0, 0, grid.columns, grid.rows));
     split(0);
     packed_.reserve(nodes_.size());
-    for (const TileConeNode& n : nodes_)
-        packed_.push_back(pack(n));
+    leaf_of_tile_.resize(grid.tileCount());
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+        packed_.push_back(pack(nodes_[k]));
+        if (packed_.back().tile >= 0)
+            leaf_of_tile_[std::size_t(packed_.back().tile)] = k;
+    }
 }
 
 Vec3 TileConeTree::cornerDirection(int bx, int by) const

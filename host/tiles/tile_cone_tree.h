@@ -49,6 +49,8 @@ public:
 
     const std::vector<TileConeNode>& nodes() const { return nodes_; }
     const std::vector<PackedCone>& packed() const { return packed_; }
+    // The leaf cone of tile `index` (row-major).
+    const PackedCone& tileCone(std::size_t index) const { return packed_[leaf_of_tile_[index]]; }
     const TileConeNode& root() const { return nodes_.front(); }
 
 private:
@@ -63,6 +65,7 @@ private:
     std::vector<Vec3> corners_;      // unit ray directions at tile-edge grid points
     std::vector<TileConeNode> nodes_;
     std::vector<PackedCone> packed_;
+    std::vector<std::size_t> leaf_of_tile_;
 };
 
 } // namespace rc
