@@ -41,6 +41,7 @@ if(RAYCASTER_CLANGXX AND RAYCASTER_LIBOMP)
     COMMAND ${RAYCASTER_CLANGXX} ${BASELINE_FLAGS} -I${CMAKE_SOURCE_DIR} -c ${BASELINE_SOURCE}
             -o ${BASELINE_OBJECT}
     DEPENDS ${BASELINE_SOURCE} ${CMAKE_CURRENT_SOURCE_DIR}/openmp_baseline.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/light_terms.h ${CMAKE_CURRENT_SOURCE_DIR}/highlight_power.h
             ${CMAKE_SOURCE_DIR}/host/image/image.h ${CMAKE_SOURCE_DIR}/host/scene/scene.h
     COMMENT "Compiling the OpenMP baseline with clang"
     VERBATIM)

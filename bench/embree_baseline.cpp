@@ -1,6 +1,6 @@
 #include "bench/embree_baseline.h"
 
-#include "bench/highlight_power.h"
+#include "bench/light_terms.h"
 #include "host/errors.h"
 
 #include <algorithm>
@@ -133,18 +133,7 @@ void packetSurfaces(const FlatCamera& c, const FlatSphere* spheres, Packet& p)
 [[gnu::always_inline]] inline void addLight(const FlatLight& light, float lx, float ly, float lz,
                                             int l, Packet& p)
 {
-    const float l_dot_n = lx * p.nx[l] + ly * p.ny[l] + lz * p.nz[l];
-    // r = -l + 2 (l.n) n, so r.v = 2 (l.n)(n.v) - l.v
-    const float n_dot_v = p.nx[l] * p.vx[l] + p.ny[l] * p.vy[l] + p.nz[l] * p.vz[l];
-    const float r_dot_v = 2.0f * l_dot_n * n_dot_v - (lx * p.vx[l] + ly * p.vy[l] + lz * p.vz[l]);
-    const float lambert = std::max(l_dot_n, 0.0f);
-    const float highlight = highlightPower(r_dot_v, p.ksp[l]);
-    p.diff[0][l] += lambert * light.r;
-    p.diff[1][l] += lambert * light.g;
-    p.diff[2][l] += lambert * light.b;
-    p.spec[0][l] += highlight * light.r;
-    p.spec[1][l] += highlight * light.g;
-    p.spec[2][l] += highlight * light.b;
+    addLightTerms(light, lx, ly, lz, p.vx[l], p.vy[l], p.vz[l], l, p);
 }
 
 void packetDirectional(const FlatLight& light, Packet& p)

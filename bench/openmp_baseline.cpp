@@ -1,5 +1,7 @@
 #include "bench/openmp_baseline.h"
 
+#include "bench/light_terms.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -27,45 +29,6 @@ void store(float* out, Vec3 v)
 [[gnu::always_inline]] inline std::uint32_t toByte(float v)
 {
     return std::uint32_t(std::min(std::max(v, 0.0f), 1.0f) * kChannelMax + 0.5f);
-}
-
-// log2 and exp2 as in kernels/power.cl (atanh and Taylor series), inline so that the
-// pixel loop vectorises.
-[[gnu::always_inline]] inline float polyLog2(float x)
-{
-    constexpr float kSqrt2 = 1.41421356f, kTwoOverLn2 = 2.88539008f;
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
-    int e = int(bits >> 23) - 127;
-    float m = std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u);
-    const bool high = m > kSqrt2;
-    m = high ? m * 0.5f : m;
-    e += high ? 1 : 0;
-    const float s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
-    const float series = s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 / 9))));
-    return x > 0.0f ? float(e) + kTwoOverLn2 * series : -INFINITY;
-}
-
-[[gnu::always_inline]] inline float polyExp2(float y)
-{
-    constexpr float kLn2 = 0.693147181f, kMin = -126.0f, kMax = 127.0f;
-    const float c = std::min(std::max(y, kMin), kMax);
-    constexpr float kRoundingShift = 12582912.0f; // 1.5 * 2^23: adding it rounds to an integer
-    const float n = (c + kRoundingShift) - kRoundingShift;
-    const float z = (c - n) * kLn2;
-    const float series =
-        1.0f +
-        z * (1.0f +
-             z * (0.5f +
-                  z * (1.0f / 6 +
-                       z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
-    const float scale = std::bit_cast<float>(std::uint32_t(int(n) + 127) << 23);
-    return y < kMin ? 0.0f : series * scale;
-}
-
-[[gnu::always_inline]] inline float highlight(float r_dot_v, float ksp)
-{
-    const float x = std::max(r_dot_v, 0.0f);
-    return ksp == 0.0f ? 1.0f : polyExp2(ksp * polyLog2(x));
 }
 
 // The pixel loop is strip-mined: each thread takes rows, each row is walked in blocks of
@@ -161,22 +124,11 @@ void blockMaterial(const FlatSphere* spheres, int count, Block& b)
     }
 }
 
-// The terms of one light whose unit vector towards it is (lx, ly, lz)[l].
+// The terms of one light whose unit vector towards it is (lx, ly, lz), for lane l.
 [[gnu::always_inline]] inline void addLight(const FlatLight& light, float lx, float ly, float lz,
                                             int l, Block& b)
 {
-    const float vx = -b.dx[l], vy = -b.dy[l], vz = -b.dz[l];
-    const float n_dot_v = b.nx[l] * vx + b.ny[l] * vy + b.nz[l] * vz;
-    const float l_dot_n = lx * b.nx[l] + ly * b.ny[l] + lz * b.nz[l];
-    const float r_dot_v = 2.0f * l_dot_n * n_dot_v - (lx * vx + ly * vy + lz * vz);
-    const float lambert = std::max(l_dot_n, 0.0f);
-    const float spec = highlight(r_dot_v, b.ksp[l]);
-    b.diff[0][l] += lambert * light.r;
-    b.diff[1][l] += lambert * light.g;
-    b.diff[2][l] += lambert * light.b;
-    b.spec[0][l] += spec * light.r;
-    b.spec[1][l] += spec * light.g;
-    b.spec[2][l] += spec * light.b;
+    addLightTerms(light, lx, ly, lz, -b.dx[l], -b.dy[l], -b.dz[l], l, b);
 }
 
 void blockDirectional(const FlatLight& light, Block& b)

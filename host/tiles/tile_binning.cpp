@@ -86,23 +86,30 @@ bool mayTouch(const PackedCone& cone, const SphereBound& b)
 }
 
 // Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
+// Only nodes that passed are stacked: both children of a passing node are tested side by
+// side (they are adjacent in memory), a leaf is visited at once.
 template <class Visit>
 void forEachTouchedTile(const TileConeTree& tree, const SphereBound& b, std::vector<int>& stack,
                         Visit visit)
 {
     const auto& nodes = tree.packed();
+    if (!mayTouch(nodes.front(), b))
+        return;
     stack.assign(1, 0);
     while (!stack.empty()) {
         const PackedCone& n = nodes[std::size_t(stack.back())];
         stack.pop_back();
-        if (!mayTouch(n, b))
-            continue;
         if (n.first_child < 0) {
             visit(std::size_t(n.tile));
             continue;
         }
-        stack.push_back(n.first_child + 1);
-        stack.push_back(n.first_child);
+        const std::size_t first = std::size_t(n.first_child);
+        const bool second_passes = mayTouch(nodes[first + 1], b);
+        const bool first_passes = mayTouch(nodes[first], b);
+        if (second_passes)
+            stack.push_back(int(first + 1));
+        if (first_passes)
+            stack.push_back(int(first));
     }
 }
 
@@ -242,6 +249,20 @@ template <class Visit> void forEachTile(const TouchedTile& touched, std::size_t 
         visit(t);
 }
 
+// A cheap necessary condition for the sphere to cover the whole cone: its (widened)
+// angular radius exceeds the cone's half-angle by the angle between their axes, as
+// cosines. Spheres around the eye always qualify; coveringHitBound decides.
+bool mayCover(const PackedCone& cone, const SphereBound& b)
+{
+    if (b.everywhere)
+        return true;
+    if (b.sin_radius <= cone.sin_half || cone.cos_half < 0)
+        return false;
+    const double cos_angle =
+        cone.axis_x * b.direction.x + cone.axis_y * b.direction.y + cone.axis_z * b.direction.z;
+    return cos_angle >= b.cos_radius * cone.cos_half + b.sin_radius * cone.sin_half;
+}
+
 // The farthest near hit t of sphere `s` over the rays of `cone`, with room for the
 // kernel's rounding, where every ray of the cone surely hits `s`; infinity where not.
 double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
@@ -269,8 +290,10 @@ double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
 // Entries of tile `t` a ray can reach: after a sphere that covers the whole tile has been
 // tested, every ray's hit lies before its bound, so entries starting beyond are skipped.
 std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene& scene,
-                              const TileConeTree& tree, const BinningTolerance& tol)
+                              const std::vector<SphereBound>& bounds, const TileConeTree& tree,
+                              const BinningTolerance& tol)
 {
+    const PackedCone& cone = tree.tileCone(t);
     double bound = std::numeric_limits<double>::infinity();
     std::size_t reached = 0;
     for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k) {
@@ -278,8 +301,9 @@ std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene
         if (double(e.nearest_t) > bound)
             break;
         ++reached;
-        bound = std::min(bound, coveringHitBound(scene.spheres[e.sphere], scene.camera.eye,
-                                                 tree.tileCone(t), tol));
+        if (mayCover(cone, bounds[e.sphere]))
+            bound = std::min(
+                bound, coveringHitBound(scene.spheres[e.sphere], scene.camera.eye, cone, tol));
     }
     return reached;
 }
@@ -327,7 +351,7 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
             const std::uint64_t pixels = std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty);
             lists.pixel_sphere_pairs += pixels * lists.listLength(t);
             lists.pixel_sphere_tests +=
-                pixels * entriesBeforeExit(lists, t, scene, tree, tolerance);
+                pixels * entriesBeforeExit(lists, t, scene, bounds, tree, tolerance);
         }
     return lists;
 }
