@@ -64,5 +64,6 @@ typedef struct rc_tile_entry {
 /* The kernels' names. */
 #define RC_KERNEL_NAME "render_frame"
 #define RC_TILE_KERNEL_NAME "render_tiles"
+#define RC_TILE_SUBSET_KERNEL_NAME "render_tile_subset"
 
 #endif

@@ -41,6 +41,7 @@ enum TileKernelArg : cl_uint {
     kTileTileHeight,
     kTileTileColumns,
     kTilePixels,
+    kSubsetTiles, // render_tile_subset only: the tiles to render
 };
 
 template <class T>
@@ -82,6 +83,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     program_ = buildProgram(context_, device_, config_);
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
+    subset_kernel_ = cl::Kernel(program_, RC_TILE_SUBSET_KERNEL_NAME);
 
     if (config_.arithmetic == KernelArithmetic::Double)
         uploadScene<double>();
@@ -90,9 +92,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     frame_kernel_.setArg(kFrameCamera, camera_);
     frame_kernel_.setArg(kFrameSpheres, spheres_);
     frame_kernel_.setArg(kFrameLights, lights_);
-    tile_kernel_.setArg(kTileCamera, camera_);
-    tile_kernel_.setArg(kTileSpheres, spheres_);
-    tile_kernel_.setArg(kTileLights, lights_);
+    setTiledArg(kTileCamera, camera_);
+    setTiledArg(kTileSpheres, spheres_);
+    setTiledArg(kTileLights, lights_);
     frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
@@ -105,8 +107,9 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
         throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
     frame_kernel_.setArg(kFrameFirstKsm, float(ksm));
     frame_kernel_.setArg(kFrameFirstKsp, float(ksp));
-    tile_kernel_.setArg(kTileFirstKsm, float(ksm));
-    tile_kernel_.setArg(kTileFirstKsp, float(ksp));
+    setTiledArg(kTileFirstKsm, float(ksm));
+    setTiledArg(kTileFirstKsp, float(ksp));
+    material_changed_ = true;
 }
 
 template <class Real> void Renderer::uploadScene()
@@ -139,6 +142,7 @@ void Renderer::setCamera(const Camera& camera)
     scene_.camera = camera;
     uploadCamera();
     tiles_stale_ = true;
+    last_frame_ = nullptr;
 }
 
 std::size_t Renderer::maxTileEntries() const
@@ -182,11 +186,34 @@ void Renderer::prepareTiles()
         return;
     tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
     tile_entries_ = readOnlyBuffer(context_, lists.entries);
-    tile_kernel_.setArg(kTileOffsets, tile_offsets_);
-    tile_kernel_.setArg(kTileEntries, tile_entries_);
-    tile_kernel_.setArg(kTileTileWidth, cl_uint(grid.tile.width));
-    tile_kernel_.setArg(kTileTileHeight, cl_uint(grid.tile.height));
-    tile_kernel_.setArg(kTileTileColumns, cl_uint(grid.columns));
+    setTiledArg(kTileOffsets, tile_offsets_);
+    setTiledArg(kTileEntries, tile_entries_);
+    setTiledArg(kTileTileWidth, cl_uint(grid.tile.width));
+    setTiledArg(kTileTileHeight, cl_uint(grid.tile.height));
+    setTiledArg(kTileTileColumns, cl_uint(grid.columns));
+    noteChangedTiles(grid, lists.first_sphere_tiles);
+}
+
+template <class Value> void Renderer::setTiledArg(cl_uint index, const Value& value)
+{
+    tile_kernel_.setArg(index, value);
+    subset_kernel_.setArg(index, value);
+}
+
+// The tiles a drag redraws, and the one rectangle that holds them.
+void Renderer::noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles)
+{
+    changed_tile_count_ = cl_uint(tiles.size());
+    changed_tiles_ = readOnlyBuffer(context_, tiles);
+    subset_kernel_.setArg(kSubsetTiles, changed_tiles_);
+    changed_rect_ = {};
+    for (const std::uint32_t t : tiles) {
+        const int tx = int(t % std::uint32_t(grid.columns)),
+                  ty = int(t / std::uint32_t(grid.columns));
+        const int x0 = tx * grid.tile.width, y0 = ty * grid.tile.height;
+        changed_rect_ =
+            changed_rect_.merged({x0, y0, x0 + grid.tileWidth(tx), y0 + grid.tileHeight(ty)});
+    }
 }
 
 void Renderer::setFrameArgs(int width, int height)
@@ -194,15 +221,15 @@ void Renderer::setFrameArgs(int width, int height)
     frame_kernel_.setArg(kFrameWidth, cl_uint(width));
     frame_kernel_.setArg(kFrameHeight, cl_uint(height));
     frame_kernel_.setArg(kFrameRowPitch, cl_uint(row_pitch_));
-    tile_kernel_.setArg(kTileWidth, cl_uint(width));
-    tile_kernel_.setArg(kTileHeight, cl_uint(height));
-    tile_kernel_.setArg(kTileRowPitch, cl_uint(row_pitch_));
+    setTiledArg(kTileWidth, cl_uint(width));
+    setTiledArg(kTileHeight, cl_uint(height));
+    setTiledArg(kTileRowPitch, cl_uint(row_pitch_));
 }
 
 void Renderer::setPixelsArg()
 {
     frame_kernel_.setArg(kFramePixels, pixels_);
-    tile_kernel_.setArg(kTilePixels, pixels_);
+    setTiledArg(kTilePixels, pixels_);
 }
 
 void Renderer::allocateFor(int width, int height)
@@ -253,9 +280,17 @@ void Renderer::readBound(Image& out)
 
 void Renderer::readPadded(Image& out)
 {
+    readPaddedRect(out, {0, 0, out.width, out.height});
+}
+
+// The rows [y0, y1), columns [x0, x1) of the device's padded frame into `out`.
+void Renderer::readPaddedRect(Image& out, const PixelRect& rect)
+{
     const std::size_t row_bytes = std::size_t(out.width) * kBytesPerPixel;
-    const std::array<cl::size_type, 3> origin{0, 0, 0};
-    const std::array<cl::size_type, 3> region{row_bytes, cl::size_type(out.height), 1};
+    const std::array<cl::size_type, 3> origin{std::size_t(rect.x0) * kBytesPerPixel,
+                                              cl::size_type(rect.y0), 0};
+    const std::array<cl::size_type, 3> region{std::size_t(rect.width()) * kBytesPerPixel,
+                                              cl::size_type(rect.height()), 1};
     queue_.enqueueReadBufferRect(pixels_, CL_TRUE, origin, origin, region,
                                  std::size_t(row_pitch_) * kBytesPerPixel, 0, row_bytes, 0,
                                  out.rgba.data());
@@ -301,6 +336,7 @@ void Renderer::enqueueFrame(unsigned height)
 
 void Renderer::render(int width, int height, Image& out)
 {
+    last_frame_ = nullptr; // until this frame is complete
     if (width != width_ || height != height_)
         allocateFor(width, height);
     if (tiles_stale_) // before the frame's memory, so lists that do not fit fail fast
@@ -316,6 +352,50 @@ void Renderer::render(int width, int height, Image& out)
         readBound(out);
     else
         readPadded(out);
+    last_frame_ = out.rgba.data();
+    material_changed_ = false;
+}
+
+// The subset kernel's launch: one slice of the global size per changed tile, in groups
+// that stay inside a tile and keep one shape for every image size (see workGroupShape).
+void Renderer::enqueueChangedTiles()
+{
+    const TileSize tile = options_.tile_size;
+    const unsigned across = unsigned(tile.width) / config_.lanes; // work-items per tile row
+    const unsigned wanted = config_.lanes > 1 ? kCpuGroupWidth * kCpuGroupHeight
+                                              : kScalarGroupWidth * kScalarGroupHeight;
+    unsigned rows = std::max(1u, std::min(unsigned(tile.height), wanted / across));
+    while (unsigned(tile.height) % rows != 0)
+        --rows;
+    const cl::NDRange global(across, unsigned(tile.height), changed_tile_count_);
+    const std::size_t most = subset_kernel_.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);
+    const cl::NDRange local =
+        across * rows <= most ? cl::NDRange(across, rows, 1) : cl::NDRange(cl::NullRange);
+    queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, local);
+}
+
+PixelRect Renderer::renderChanges(int width, int height, Image& out)
+{
+    const bool frame_kept = width == width_ && height == height_ && !tiles_stale_ &&
+                            last_frame_ != nullptr && last_frame_ == out.rgba.data() &&
+                            out.width == width && out.height == height;
+    if (!frame_kept || !tiling_.tiled) {
+        render(width, height, out);
+        return {0, 0, width, height};
+    }
+    if (!material_changed_)
+        return {};
+    material_changed_ = false;
+    if (changed_tile_count_ == 0)
+        return {};
+    last_frame_ = nullptr; // until the changed tiles are back
+    enqueueChangedTiles();
+    if (row_pitch_ == unsigned(width))
+        readBound(out);
+    else
+        readPaddedRect(out, changed_rect_);
+    last_frame_ = out.rgba.data();
+    return changed_rect_;
 }
 
 } // namespace rc

@@ -6,6 +6,7 @@
 #include "host/opencl/device.h"
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
+#include "host/render/pixel_rect.h"
 #include "host/scene/scene.h"
 #include "host/tiles/tile_binning.h"
 #include "host/tiles/tile_grid.h"
@@ -53,6 +54,13 @@ public:
     // Renders a width x height frame into `out` (resized as needed) and waits for it.
     void render(int width, int height, Image& out);
 
+    // The same frame as render(), but where `out` still holds this renderer's last frame at
+    // this size and only sphere 1's material has changed since, the kernel reruns over just
+    // the tiles whose lists hold sphere 1, and every other pixel is left as it is (a drag in
+    // the viewer). Returns the pixels that may have changed: the whole frame where it
+    // rendered everything, nothing where nothing changed.
+    PixelRect renderChanges(int width, int height, Image& out);
+
     const ProgramConfig& config() const { return config_; }
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
@@ -63,6 +71,10 @@ private:
     void readBound(Image& out);
     void readPadded(Image& out);
     void enqueueFrame(unsigned height);
+    void enqueueChangedTiles();
+    void readPaddedRect(Image& out, const PixelRect& rect);
+    void noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles);
+    template <class Value> void setTiledArg(cl_uint index, const Value& value);
     cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
     void setFrameArgs(int width, int height);
     void setPixelsArg();
@@ -75,14 +87,20 @@ private:
     RendererOptions options_;
     ProgramConfig config_;
     cl::Program program_;
-    cl::Kernel frame_kernel_; // every sphere
-    cl::Kernel tile_kernel_;  // the tile lists
+    cl::Kernel frame_kernel_;  // every sphere
+    cl::Kernel tile_kernel_;   // the tile lists
+    cl::Kernel subset_kernel_; // the tile lists, over the tiles named in changed_tiles_
     template <class Real> void uploadScene();
     void uploadCamera();
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer tile_offsets_, tile_entries_;
+    cl::Buffer changed_tiles_; // the tiles that list sphere 1
+    cl_uint changed_tile_count_ = 0;
+    PixelRect changed_rect_;                   // the pixels of those tiles, as one rectangle
+    const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed
+    bool material_changed_ = true;             // sphere 1's material changed since that frame
     bool tiles_stale_ = true; // the camera or size changed since the lists were made
     TilingStats tiling_;
     cl::Buffer pixels_; // the device's own, or a CL_MEM_USE_HOST_PTR over bound_frame_

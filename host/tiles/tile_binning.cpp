@@ -308,6 +308,14 @@ std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene
     return reached;
 }
 
+bool listsSphere(const TileLists& lists, std::size_t t, std::uint32_t sphere)
+{
+    for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k)
+        if (lists.entries[k].sphere == sphere)
+            return true;
+    return false;
+}
+
 } // namespace
 
 TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
@@ -352,6 +360,8 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
             lists.pixel_sphere_pairs += pixels * lists.listLength(t);
             lists.pixel_sphere_tests +=
                 pixels * entriesBeforeExit(lists, t, scene, bounds, tree, tolerance);
+            if (listsSphere(lists, t, 0))
+                lists.first_sphere_tiles.push_back(std::uint32_t(t));
         }
     return lists;
 }

@@ -1,0 +1,123 @@
+// A drag's frames: after only sphere 1's material changes, Renderer::renderChanges reruns
+// the kernel over just the tiles whose lists hold sphere 1. Each such frame must equal, bit
+// for bit, a full render with the current values, after long runs of changes, with rows
+// that line up with the lanes and with padded ones; anything else that changed (the size,
+// the camera) renders everything.
+#include "host/render/renderer.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+#include "random_scenes.h"
+#include "reference_agreement.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace rc {
+namespace {
+
+Image fullFrame(const cl::Device& device, Scene scene, double ksm, double ksp, int w, int h)
+{
+    scene.spheres.front().material.ksm = ksm;
+    scene.spheres.front().material.ksp = ksp;
+    Image image;
+    Renderer(device, scene).render(w, h, image);
+    return image;
+}
+
+// Pixels outside `rect` are the same in both.
+void expectUnchangedOutside(const Image& before, const Image& after, const PixelRect& rect)
+{
+    for (int j = 0; j < after.height; ++j)
+        for (int i = 0; i < after.width; ++i) {
+            if (i >= rect.x0 && i < rect.x1 && j >= rect.y0 && j < rect.y1)
+                continue;
+            for (int c = 0; c < kBytesPerPixel; ++c)
+                ASSERT_EQ(before.pixel(i, j)[c], after.pixel(i, j)[c])
+                    << "pixel (" << i << ", " << j << ") outside the changed rectangle";
+        }
+}
+
+void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, int changes)
+{
+    Renderer renderer(device, scene);
+    Renderer full(device, scene); // the same values, every frame rendered whole
+    Image frame, whole;
+    EXPECT_EQ(renderer.renderChanges(w, h, frame), (PixelRect{0, 0, w, h})); // the first: all
+    ASSERT_TRUE(renderer.tiling().tiled);
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double ksm = 0, ksp = 1;
+    for (int k = 0; k < changes; ++k) {
+        ksm = unit(rng);
+        ksp = std::pow(1000.0, unit(rng));
+        renderer.setFirstSphereMaterial(ksm, ksp);
+        const Image before = frame;
+        const PixelRect changed = renderer.renderChanges(w, h, frame);
+        ASSERT_FALSE(changed.empty());
+        EXPECT_LT(double(changed.width()) * changed.height(), 0.5 * w * h) << "not incremental";
+        expectUnchangedOutside(before, frame, changed);
+        full.setFirstSphereMaterial(ksm, ksp);
+        full.render(w, h, whole);
+        const auto step = test::compareImages(frame, whole, 0);
+        ASSERT_TRUE(step.beyond.empty())
+            << "change " << k << ": " << step.beyond.size() << " pixels differ from a full render";
+    }
+    const auto cmp = test::compareImages(frame, fullFrame(device, scene, ksm, ksp, w, h), 0);
+    EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ from a full render";
+    // nothing changed: nothing to do
+    EXPECT_TRUE(renderer.renderChanges(w, h, frame).empty());
+}
+
+TEST(IncrementalFrames, LongDragEqualsAFullRenderWithAlignedRows)
+{
+    RC_REQUIRE_DEVICE(device);
+    dragAndCompare(device, as4Scene(), 256, 192, 40);
+}
+
+TEST(IncrementalFrames, LongDragEqualsAFullRenderWithPaddedRows)
+{
+    RC_REQUIRE_DEVICE(device);
+    dragAndCompare(device, as4Scene(), 250, 190, 25); // 250 is no multiple of the lanes
+}
+
+TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
+{
+    RC_REQUIRE_DEVICE(device);
+    test::RandomSceneShape shape;
+    shape.spheres = 200;
+    Scene scene = test::randomManySphereScene(5, shape);
+    scene.spheres.front().center = scene.camera.eye + Vec3{0, 0, -6}; // sphere 1 in view
+    scene.spheres.front().radius = 1.5;
+    dragAndCompare(device, scene, 160, 120, 10);
+    Renderer renderer(device, scene);
+    Image frame;
+    renderer.render(160, 120, frame);
+    renderer.setFirstSphereMaterial(0.3, 40);
+    renderer.renderChanges(160, 120, frame);
+    scene.spheres.front().material.ksm = 0.3;
+    scene.spheres.front().material.ksp = 40;
+    test::expectMatchesReference(frame, scene);
+}
+
+TEST(IncrementalFrames, OtherChangesRenderEverything)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = as4Scene();
+    Renderer renderer(device, scene);
+    Image frame;
+    renderer.render(128, 128, frame);
+    renderer.setFirstSphereMaterial(0.5, 10);
+    EXPECT_EQ(renderer.renderChanges(96, 128, frame), (PixelRect{0, 0, 96, 128})); // new size
+    Camera moved = scene.camera;
+    moved.eye.x += 0.3;
+    renderer.setCamera(moved);
+    EXPECT_EQ(renderer.renderChanges(96, 128, frame), (PixelRect{0, 0, 96, 128})); // new camera
+    Image other; // a frame this renderer did not draw
+    other = frame;
+    renderer.setFirstSphereMaterial(0.6, 10);
+    EXPECT_EQ(renderer.renderChanges(96, 128, other), (PixelRect{0, 0, 96, 128}));
+}
+
+} // namespace
+} // namespace rc
