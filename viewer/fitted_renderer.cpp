@@ -31,3 +31,13 @@ void FittedRenderer::render(Size size, Image& out)
 }
 
 } // namespace rc
+
+namespace rc {
+
+PixelRect FittedRenderer::renderChanges(Size size, Image& out)
+{
+    fitTo(size);
+    return renderer_.renderChanges(size.width, size.height, out);
+}
+
+} // namespace rc

@@ -22,6 +22,8 @@ public:
 
     void setFirstSphereMaterial(MaterialValues material);
     void render(Size size, Image& out);
+    // Renderer::renderChanges at this size: only sphere 1's tiles after a drag.
+    PixelRect renderChanges(Size size, Image& out);
 
 private:
     void fitTo(Size size);

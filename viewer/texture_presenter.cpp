@@ -47,6 +47,13 @@ TexturePresenter::~TexturePresenter()
 
 void TexturePresenter::upload(const Image& image)
 {
+    upload(image, {0, 0, image.width, image.height});
+}
+
+void TexturePresenter::upload(const Image& image, const PixelRect& changed)
+{
+    if (changed.empty() && Size{image.width, image.height} == size_)
+        return;
     glBindTexture(GL_TEXTURE_2D, texture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, kBytesPerPixel);
     const Size size{image.width, image.height};
@@ -61,8 +68,14 @@ void TexturePresenter::upload(const Image& image)
                                  std::to_string(size.height) + " frame texture");
         size_ = size;
     }
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, size.width, size.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                    image.rgba.data());
+    // Only the rows and columns that changed; a new texture size takes everything.
+    const PixelRect rect =
+        size == resized_from_ ? changed : PixelRect{0, 0, size.width, size.height};
+    resized_from_ = size;
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, size.width);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA,
+                    GL_UNSIGNED_BYTE, image.pixel(rect.x0, rect.y0));
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     checkGl("upload the frame");
 }
 

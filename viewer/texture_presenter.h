@@ -5,6 +5,7 @@
 #pragma once
 
 #include "host/image/image.h"
+#include "host/render/pixel_rect.h"
 #include "viewer/frame_size.h"
 #include "viewer/gl.h"
 
@@ -20,6 +21,8 @@ public:
 
     // Rows bottom-up RGBA8, as OpenGL wants them: no flip.
     void upload(const Image& image);
+    // Only `changed` of it (the rest is as last uploaded); all of it after a resize.
+    void upload(const Image& image, const PixelRect& changed);
 
     // Clears the window's back buffer and draws the last upload over all of it: 1:1 when the
     // sizes agree, stretched for the moment a resize has not been rendered yet.
@@ -29,6 +32,7 @@ private:
     GLuint texture_ = 0;
     GLuint framebuffer_ = 0;
     Size size_;
+    Size resized_from_; // the size of the last upload: a different one uploads everything
 };
 
 } // namespace rc

@@ -92,8 +92,7 @@ private:
     void renderFrame(Size size)
     {
         const Clock::time_point start = Clock::now();
-        renderer_.render(size, image_);
-        presenter_.upload(image_);
+        presenter_.upload(image_, renderer_.renderChanges(size, image_));
         last_frame_ms_ = millisecondsBetween(start, Clock::now());
         stale_ = false;
         ++frames_;
@@ -121,7 +120,10 @@ private:
         if (image_.rgba.empty())
             return; // nothing rendered yet (a minimised window): keep the request
         for (; input_.saves_requested > 0; --input_.saves_requested)
-            saveFrame(image_, out_, log_);
+            if (saveFrame(image_, out_, log_)) // the exact values, for --headless to repeat
+                log_ << "raycaster: saved at --ksm " << std::setprecision(17)
+                     << input_.drag.values().ksm << " --ksp " << input_.drag.values().ksp
+                     << std::endl;
     }
 
     void logDragLatency() const

@@ -164,6 +164,16 @@ PY
 }
 result=$(check_images only_sphere1 raycaster-0001.bmp raycaster-0002.bmp) || fail "drag check"
 note "drag: $result"
+# The frames of a drag redraw only sphere 1's tiles; what was saved must still be the whole
+# frame a full render gives at the same values (the log has them exactly).
+dragged_values=$(grep -o -- '--ksm [^ ]* --ksp [^ ]*' viewer.log | sed -n 2p)
+[[ -n $dragged_values ]] || fail "the log lacks the values of the second save: $(cat viewer.log)"
+# shellcheck disable=SC2086 # two flags and their values
+timeout "$STEP_TIMEOUT_S" "$binary" --headless --output dragged_ref.bmp $dragged_values \
+    >/dev/null 2>>ref.log || fail "--headless $dragged_values failed: $(cat ref.log)"
+cmp -s dragged_ref.bmp raycaster-0002.bmp ||
+    fail "the dragged frame differs from a full render at $dragged_values"
+note "dragged frame equals --headless $dragged_values"
 
 # ---- resize to 768x512: rendered at the new size, spheres not stretched -----------------
 xdotool mousemove --window "$wid" 100 200 mousedown 3 mousemove --window "$wid" 256 256
