@@ -62,6 +62,27 @@ void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Si
     reportFrame(state, size, image, scene);
 }
 
+// A drag's frames: each iteration changes sphere 1's material (alternating between two
+// values, as a drag does between events) and renders only what that changes
+// (Renderer::renderChanges). Kernel plus read-back; the viewer adds the texture upload of
+// the changed rectangle. Counter: the changed share of the frame.
+void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Size size)
+{
+    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
+    Image image;
+    renderer->render(size.width, size.height, image);
+    bool flip = false;
+    PixelRect changed;
+    for (auto _ : state) {
+        flip = !flip;
+        renderer->setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
+        changed = renderer->renderChanges(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    state.counters["changed_share"] =
+        double(changed.width()) * changed.height() / (double(size.width) * size.height);
+}
+
 void openMpFrame(benchmark::State& state, Size size)
 {
     const Scene scene = as4Scene();
@@ -118,6 +139,13 @@ void registerKernels()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
             }
+            auto dragged = std::make_shared<Renderer>(devices[d], as4Scene());
+            for (const Size& s : kSizes)
+                benchmark::RegisterBenchmark(
+                    ("kernel/" + device_name + "/drag/" + s.name()).c_str(),
+                    [dragged, s](benchmark::State& st) { dragFrame(st, dragged, s); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
         }
     }
 }
