@@ -30,6 +30,7 @@ namespace rc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kTailPercentile = 99; // of the drag frames logged at exit
 
 double millisecondsBetween(Clock::time_point from, Clock::time_point to)
 {
@@ -61,6 +62,7 @@ public:
             step();
         }
         logDragLatency();
+        logDragFrames();
     }
 
 private:
@@ -86,14 +88,20 @@ private:
             change_in_flight_ = input_.changed_at;
         input_.changed_at.reset();
         stale_ = true;
+        drag_frame_due_ = true;
     }
 
     // Kernel plus upload: what the title reports.
     void renderFrame(Size size)
     {
         const Clock::time_point start = Clock::now();
+        const bool resized = Size{image_.width, image_.height} != size;
         presenter_.upload(image_, renderer_.renderChanges(size, image_));
-        last_frame_ms_ = millisecondsBetween(start, Clock::now());
+        const Clock::time_point end = Clock::now();
+        last_frame_ms_ = millisecondsBetween(start, end);
+        if (drag_frame_due_ && !resized)
+            drag_frames_.add(end - start);
+        drag_frame_due_ = false;
         stale_ = false;
         ++frames_;
         window_.setTitle(windowTitle(device_name_, last_frame_ms_, input_.drag.values()));
@@ -126,6 +134,17 @@ private:
                      << std::endl;
     }
 
+    // Frames that showed a drag's change (not a resize): kernel plus upload, as the title.
+    void logDragFrames() const
+    {
+        if (drag_frames_.count() == 0)
+            return;
+        log_ << "raycaster: drag frames: " << drag_frames_.count() << ", median " << std::fixed
+             << std::setprecision(2) << drag_frames_.medianMilliseconds() << " ms, 99th percentile "
+             << drag_frames_.percentileMilliseconds(kTailPercentile) << " ms (kernel plus upload)"
+             << std::endl;
+    }
+
     void logDragLatency() const
     {
         if (drag_to_frame_.count() == 0)
@@ -151,6 +170,8 @@ private:
     double last_frame_ms_ = 0;
     std::optional<Clock::time_point> change_in_flight_; // oldest drag change not on screen yet
     FrameTimes drag_to_frame_;
+    bool drag_frame_due_ = false; // the next frame shows a material change
+    FrameTimes drag_frames_;
 };
 
 } // namespace

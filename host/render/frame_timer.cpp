@@ -1,6 +1,7 @@
 #include "host/render/frame_timer.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rc {
 
@@ -17,6 +18,17 @@ double FrameTimes::medianMilliseconds() const
         median = (median + lower) / 2;
     }
     return std::chrono::duration<double, std::milli>(median).count();
+}
+
+double FrameTimes::percentileMilliseconds(double p) const
+{
+    if (samples_.empty())
+        return 0;
+    auto sorted = samples_;
+    const auto rank = std::size_t(std::ceil(p / 100.0 * double(sorted.size())));
+    const std::size_t index = std::clamp<std::size_t>(rank, 1, sorted.size()) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + index, sorted.end());
+    return std::chrono::duration<double, std::milli>(sorted[index]).count();
 }
 
 } // namespace rc

@@ -13,4 +13,9 @@ if(RAYCASTER_BUILD_VIEWER)
   add_test(NAME viewer_xvfb
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_xvfb_test.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(viewer_xvfb PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+  # A long drag in a 3840x2160 window: the saved frame equals a full render.
+  add_test(NAME viewer_drag_4k
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_drag_4k_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_drag_4k PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# A long right-drag in a 3840x2160 window under Xvfb: the drag redraws only sphere 1's tiles,
+# yet the frame that `s` saves afterwards must equal, byte for byte, a full --headless render
+# at the exact values the viewer logs. Also prints the viewer's drag-frame statistics
+# (median and 99th percentile, kernel plus upload), which it must report.
+# Usage: [DRAG_WIDTH=W DRAG_HEIGHT=H DRAG_FLAGS=...] viewer_drag_4k_test.sh RAYCASTER_BINARY (needs Xvfb, xdotool)
+set -euo pipefail
+
+readonly STEP_TIMEOUT_S=30
+readonly WIDTH=${DRAG_WIDTH:-3840} HEIGHT=${DRAG_HEIGHT:-2160} # the window (and screen) size
+readonly DRAG_STEPS=120    # pointer moves, about 3 s of dragging
+readonly STEP_PAUSE_S=0.025
+
+fail() { echo "viewer_drag_4k_test: FAIL: $*" >&2; exit 1; }
+note() { echo "viewer_drag_4k_test: $*"; }
+
+[[ $# -eq 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
+binary=$(realpath "$1")
+readonly SKIP=77 # ctest's SKIP_RETURN_CODE
+for tool in Xvfb xdotool; do
+    command -v "$tool" >/dev/null || { echo "viewer_drag_4k_test: SKIP: no $tool"; exit "$SKIP"; }
+done
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/viewer_drag_4k_test.XXXXXX")
+xvfb_pid="" viewer_pid=""
+cleanup() {
+    local status=$?
+    [[ -n $viewer_pid ]] && kill "$viewer_pid" 2>/dev/null
+    [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null
+    wait 2>/dev/null || true
+    if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "files kept in $work" >&2; fi
+}
+trap cleanup EXIT
+cd "$work"
+
+wait_for() { # DESCRIPTION COMMAND...
+    local what=$1 deadline=$((SECONDS + STEP_TIMEOUT_S))
+    shift
+    until "$@"; do
+        ((SECONDS < deadline)) || fail "timed out after ${STEP_TIMEOUT_S}s waiting for $what"
+        sleep 0.05
+    done
+}
+viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died: $(cat viewer.log)"; }
+title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
+saved() { viewer_alive && [[ -f $1 ]]; }
+exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
+
+Xvfb -displayfd 3 -nolisten tcp -screen 0 "${WIDTH}x${HEIGHT}x24" 3>display.txt >xvfb.log 2>&1 &
+xvfb_pid=$!
+wait_for "Xvfb" test -s display.txt
+export DISPLAY=":$(head -n1 display.txt)"
+unset WAYLAND_DISPLAY
+
+read -r -a extra_flags <<<"${DRAG_FLAGS:-}" # e.g. --tiles off: every frame rendered whole
+"$binary" --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" >viewer.out 2>viewer.log &
+viewer_pid=$!
+wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
+    fail "no window"
+wait_for "the first frame" title_has " ms "
+timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
+
+# ---- drag: sweep the pointer back and forth across the window, ending off-centre --------
+xdotool mousemove --window "$wid" $((WIDTH / 2)) $((HEIGHT / 2))
+xdotool mousedown 3
+for ((k = 0; k < DRAG_STEPS; ++k)); do
+    phase=$((k % 40))
+    ((phase < 20)) && offset=$((phase * WIDTH / 64)) || offset=$(((40 - phase) * WIDTH / 64))
+    xdotool mousemove --window "$wid" $((WIDTH / 2 - offset)) $((HEIGHT / 2 - offset / 3))
+    sleep "$STEP_PAUSE_S"
+done
+xdotool mousemove --window "$wid" $((WIDTH / 2 - WIDTH / 5)) $((HEIGHT / 2 - HEIGHT / 7))
+sleep 0.5
+xdotool mouseup 3
+sleep 0.3
+xdotool key s
+wait_for "the saved frame" saved raycaster-0001.bmp
+xdotool key Escape
+wait_for "the viewer to exit" exited
+wait "$viewer_pid" || fail "the viewer exited $?"
+viewer_pid=""
+
+values=$(grep -o -- '--ksm [^ ]* --ksp [^ ]*' viewer.log | tail -n1)
+[[ -n $values ]] || fail "the log has no saved values: $(cat viewer.log)"
+# shellcheck disable=SC2086 # two flags and their values
+timeout "$STEP_TIMEOUT_S" "$binary" --headless --width "$WIDTH" --height "$HEIGHT" $values \
+    --output full.bmp >/dev/null 2>headless.log || fail "--headless failed: $(cat headless.log)"
+cmp -s full.bmp raycaster-0001.bmp || fail "the dragged 4K frame differs from a full render at $values"
+note "the dragged frame equals --headless $values"
+
+stats=$(grep 'drag frames:' viewer.log) || fail "no drag-frame statistics: $(cat viewer.log)"
+note "${stats#raycaster: }"
+note "PASS"
