@@ -2,6 +2,7 @@
 // exact ray hits (at any t > 0, not only the nearest) must be in that pixel's tile's list,
 // with a nearest_t no greater than the hit's t; lists are sorted front to back; and what
 // cannot be seen is left out. Plus the hard geometry the issue names and the limits.
+#include "covering_scenes.h"
 #include "host/errors.h"
 #include "host/reference/reference.h"
 #include "host/tiles/tile_binning.h"
@@ -299,15 +300,7 @@ TEST(TileBinning, FastModeBoundsLeaveRoomForItsCancellingRoots)
 // the eye (no tile is covered from outside) every entry is.
 TEST(TileBinning, EarlyExitEstimateCountsOnlyEntriesBeforeACoveringSphere)
 {
-    Scene front = as4Scene();
-    const Sphere proto = front.spheres.front();
-    front.spheres.clear();
-    for (int k = 0; k < 8; ++k) {
-        Sphere s = proto;
-        s.center = {0.01 * k, 0, -200.0 - 10 * k};
-        s.radius = 150;
-        front.spheres.push_back(s);
-    }
+    const Scene front = test::coveringStack(8);
     const TileLists stacked = bin(front, 64, 48);
     EXPECT_EQ(stacked.pixel_sphere_pairs, 8u * 64 * 48);
     EXPECT_EQ(stacked.pixel_sphere_tests, 1u * 64 * 48);

@@ -3,6 +3,7 @@
 // give exactly the pixels of testing every sphere in index order, for every lane count,
 // every arithmetic, every hard-case scene and random scenes of hundreds of spheres with
 // bilinear viewports and eyes inside spheres.
+#include "covering_scenes.h"
 #include "host/errors.h"
 #include "host/render/renderer.h"
 #include "host/scene/scene_file.h"
@@ -198,15 +199,7 @@ TEST(TileKernel, AutoChoosesByTheCostRule)
 
     // Eight spheres one behind another, each covering the whole view: every tile lists all
     // eight, but the first one ends every walk, so the lists are worth it.
-    Scene stacked = as4Scene();
-    const Sphere proto = stacked.spheres.front();
-    stacked.spheres.clear();
-    for (int k = 0; k < 8; ++k) {
-        Sphere s = proto;
-        s.center = {0.01 * k, 0, -200.0 - 10 * k};
-        s.radius = 150;
-        stacked.spheres.push_back(s);
-    }
+    const Scene stacked = test::coveringStack(8);
     Renderer front(device, stacked);
     front.render(64, 64, image);
     EXPECT_DOUBLE_EQ(front.tiling().mean_list_per_pixel, 8.0);
