@@ -25,9 +25,10 @@ export POCL_CACHE_DIR="$PWD/$BUILD/pocl-cache"
 cd "$BUILD"
 # No test is excluded: with the kernels cached per build the ASan suite takes about a
 # minute on 2 cores, the 1920x1080 kernel tests included.
-ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^viewer_xvfb$'
-# The real window, ASan and UBSan still on, but LeakSanitizer off: at exit two 56-byte
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^viewer_(xvfb|drag_4k)$'
+# The real windows (viewer_xvfb, viewer_drag_4k), ASan and UBSan still on, but LeakSanitizer
+# off: at exit two 56-byte
 # blocks are reported whose allocating frame lies in a shared object already unloaded
 # (dlclose'd by the GL/X stack at glfwTerminate), so no suppression can name it, and it
 # cannot be our code, which is linked statically into the never-unloaded executable.
-ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 900 -R '^viewer_xvfb$'
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 900 -R '^viewer_(xvfb|drag_4k)$'
