@@ -167,7 +167,11 @@ void Renderer::prepareTiles()
     const auto start = std::chrono::steady_clock::now();
     TileLists lists;
     try {
-        lists = binSpheres(scene_, grid, binningToleranceFor(config_.arithmetic), maxTileEntries());
+        // the early-exit estimate only where the lists alone do not already win
+        const double pairs_that_win =
+            kTiledShareOfTests * double(width_) * double(height_) * double(scene_.spheres.size());
+        lists = binSpheres(scene_, grid, binningToleranceFor(config_.arithmetic), maxTileEntries(),
+                           std::uint64_t(pairs_that_win));
     } catch (const RuntimeFailure&) {
         if (options_.tiles == TileMode::Always)
             throw;

@@ -308,6 +308,11 @@ std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene
     return reached;
 }
 
+std::uint64_t tilePixels(const TileGrid& grid, int tx, int ty)
+{
+    return std::uint64_t(grid.tileWidth(tx)) * std::uint64_t(grid.tileHeight(ty));
+}
+
 bool listsSphere(const TileLists& lists, std::size_t t, std::uint32_t sphere)
 {
     for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k)
@@ -319,7 +324,7 @@ bool listsSphere(const TileLists& lists, std::size_t t, std::uint32_t sphere)
 } // namespace
 
 TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
-                     std::size_t max_entries)
+                     std::size_t max_entries, std::uint64_t estimate_above)
 {
     max_entries = std::min<std::size_t>(max_entries, std::numeric_limits<std::uint32_t>::max());
     const TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
@@ -356,13 +361,19 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
     for (int ty = 0; ty < grid.rows; ++ty)
         for (int tx = 0; tx < grid.columns; ++tx) {
             const std::size_t t = grid.index(tx, ty);
-            const std::uint64_t pixels = std::uint64_t(grid.tileWidth(tx)) * grid.tileHeight(ty);
-            lists.pixel_sphere_pairs += pixels * lists.listLength(t);
-            lists.pixel_sphere_tests +=
-                pixels * entriesBeforeExit(lists, t, scene, bounds, tree, tolerance);
+            lists.pixel_sphere_pairs += tilePixels(grid, tx, ty) * lists.listLength(t);
             if (listsSphere(lists, t, 0))
                 lists.first_sphere_tiles.push_back(std::uint32_t(t));
         }
+    lists.pixel_sphere_tests = lists.pixel_sphere_pairs;
+    if (lists.pixel_sphere_pairs <= estimate_above)
+        return lists;
+    lists.pixel_sphere_tests = 0;
+    for (int ty = 0; ty < grid.rows; ++ty)
+        for (int tx = 0; tx < grid.columns; ++tx)
+            lists.pixel_sphere_tests +=
+                tilePixels(grid, tx, ty) *
+                entriesBeforeExit(lists, grid.index(tx, ty), scene, bounds, tree, tolerance);
     return lists;
 }
 

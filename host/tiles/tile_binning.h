@@ -41,9 +41,11 @@ struct TileLists {
 };
 
 // The lists for `scene` seen through its camera at the grid's image size. Throws
-// RuntimeFailure, before allocating them, when they would exceed `max_entries`.
+// RuntimeFailure, before allocating them, when they would exceed `max_entries`. The
+// early-exit estimate (pixel_sphere_tests) costs a walk of every list; it is only made
+// where pixel_sphere_pairs exceeds `estimate_above`, and is pixel_sphere_pairs otherwise.
 TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTolerance& tolerance,
-                     std::size_t max_entries);
+                     std::size_t max_entries, std::uint64_t estimate_above = 0);
 
 // The angular margin (radians) the kernel's float rays need: their rounding, relative to
 // the camera's coordinates.
