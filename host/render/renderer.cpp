@@ -48,10 +48,13 @@ template <class T>
 cl::Buffer readOnlyBuffer(const cl::Context& context, const std::vector<T>& items)
 {
     // OpenCL has no empty buffers: an empty array (no lights of a kind, no list entries)
-    // still gets one slot.
-    std::vector<T> data = items.empty() ? std::vector<T>(1) : items;
-    return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * data.size(),
-                      data.data());
+    // still gets one slot. A full one is copied once, by OpenCL, not first into a temporary
+    // (tile lists run to hundreds of MiB).
+    const T empty_slot{};
+    const T* data = items.empty() ? &empty_slot : items.data();
+    const std::size_t count = items.empty() ? 1 : items.size();
+    return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * count,
+                      const_cast<T*>(data));
 }
 
 unsigned roundUp(unsigned value, unsigned multiple)
@@ -96,6 +99,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     setTiledArg(kTileSpheres, spheres_);
     setTiledArg(kTileLights, lights_);
     frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
+    frame_group_ = workGroupShape(frame_kernel_);
+    tile_group_ = workGroupShape(tile_kernel_);
+    subset_group_ = subsetGroupShape();
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
 
@@ -165,13 +171,14 @@ void Renderer::prepareTiles()
         return;
     const TileGrid grid(width_, height_, options_.tile_size);
     const auto start = std::chrono::steady_clock::now();
+    const double pixels = double(width_) * double(height_);
+    // the lists win with at most this many sphere tests (pixels x spheres tested)
+    const double winning_tests = kTiledShareOfTests * pixels * double(scene_.spheres.size());
     TileLists lists;
     try {
         // the early-exit estimate only where the lists alone do not already win
-        const double pairs_that_win =
-            kTiledShareOfTests * double(width_) * double(height_) * double(scene_.spheres.size());
         lists = binSpheres(scene_, grid, binningToleranceFor(config_.arithmetic), maxTileEntries(),
-                           std::uint64_t(pairs_that_win));
+                           std::uint64_t(winning_tests));
     } catch (const RuntimeFailure&) {
         if (options_.tiles == TileMode::Always)
             throw;
@@ -179,13 +186,10 @@ void Renderer::prepareTiles()
     }
     tiling_.binning_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    tiling_.entries = lists.entries.size();
     tiling_.tiles = grid.tileCount();
-    const double pixels = double(width_) * double(height_);
     tiling_.mean_list_per_pixel = double(lists.pixel_sphere_pairs) / pixels;
-    const double all_spheres_tests = pixels * double(scene_.spheres.size());
-    tiling_.tiled = options_.tiles == TileMode::Always ||
-                    double(lists.pixel_sphere_tests) <= kTiledShareOfTests * all_spheres_tests;
+    tiling_.tiled =
+        options_.tiles == TileMode::Always || double(lists.pixel_sphere_tests) <= winning_tests;
     if (!tiling_.tiled)
         return;
     tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
@@ -327,7 +331,7 @@ void Renderer::enqueueFrame(unsigned height)
 {
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;
-    const cl::NDRange local = workGroupShape(kernel);
+    const cl::NDRange& local = tiling_.tiled ? tile_group_ : frame_group_;
     if (local.dimensions() == 0) {
         queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
                                     cl::NullRange);
@@ -360,9 +364,9 @@ void Renderer::render(int width, int height, Image& out)
     material_changed_ = false;
 }
 
-// The subset kernel's launch: one slice of the global size per changed tile, in groups
-// that stay inside a tile and keep one shape for every image size (see workGroupShape).
-void Renderer::enqueueChangedTiles()
+// The subset kernel's groups: inside one tile, about as many work-items as the frame
+// kernels' groups, one shape for every image size (see workGroupShape).
+cl::NDRange Renderer::subsetGroupShape() const
 {
     const TileSize tile = options_.tile_size;
     const unsigned across = unsigned(tile.width) / config_.lanes; // work-items per tile row
@@ -371,11 +375,17 @@ void Renderer::enqueueChangedTiles()
     unsigned rows = std::max(1u, std::min(unsigned(tile.height), wanted / across));
     while (unsigned(tile.height) % rows != 0)
         --rows;
-    const cl::NDRange global(across, unsigned(tile.height), changed_tile_count_);
     const std::size_t most = subset_kernel_.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);
-    const cl::NDRange local =
-        across * rows <= most ? cl::NDRange(across, rows, 1) : cl::NDRange(cl::NullRange);
-    queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, local);
+    return across * rows <= most ? cl::NDRange(across, rows, 1) : cl::NDRange(cl::NullRange);
+}
+
+// The subset kernel's launch: one slice of the global size per changed tile.
+void Renderer::enqueueChangedTiles()
+{
+    const TileSize tile = options_.tile_size;
+    const cl::NDRange global(unsigned(tile.width) / config_.lanes, unsigned(tile.height),
+                             changed_tile_count_);
+    queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, subset_group_);
 }
 
 PixelRect Renderer::renderChanges(int width, int height, Image& out)

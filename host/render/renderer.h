@@ -33,9 +33,8 @@ inline constexpr std::size_t kMaxTileEntries = std::size_t(1) << 26;
 
 // What the last binning found, for the log and the benchmarks.
 struct TilingStats {
-    bool tiled = false;      // the last frame walked tile lists
-    double binning_ms = 0;   // host time of the last binning
-    std::size_t entries = 0; // list entries over all tiles
+    bool tiled = false;    // the last frame walked tile lists
+    double binning_ms = 0; // host time of the last binning
     std::size_t tiles = 0;
     double mean_list_per_pixel = 0; // spheres a pixel tests, averaged (the all-spheres loop: N)
 };
@@ -76,6 +75,7 @@ private:
     void noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles);
     template <class Value> void setTiledArg(cl_uint index, const Value& value);
     cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
+    cl::NDRange subsetGroupShape() const;
     void setFrameArgs(int width, int height);
     void setPixelsArg();
     void prepareTiles();
@@ -90,6 +90,7 @@ private:
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists
     cl::Kernel subset_kernel_; // the tile lists, over the tiles named in changed_tiles_
+    cl::NDRange frame_group_, tile_group_, subset_group_; // their work-group shapes
     template <class Real> void uploadScene();
     void uploadCamera();
 
