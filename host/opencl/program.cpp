@@ -40,10 +40,6 @@ unsigned laneCountFor(cl_uint preferred)
     return lanes;
 }
 
-} // namespace
-
-namespace {
-
 // Bytes of the camera block, the spheres and the lights in the kernels' layout.
 struct SceneBytes {
     std::size_t camera, spheres, lights;

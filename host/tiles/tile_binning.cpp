@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <thread>
 
@@ -55,12 +54,18 @@ struct SphereBound {
     float nearest_t = -std::numeric_limits<float>::infinity();
 };
 
+// How far the kernel's rounding of positions can move a sphere `d` from the eye.
+double positionSlack(const Sphere& s, Vec3 eye, double d, const BinningTolerance& tol)
+{
+    return tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
+}
+
 SphereBound boundOf(const Sphere& s, Vec3 eye, const BinningTolerance& tol)
 {
     SphereBound b;
     const Vec3 to_center = s.center - eye;
     const double d = safeLength(to_center);
-    double slack = tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
+    double slack = positionSlack(s, eye, d, tol);
     if (tol.cancelling_roots)
         slack += tol.relative * (d + s.radius) / s.radius * (d + s.radius);
     const double r = s.radius + slack;
@@ -270,8 +275,7 @@ double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
 {
     const Vec3 to_center = s.center - eye;
     const double d = safeLength(to_center);
-    const double slack = tol.relative * (s.radius + safeLength(eye) + safeLength(s.center) + d);
-    const double r = s.radius - slack; // smaller: every ray that meets it meets the sphere
+    const double r = s.radius - positionSlack(s, eye, d, tol); // every ray meeting it meets s
     const double depth_slack = tol.depth_relative * (d + s.radius);
     const double infinity = std::numeric_limits<double>::infinity();
     if (cone.first_child >= 0 || cone.cos_half < 0 || !(r > 0) || !std::isfinite(d))

@@ -47,11 +47,9 @@ public:
     // rays.
     TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin);
 
-    const std::vector<TileConeNode>& nodes() const { return nodes_; }
     const std::vector<PackedCone>& packed() const { return packed_; }
     // The leaf cone of tile `index` (row-major).
     const PackedCone& tileCone(std::size_t index) const { return packed_[leaf_of_tile_[index]]; }
-    const TileConeNode& root() const { return nodes_.front(); }
 
 private:
     TileConeNode nodeOver(int x0, int y0, int x1, int y1) const;
