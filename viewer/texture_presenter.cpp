@@ -57,7 +57,8 @@ void TexturePresenter::upload(const Image& image, const PixelRect& changed)
     glBindTexture(GL_TEXTURE_2D, texture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, kBytesPerPixel);
     const Size size{image.width, image.height};
-    if (size != size_) {
+    const bool resized = size != size_;
+    if (resized) {
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.width, size.height, 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, nullptr);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
@@ -69,9 +70,7 @@ void TexturePresenter::upload(const Image& image, const PixelRect& changed)
         size_ = size;
     }
     // Only the rows and columns that changed; a new texture size takes everything.
-    const PixelRect rect =
-        size == resized_from_ ? changed : PixelRect{0, 0, size.width, size.height};
-    resized_from_ = size;
+    const PixelRect rect = resized ? PixelRect{0, 0, size.width, size.height} : changed;
     glPixelStorei(GL_UNPACK_ROW_LENGTH, size.width);
     glTexSubImage2D(GL_TEXTURE_2D, 0, rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA,
                     GL_UNSIGNED_BYTE, image.pixel(rect.x0, rect.y0));

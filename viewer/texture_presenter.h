@@ -32,7 +32,6 @@ private:
     GLuint texture_ = 0;
     GLuint framebuffer_ = 0;
     Size size_;
-    Size resized_from_; // the size of the last upload: a different one uploads everything
 };
 
 } // namespace rc

@@ -72,7 +72,7 @@ private:
         takeMaterialChange();
         const bool resized = Size{image_.width, image_.height} != size;
         if ((stale_ || resized) && !size.empty())
-            renderFrame(size);
+            renderFrame(size, resized);
         if (shown_ != frames_ || input_.needs_redraw)
             present(size);
         saveRequested();
@@ -92,10 +92,9 @@ private:
     }
 
     // Kernel plus upload: what the title reports.
-    void renderFrame(Size size)
+    void renderFrame(Size size, bool resized)
     {
         const Clock::time_point start = Clock::now();
-        const bool resized = Size{image_.width, image_.height} != size;
         presenter_.upload(image_, renderer_.renderChanges(size, image_));
         const Clock::time_point end = Clock::now();
         last_frame_ms_ = millisecondsBetween(start, end);
