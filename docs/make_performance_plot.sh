@@ -18,8 +18,8 @@ import json, sys
 EXACT_DB = 120.0
 series = {}
 for r in json.load(open(sys.argv[1]))["benchmarks"]:
-    if r.get("aggregate_name", "median") != "median":
-        continue
+    if r.get("aggregate_name", "median") != "median" or "psnr_db" not in r:
+        continue  # the drag frames carry no error against the reference
     parts = r["run_name"].replace("/real_time", "").split("/")
     variant = "/".join(parts[:-1]).replace("kernel/", "kernel ")
     series.setdefault(variant, []).append((parts[-1], r["Mrays_per_s"], min(r["psnr_db"], EXACT_DB)))
