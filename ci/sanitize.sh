@@ -25,7 +25,20 @@ export POCL_CACHE_DIR="$PWD/$BUILD/pocl-cache"
 cd "$BUILD"
 # No test is excluded: with the kernels cached per build the ASan suite takes about a
 # minute on 2 cores, the 1920x1080 kernel tests included.
-ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^viewer_(xvfb|drag_4k)$'
+# LeakSanitizer's own stop-the-world tracer sometimes segfaults at process exit after a
+# test has passed ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
+# error": google/sanitizers#1353, seen once in five CI runs here). Only when that signature
+# is in the log are the failed tests run once more, and they must pass then; any other
+# failure fails at once.
+readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
+log=$(mktemp)
+if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^viewer_(xvfb|drag_4k)$' |
+    tee "$log"; then
+    grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }
+    echo "sanitize: LeakSanitizer's tracer crashed at exit; running the failed tests once more"
+    ctest --output-on-failure --timeout 900 --rerun-failed
+fi
+rm -f "$log"
 # The real windows (viewer_xvfb, viewer_drag_4k), ASan and UBSan still on, but LeakSanitizer
 # off: at exit two 56-byte
 # blocks are reported whose allocating frame lies in a shared object already unloaded
