@@ -99,9 +99,6 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     setTiledArg(kTileSpheres, spheres_);
     setTiledArg(kTileLights, lights_);
     frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
-    frame_group_ = workGroupShape(frame_kernel_);
-    tile_group_ = workGroupShape(tile_kernel_);
-    subset_group_ = subsetGroupShape();
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
 
@@ -331,7 +328,10 @@ void Renderer::enqueueFrame(unsigned height)
 {
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;
-    const cl::NDRange& local = tiling_.tiled ? tile_group_ : frame_group_;
+    std::optional<cl::NDRange>& group = tiling_.tiled ? tile_group_ : frame_group_;
+    if (!group) // asked of the driver once, on the kernel's first launch
+        group = workGroupShape(kernel);
+    const cl::NDRange& local = *group;
     if (local.dimensions() == 0) {
         queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
                                     cl::NullRange);
@@ -385,7 +385,9 @@ void Renderer::enqueueChangedTiles()
     const TileSize tile = options_.tile_size;
     const cl::NDRange global(unsigned(tile.width) / config_.lanes, unsigned(tile.height),
                              changed_tile_count_);
-    queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, subset_group_);
+    if (!subset_group_)
+        subset_group_ = subsetGroupShape();
+    queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, *subset_group_);
 }
 
 PixelRect Renderer::renderChanges(int width, int height, Image& out)

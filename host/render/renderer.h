@@ -13,6 +13,7 @@
 #include "host/tiles/tile_mode.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 namespace rc {
@@ -90,7 +91,10 @@ private:
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists
     cl::Kernel subset_kernel_; // the tile lists, over the tiles named in changed_tiles_
-    cl::NDRange frame_group_, tile_group_, subset_group_; // their work-group shapes
+    // their work-group shapes, asked of the driver on each kernel's first launch only (asking
+    // at construction, for kernels that may never run, made LeakSanitizer's exit-time
+    // tracer crash in the cold-cache sanitizer run)
+    std::optional<cl::NDRange> frame_group_, tile_group_, subset_group_;
     template <class Real> void uploadScene();
     void uploadCamera();
 
