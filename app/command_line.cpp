@@ -151,8 +151,8 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
         ->transform(intWithin(1, kMaxFrames))
         ->capture_default_str();
     app.add_option("--precision", raw.precision,
-                   "precise: float, and fp64 where the scene is beyond float; fast: native "
-                   "functions and textbook roots; double: fp64 throughout")
+                   "precise: float, and fp64 where the scene is beyond float; fast: the "
+                   "textbook roots, fewer Newton steps; double: fp64 throughout")
         ->transform(oneOf(kPrecisions))
         ->capture_default_str();
     app.add_option("--tiles", raw.tiles,

@@ -49,7 +49,7 @@ void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 e
     const vmask crosses = disc >= (real_t)0;
     if (!RC_ANY(crosses))
         return;
-    const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
+    const vreal root = sqrt(fmax(disc, (vreal)(0)));
     const vreal t_near = b - root;
     const vmask use_near = t_near > (real_t)0;
     const vreal t = select(b + root, t_near, use_near);
@@ -64,11 +64,11 @@ void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 e
      * branch, so the code stays vector). */
     if (!RC_ANY(crosses))
         return;
-    const vreal root = RC_SQRT(fmax(disc, (vreal)(0)));
+    const vreal root = sqrt(fmax(disc, (vreal)(0)));
 
     const vreal q = b + copysign(root, b);
     const vreal t_a = q;
-    const vreal t_b = RC_DIVIDE(c, q); /* q == 0 only when b == 0 == root: c >= 0, a miss */
+    const vreal t_b = c / q; /* q == 0 only when b == 0 == root: c >= 0, a miss */
     const vreal t_near = fmin(t_a, t_b);
     const vreal t_far = fmax(t_a, t_b);
     const vmask use_near = t_near > (real_t)0;

@@ -4,8 +4,8 @@
  * With RC_LANES == 1 the same code is plain scalar code, which is what GPUs want.
  *
  * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1;
- * RC_FAST 0|1 (the textbook roots, native sqrt/divide, fewer Newton steps, with
- * -cl-fast-relaxed-math).
+ * RC_FAST 0|1 (the textbook roots and fewer Newton steps; no -cl-fast-relaxed-math,
+ * so every compiler keeps the written order of operations).
  */
 #if RC_USE_DOUBLE
 #define RC_REAL double
@@ -21,14 +21,14 @@ typedef rc_sphere_f32 rc_sphere;
 typedef rc_light_f32 rc_light;
 #endif
 
-/* The functions fast mode trades for their native (implementation-precision) forms. */
+/* Fast mode takes the textbook roots and one Newton step fewer. It keeps sqrt and the
+ * division rather than native_sqrt/native_divide: their precision is the
+ * implementation's, and Intel's CPU runtime gives a vectorised and a scalar call site
+ * different results, so the tiled and all-spheres kernels would no longer agree bit for
+ * bit. They cost under 1% of PoCL's instructions. */
 #if RC_FAST
-#define RC_SQRT native_sqrt
-#define RC_DIVIDE native_divide
 #define RC_TEXTBOOK_ROOTS 1
 #else
-#define RC_SQRT sqrt
-#define RC_DIVIDE(a, b) ((a) / (b))
 #define RC_TEXTBOOK_ROOTS 0
 #endif
 

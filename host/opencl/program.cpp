@@ -110,8 +110,6 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0);
     if (config.unrolled_spheres > 0)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
-    if (config.arithmetic == KernelArithmetic::FastFloat)
-        o << " -cl-fast-relaxed-math";
     return o.str();
 }
 

@@ -40,7 +40,9 @@ struct ProgramRequest {
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
                                const ProgramRequest& request);
 
-// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ..." (plus -cl-fast-relaxed-math for FastFloat)
+// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ...". Fast mode is RC_FAST=1 alone, never
+// -cl-fast-relaxed-math: that lets a compiler reassociate each kernel its own way, and
+// Intel's runtime then gives the tiled and the all-spheres kernels different pixels.
 std::string buildOptions(const ProgramConfig& config);
 
 // Builds the kernels for `device`. On failure throws RuntimeFailure whose message holds

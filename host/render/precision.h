@@ -9,7 +9,7 @@ namespace rc {
 // --precision
 enum class Precision {
     Precise, // float with the well-conditioned forms; fp64 where the scene is beyond float
-    Fast,    // every shortcut: native functions, textbook roots, -cl-fast-relaxed-math
+    Fast,    // textbook roots, fewer Newton steps
     Double,  // fp64 throughout, where the device has it
 };
 
