@@ -110,6 +110,18 @@ protected:
         return false;
     }
 
+    // The env prefix that leaves PoCL as the only OpenCL platform ("" without PoCL):
+    // OCL_ICD_VENDORS naming a folder with a copy of the system's pocl.icd.
+    std::string onlyPocl() const
+    {
+        const fs::path icd = "/etc/OpenCL/vendors/pocl.icd";
+        if (!fs::is_regular_file(icd))
+            return "";
+        fs::create_directories(folder_ / "vendors");
+        fs::copy_file(icd, folder_ / "vendors" / "pocl.icd", fs::copy_options::overwrite_existing);
+        return "OCL_ICD_VENDORS='" + (folder_ / "vendors").string() + "'";
+    }
+
     fs::path folder_;
 };
 
@@ -281,7 +293,51 @@ TEST_F(RaycasterProgram, MissingDeviceTypeIsARuntimeFailure)
         GTEST_SKIP() << "this machine has a GPU";
     const Outcome o = run("--headless --output a.bmp -t gpu");
     EXPECT_EQ(o.status, 1) << o.err;
-    EXPECT_NE(o.err.find("no OpenCL gpu device"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL GPU device"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: "no OpenCL gpu device on any of the 1 platform(s)", and for -t all
+// "no OpenCL any device"; the platforms found were not named.
+TEST_F(RaycasterProgram, NoDeviceMessageNamesTheTypeAndThePlatforms)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    const Outcome o = run("--headless --output a.bmp --width 4 --height 4 -t gpu", env);
+    if (o.status == 0)
+        GTEST_SKIP() << "PoCL has a GPU device here";
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL GPU device on any of the 1 platform(s): Portable Computing "
+                         "Language (see --list-devices)"),
+              std::string::npos)
+        << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: "device index 99 is out of range: platform 0 has 1 any device(s)" and
+// "platform 0 has no gpu device".
+TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    Outcome o = run("--headless --output a.bmp -d 99", env);
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("device index 99 is out of range: platform 0 (Portable Computing "
+                         "Language) has "),
+              std::string::npos)
+        << o.err;
+    EXPECT_NE(o.err.find(" device(s), indices 0.."), std::string::npos) << o.err;
+    EXPECT_EQ(o.err.find(" any device"), std::string::npos) << o.err;
+    o = run("--headless --output a.bmp -p 0 -t gpu", env);
+    if (o.status != 0) { // unless PoCL has a GPU device here
+        EXPECT_EQ(o.status, 1) << o.err;
+        EXPECT_NE(o.err.find("platform 0 (Portable Computing Language) has no GPU device (see "
+                             "--list-devices)"),
+                  std::string::npos)
+            << o.err;
+    }
     EXPECT_TRUE(workFiles().empty());
 }
 

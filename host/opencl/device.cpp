@@ -24,18 +24,24 @@ cl_device_type clTypeFor(DeviceKind kind)
     return CL_DEVICE_TYPE_ALL;
 }
 
-std::string kindName(DeviceKind kind)
+// "GPU " and "CPU " for -t gpu / cpu, "" for devices of any type.
+std::string typeWord(DeviceKind kind)
 {
     switch (kind) {
     case DeviceKind::Cpu:
-        return "cpu";
+        return "CPU ";
     case DeviceKind::Gpu:
-        return "gpu";
+        return "GPU ";
     case DeviceKind::Default:
     case DeviceKind::All:
         break;
     }
-    return "any";
+    return "";
+}
+
+std::string platformLabel(unsigned platform, const std::string& platform_name)
+{
+    return "platform " + std::to_string(platform) + " (" + platform_name + ")";
 }
 
 // A platform's devices of `type`; none (rather than an exception) when it has none.
@@ -96,18 +102,14 @@ DeviceChoice selectDevice(const DeviceRequest& request)
             throw RuntimeFailure("platform index " + std::to_string(p) + " is out of range: " +
                                  std::to_string(platforms.size()) + " platform(s), indices 0.." +
                                  std::to_string(platforms.size() - 1) + " (see --list-devices)");
+        const std::string name = platforms[p].getInfo<CL_PLATFORM_NAME>();
         const auto devices = devicesOf(platforms[p], clTypeFor(request.kind));
         const unsigned d = request.device.value_or(0);
         if (devices.empty())
-            throw RuntimeFailure("platform " + std::to_string(p) + " has no " +
-                                 kindName(request.kind) + " device (see --list-devices)");
+            throw RuntimeFailure(noDeviceOnPlatformMessage(request.kind, p, name));
         if (d >= devices.size())
-            throw RuntimeFailure("device index " + std::to_string(d) +
-                                 " is out of range: platform " + std::to_string(p) + " has " +
-                                 std::to_string(devices.size()) + " " + kindName(request.kind) +
-                                 " device(s), indices 0.." + std::to_string(devices.size() - 1) +
-                                 " (see --list-devices)");
-        return DeviceChoice{devices[d], p, d, platforms[p].getInfo<CL_PLATFORM_NAME>()};
+            throw RuntimeFailure(deviceIndexMessage(request.kind, d, p, name, devices.size()));
+        return DeviceChoice{devices[d], p, d, name};
     }
 
     std::optional<DeviceChoice> choice;
@@ -118,11 +120,40 @@ DeviceChoice selectDevice(const DeviceRequest& request)
     } else {
         choice = firstOfType(platforms, clTypeFor(request.kind));
     }
-    if (!choice)
-        throw RuntimeFailure("no OpenCL " + kindName(request.kind) + " device on any of the " +
-                             std::to_string(platforms.size()) +
-                             " platform(s) (see --list-devices)");
+    if (!choice) {
+        std::vector<std::string> names;
+        for (const auto& platform : platforms)
+            names.push_back(platform.getInfo<CL_PLATFORM_NAME>());
+        throw RuntimeFailure(noDeviceMessage(request.kind, names));
+    }
     return *choice;
+}
+
+std::string noDeviceMessage(DeviceKind kind, const std::vector<std::string>& platform_names)
+{
+    // The default looks for a GPU, then a CPU device: an accelerator alone is not taken.
+    const std::string type = kind == DeviceKind::Default ? "GPU or CPU " : typeWord(kind);
+    std::string names;
+    for (const auto& name : platform_names)
+        names += (names.empty() ? "" : ", ") + name;
+    return "no OpenCL " + type + "device on any of the " + std::to_string(platform_names.size()) +
+           " platform(s): " + names + " (see --list-devices)";
+}
+
+std::string noDeviceOnPlatformMessage(DeviceKind kind, unsigned platform,
+                                      const std::string& platform_name)
+{
+    return platformLabel(platform, platform_name) + " has no " + typeWord(kind) +
+           "device (see --list-devices)";
+}
+
+std::string deviceIndexMessage(DeviceKind kind, unsigned device, unsigned platform,
+                               const std::string& platform_name, std::size_t device_count)
+{
+    return "device index " + std::to_string(device) +
+           " is out of range: " + platformLabel(platform, platform_name) + " has " +
+           std::to_string(device_count) + " " + typeWord(kind) + "device(s), indices 0.." +
+           std::to_string(device_count - 1) + " (see --list-devices)";
 }
 
 std::string deviceTypeName(cl_device_type type)

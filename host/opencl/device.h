@@ -36,6 +36,17 @@ std::vector<cl::Platform> findPlatforms();
 // Throws RuntimeFailure with a one-line reason when nothing matches.
 DeviceChoice selectDevice(const DeviceRequest& request);
 
+// selectDevice's reasons, built from what it found, so that they can be checked without
+// devices. With -p / -d a DeviceKind::Default request counts devices of every type.
+// "no OpenCL GPU device on any of the 2 platform(s): NAME, NAME (see --list-devices)"
+std::string noDeviceMessage(DeviceKind kind, const std::vector<std::string>& platform_names);
+// "platform 0 (NAME) has no GPU device (see --list-devices)"
+std::string noDeviceOnPlatformMessage(DeviceKind kind, unsigned platform,
+                                      const std::string& platform_name);
+// "device index 5 is out of range: platform 0 (NAME) has 1 device(s), indices 0..0 (...)"
+std::string deviceIndexMessage(DeviceKind kind, unsigned device, unsigned platform,
+                               const std::string& platform_name, std::size_t device_count);
+
 // "pthread-skylake (Portable Computing Language), CPU, platform 0 device 0"
 std::string describeChoice(const DeviceChoice& choice);
 
