@@ -59,6 +59,7 @@ add_library(raycaster_host STATIC
   host/image/signal_cleanup.cpp
   host/opencl/device.cpp
   host/opencl/opencl_errors.cpp
+  host/opencl/pocl_cache.cpp
   host/opencl/program.cpp
   host/reference/reference.cpp
   host/render/conditioning.cpp

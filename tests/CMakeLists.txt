@@ -19,6 +19,7 @@ target_compile_definitions(tile_kernel_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAK
 raycaster_gtest(image_test image_test.cpp)
 raycaster_gtest(scene_test scene_test.cpp)
 raycaster_gtest(device_messages_test device_messages_test.cpp)
+raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)
 target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>"
                                                      RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

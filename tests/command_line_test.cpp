@@ -341,6 +341,61 @@ TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
     EXPECT_TRUE(workFiles().empty());
 }
 
+// Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
+// POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
+// platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
+TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    // Below a file cannot be made by anyone, root included.
+    const std::string cache = (folder_ / "file" / "cache").string();
+    for (const char* kind : {"", "-t all", "-t cpu"}) {
+        const Outcome o = run(std::string("--headless --output a.bmp ") + kind,
+                              env + " POCL_CACHE_DIR='" + cache + "'");
+        EXPECT_EQ(o.status, 1) << kind << "\n" << o.err;
+        EXPECT_NE(o.err.find("on any of the 1 platform(s): Portable Computing Language"),
+                  std::string::npos)
+            << o.err;
+        EXPECT_NE(o.err.find("PoCL's kernel cache folder \"" + cache + "\" is not writable"),
+                  std::string::npos)
+            << o.err;
+        EXPECT_NE(o.err.find("set POCL_CACHE_DIR to a writable folder"), std::string::npos)
+            << o.err;
+        EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    }
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: a PoCL kernel cache that exists but cannot be written to (a read-only
+// mount; here a file in its place) failed the build with an empty log: PoCL's
+// clBuildProgram answers CL_BUILD_PROGRAM_FAILURE when it cannot write the source there.
+TEST_F(RaycasterProgram, UnwritableKernelCacheIsNamedWhenTheBuildFails)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    const std::string cache = (folder_ / "file").string();
+    const Outcome o = run("--headless --output a.bmp --width 4 --height 4",
+                          env + " POCL_CACHE_DIR='" + cache + "'");
+    if (o.status == 0)
+        GTEST_SKIP() << "this PoCL builds without writing to its cache";
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("kernel build failed"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("PoCL's kernel cache folder \"" + cache + "\" is not writable"),
+              std::string::npos)
+        << o.err;
+    EXPECT_NE(o.err.find("set POCL_CACHE_DIR to a writable folder"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
 TEST_F(RaycasterProgram, HeadlessRenderMatchesReferenceAndReportsDevice)
 {
     RC_REQUIRE_DEVICE(device);

@@ -1,7 +1,9 @@
 #include "host/opencl/device.h"
 
 #include "host/errors.h"
+#include "host/opencl/pocl_cache.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace rc {
@@ -37,6 +39,17 @@ std::string typeWord(DeviceKind kind)
         break;
     }
     return "";
+}
+
+// `message`, with PoCL's kernel cache folder named when PoCL is one of the platforms that
+// had no device and that folder is unwritable: PoCL then hides its devices
+// (clGetDeviceIDs answers CL_DEVICE_NOT_FOUND).
+std::string withPoclCacheProblem(std::string message, const std::vector<std::string>& names)
+{
+    if (std::any_of(names.begin(), names.end(), isPoclPlatform))
+        if (const auto problem = poclCacheProblem())
+            message += "; " + *problem;
+    return message;
 }
 
 std::string platformLabel(unsigned platform, const std::string& platform_name)
@@ -106,7 +119,8 @@ DeviceChoice selectDevice(const DeviceRequest& request)
         const auto devices = devicesOf(platforms[p], clTypeFor(request.kind));
         const unsigned d = request.device.value_or(0);
         if (devices.empty())
-            throw RuntimeFailure(noDeviceOnPlatformMessage(request.kind, p, name));
+            throw RuntimeFailure(
+                withPoclCacheProblem(noDeviceOnPlatformMessage(request.kind, p, name), {name}));
         if (d >= devices.size())
             throw RuntimeFailure(deviceIndexMessage(request.kind, d, p, name, devices.size()));
         return DeviceChoice{devices[d], p, d, name};
@@ -124,7 +138,7 @@ DeviceChoice selectDevice(const DeviceRequest& request)
         std::vector<std::string> names;
         for (const auto& platform : platforms)
             names.push_back(platform.getInfo<CL_PLATFORM_NAME>());
-        throw RuntimeFailure(noDeviceMessage(request.kind, names));
+        throw RuntimeFailure(withPoclCacheProblem(noDeviceMessage(request.kind, names), names));
     }
     return *choice;
 }

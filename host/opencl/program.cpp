@@ -3,6 +3,7 @@
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/opencl/kernel_source.h"
+#include "host/opencl/pocl_cache.h"
 
 #include "kernels/raycaster_types.h"
 
@@ -126,7 +127,14 @@ cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
         if (e.err() != CL_BUILD_PROGRAM_FAILURE && e.err() != CL_INVALID_BUILD_OPTIONS)
             throw;
         std::ostringstream msg;
-        msg << "kernel build failed with " << clStatusName(e.err()) << "\n  options: " << options;
+        msg << "kernel build failed with " << clStatusName(e.err());
+        // PoCL fails the build, with a log that does not say why, when it cannot write
+        // the kernel source into its cache folder.
+        const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
+        if (isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>()))
+            if (const auto problem = poclCacheProblem())
+                msg << "\n  " << *problem;
+        msg << "\n  options: " << options;
         for (const auto& dev : context.getInfo<CL_CONTEXT_DEVICES>())
             msg << "\n  build log for " << dev.getInfo<CL_DEVICE_NAME>() << ":\n"
                 << program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(dev);

@@ -1,0 +1,58 @@
+#include "host/opencl/pocl_cache.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+
+bool isPoclPlatform(const std::string& platform_name)
+{
+    return platform_name.find(kPoclPlatformName) != std::string::npos;
+}
+
+fs::path poclCacheFolder(const EnvironmentLookup& environment)
+{
+    if (const char* folder = environment("POCL_CACHE_DIR"))
+        return folder;
+    const char* kernel_cache = environment("POCL_KERNEL_CACHE");
+    const fs::path own = kernel_cache && kernel_cache[0] != '1' ? "pocl/uncached" : "pocl/kcache";
+    const char* xdg_cache_home = environment("XDG_CACHE_HOME");
+    if (xdg_cache_home && xdg_cache_home[0] != '\0')
+        return xdg_cache_home / own;
+    if (const char* home = environment("HOME"))
+        return home / fs::path(".cache") / own;
+    return "/tmp" / own;
+}
+
+std::optional<std::string> folderWriteProblem(const fs::path& folder)
+{
+    std::error_code error;
+    if (fs::exists(folder, error) && !fs::is_directory(folder, error))
+        return "it is not a folder";
+    fs::create_directories(folder, error);
+    if (error)
+        return "creating it: " + error.message();
+    std::string probe = (folder / ".raycaster-write-test-XXXXXX").string();
+    const int file = ::mkstemp(probe.data());
+    if (file < 0)
+        return "creating a file in it: " + std::string(std::strerror(errno));
+    ::close(file);
+    ::unlink(probe.c_str());
+    return std::nullopt;
+}
+
+std::optional<std::string> poclCacheProblem()
+{
+    const fs::path folder = poclCacheFolder([](const char* name) { return std::getenv(name); });
+    const auto problem = folderWriteProblem(folder);
+    if (!problem)
+        return std::nullopt;
+    return "PoCL's kernel cache folder \"" + folder.string() + "\" is not writable (" + *problem +
+           "); set POCL_CACHE_DIR to a writable folder";
+}
+
+} // namespace rc
