@@ -110,6 +110,18 @@ protected:
         return false;
     }
 
+    // The env prefix that leaves PoCL as the only OpenCL platform ("" without PoCL):
+    // OCL_ICD_VENDORS naming a folder with a copy of the system's pocl.icd.
+    std::string onlyPocl() const
+    {
+        const fs::path icd = "/etc/OpenCL/vendors/pocl.icd";
+        if (!fs::is_regular_file(icd))
+            return "";
+        fs::create_directories(folder_ / "vendors");
+        fs::copy_file(icd, folder_ / "vendors" / "pocl.icd", fs::copy_options::overwrite_existing);
+        return "OCL_ICD_VENDORS='" + (folder_ / "vendors").string() + "'";
+    }
+
     fs::path folder_;
 };
 
@@ -281,7 +293,106 @@ TEST_F(RaycasterProgram, MissingDeviceTypeIsARuntimeFailure)
         GTEST_SKIP() << "this machine has a GPU";
     const Outcome o = run("--headless --output a.bmp -t gpu");
     EXPECT_EQ(o.status, 1) << o.err;
-    EXPECT_NE(o.err.find("no OpenCL gpu device"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL GPU device"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: "no OpenCL gpu device on any of the 1 platform(s)", and for -t all
+// "no OpenCL any device"; the platforms found were not named.
+TEST_F(RaycasterProgram, NoDeviceMessageNamesTheTypeAndThePlatforms)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    const Outcome o = run("--headless --output a.bmp --width 4 --height 4 -t gpu", env);
+    if (o.status == 0)
+        GTEST_SKIP() << "PoCL has a GPU device here";
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("no OpenCL GPU device on any of the 1 platform(s): Portable Computing "
+                         "Language (see --list-devices)"),
+              std::string::npos)
+        << o.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: "device index 99 is out of range: platform 0 has 1 any device(s)" and
+// "platform 0 has no gpu device".
+TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    Outcome o = run("--headless --output a.bmp -d 99", env);
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("device index 99 is out of range: platform 0 (Portable Computing "
+                         "Language) has "),
+              std::string::npos)
+        << o.err;
+    EXPECT_NE(o.err.find(" device(s), indices 0.."), std::string::npos) << o.err;
+    EXPECT_EQ(o.err.find(" any device"), std::string::npos) << o.err;
+    o = run("--headless --output a.bmp -p 0 -t gpu", env);
+    if (o.status != 0) { // unless PoCL has a GPU device here
+        EXPECT_EQ(o.status, 1) << o.err;
+        EXPECT_NE(o.err.find("platform 0 (Portable Computing Language) has no GPU device (see "
+                             "--list-devices)"),
+                  std::string::npos)
+            << o.err;
+    }
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
+// POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
+// platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
+TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    // Below a file cannot be made by anyone, root included.
+    const std::string cache = (folder_ / "file" / "cache").string();
+    for (const char* kind : {"", "-t all", "-t cpu"}) {
+        const Outcome o = run(std::string("--headless --output a.bmp ") + kind,
+                              env + " POCL_CACHE_DIR='" + cache + "'");
+        EXPECT_EQ(o.status, 1) << kind << "\n" << o.err;
+        EXPECT_NE(o.err.find("on any of the 1 platform(s): Portable Computing Language"),
+                  std::string::npos)
+            << o.err;
+        EXPECT_NE(o.err.find("PoCL's kernel cache folder \"" + cache + "\" is not writable"),
+                  std::string::npos)
+            << o.err;
+        EXPECT_NE(o.err.find("set POCL_CACHE_DIR to a writable folder"), std::string::npos)
+            << o.err;
+        EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    }
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// Regression: a PoCL kernel cache that exists but cannot be written to (a read-only
+// mount; here a file in its place) failed the build with an empty log: PoCL's
+// clBuildProgram answers CL_BUILD_PROGRAM_FAILURE when it cannot write the source there.
+TEST_F(RaycasterProgram, UnwritableKernelCacheIsNamedWhenTheBuildFails)
+{
+    const std::string env = onlyPocl();
+    if (env.empty())
+        GTEST_SKIP() << "no PoCL here";
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    const std::string cache = (folder_ / "file").string();
+    const Outcome o = run("--headless --output a.bmp --width 4 --height 4",
+                          env + " POCL_CACHE_DIR='" + cache + "'");
+    if (o.status == 0)
+        GTEST_SKIP() << "this PoCL builds without writing to its cache";
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("kernel build failed"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("PoCL's kernel cache folder \"" + cache + "\" is not writable"),
+              std::string::npos)
+        << o.err;
+    EXPECT_NE(o.err.find("set POCL_CACHE_DIR to a writable folder"), std::string::npos) << o.err;
     EXPECT_TRUE(workFiles().empty());
 }
 
