@@ -58,9 +58,11 @@ add_library(raycaster_host STATIC
   host/image/image.cpp
   host/image/signal_cleanup.cpp
   host/opencl/device.cpp
+  host/opencl/cache_folder.cpp
   host/opencl/opencl_errors.cpp
   host/opencl/pocl_cache.cpp
   host/opencl/program.cpp
+  host/opencl/program_cache.cpp
   host/reference/reference.cpp
   host/render/conditioning.cpp
   host/render/frame_timer.cpp

@@ -1,5 +1,6 @@
 #include "app/render_setup.h"
 
+#include "host/opencl/cache_folder.h"
 #include "host/render/conditioning.h"
 #include "host/scene/scene_file.h"
 
@@ -40,6 +41,10 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
     if (!arithmetic.note.empty())
         log << "raycaster: " << arithmetic.note << std::endl;
     d.renderer = {arithmetic.arithmetic, options.lanes, options.tiles};
+    const UsableCacheFolder cache = usableCacheFolder();
+    if (!cache.note.empty())
+        log << "raycaster: " << cache.note << std::endl;
+    d.renderer.cache_folder = cache.folder;
     return d;
 }
 

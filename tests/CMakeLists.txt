@@ -20,6 +20,7 @@ raycaster_gtest(image_test image_test.cpp)
 raycaster_gtest(scene_test scene_test.cpp)
 raycaster_gtest(device_messages_test device_messages_test.cpp)
 raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
+raycaster_gtest(program_cache_test program_cache_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)
 target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>"
                                                      RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

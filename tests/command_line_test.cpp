@@ -344,6 +344,34 @@ TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
 // Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
 // POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
 // platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
+// The program's own cache (built kernels, launch shapes): a second run finds what the
+// first stored; a folder that cannot be written is one note, and the frame still renders.
+TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
+{
+    const fs::path cache = folder_ / "cache";
+    const std::string env = "XDG_CACHE_HOME='" + cache.string() + "'";
+    const Outcome first = run("--headless --width 8 --height 8 --output a.bmp", env);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_EQ(first.err.find("note: cache folder"), std::string::npos) << first.err;
+    ASSERT_TRUE(fs::is_directory(cache / "raycaster" / "programs"));
+    EXPECT_FALSE(fs::is_empty(cache / "raycaster" / "programs"));
+
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    const std::string below_a_file = (folder_ / "file").string();
+    // PoCL follows XDG_CACHE_HOME too: give it a folder of its own.
+    const Outcome noted = run("--headless --width 8 --height 8 --output b.bmp",
+                              "XDG_CACHE_HOME='" + below_a_file + "' POCL_CACHE_DIR='" +
+                                  (folder_ / "pocl").string() + "'");
+    EXPECT_EQ(noted.status, 0) << noted.err;
+    const std::string note = "note: cache folder \"" + below_a_file + "/raycaster\" is not writable";
+    const auto at = noted.err.find(note);
+    EXPECT_NE(at, std::string::npos) << noted.err;
+    EXPECT_EQ(noted.err.find(note, at + 1), std::string::npos) << "noted more than once";
+    EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / "b.bmp"));
+}
+
 TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
 {
     const std::string env = onlyPocl();

@@ -1,26 +1,19 @@
 // PoCL's kernel cache folder as PoCL works it out, and the write check behind the hint
 // that names it when PoCL hides its devices or fails a build because of it.
 #include "host/opencl/pocl_cache.h"
+#include "environment_of.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <map>
 
 namespace fs = std::filesystem;
 
 namespace rc {
 namespace {
 
-// An environment holding only `variables`.
-EnvironmentLookup environmentOf(std::map<std::string, std::string> variables)
-{
-    return [variables = std::move(variables)](const char* name) -> const char* {
-        const auto found = variables.find(name);
-        return found == variables.end() ? nullptr : found->second.c_str();
-    };
-}
+using test::environmentOf;
 
 TEST(PoclCache, FolderFollowsPoclsOrderOfVariables)
 {

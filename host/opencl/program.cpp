@@ -3,6 +3,7 @@
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/opencl/kernel_source.h"
+#include "host/opencl/stable_hash.h"
 #include "host/opencl/pocl_cache.h"
 
 #include "kernels/raycaster_types.h"
@@ -114,10 +115,39 @@ std::string buildOptions(const ProgramConfig& config)
     return o.str();
 }
 
-cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
-                         const ProgramConfig& config)
+std::string programCacheKey(const cl::Device& device, const std::string& options)
 {
-    const std::string options = buildOptions(config);
+    const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
+    std::ostringstream key;
+    key << platform.getInfo<CL_PLATFORM_NAME>() << " | " << platform.getInfo<CL_PLATFORM_VERSION>()
+        << " | " << device.getInfo<CL_DEVICE_NAME>() << " | " << device.getInfo<CL_DRIVER_VERSION>()
+        << " | " << options << " | source " << std::hex << stableHash(kernelSource());
+    return key.str();
+}
+
+namespace {
+
+// The cached binary built, or nullopt where there is none or the driver refuses it (a
+// driver update the version string did not show, a damaged file).
+std::optional<cl::Program> programFromCache(const cl::Context& context, const cl::Device& device,
+                                            const std::string& options, const ProgramCache& cache,
+                                            const std::string& key)
+{
+    auto binary = cache.load(key);
+    if (!binary)
+        return std::nullopt;
+    try {
+        cl::Program program(context, {device}, cl::Program::Binaries{std::move(*binary)});
+        program.build({device}, options.c_str());
+        return program;
+    } catch (const cl::Error&) {
+        return std::nullopt;
+    }
+}
+
+cl::Program programFromSource(const cl::Context& context, const cl::Device& device,
+                              const std::string& options)
+{
     cl::Program program(context, kernelSource());
     try {
         program.build({device}, options.c_str());
@@ -138,6 +168,24 @@ cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
                 << program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(dev);
         throw RuntimeFailure(msg.str());
     }
+    return program;
+}
+
+} // namespace
+
+cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
+                         const ProgramConfig& config, const ProgramCache& cache)
+{
+    const std::string options = buildOptions(config);
+    if (!cache.enabled())
+        return programFromSource(context, device, options);
+    const std::string key = programCacheKey(device, options);
+    if (auto cached = programFromCache(context, device, options, cache, key))
+        return std::move(*cached);
+    cl::Program program = programFromSource(context, device, options);
+    const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
+    if (binaries.size() == 1)
+        cache.store(key, binaries.front());
     return program;
 }
 

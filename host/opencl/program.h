@@ -2,6 +2,7 @@
 #pragma once
 
 #include "host/opencl/opencl.h"
+#include "host/opencl/program_cache.h"
 #include "host/render/precision.h"
 #include "host/scene/scene.h"
 
@@ -45,9 +46,14 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
 // Intel's runtime then gives the tiled and the all-spheres kernels different pixels.
 std::string buildOptions(const ProgramConfig& config);
 
-// Builds the kernels for `device`. On failure throws RuntimeFailure whose message holds
-// the options and every device's build log.
+// What identifies a built program in the cache: the platform, the device, its driver,
+// the build options and a hash of the kernel source.
+std::string programCacheKey(const cl::Device& device, const std::string& options);
+
+// Builds the kernels for `device`, from `cache`'s binary where it holds one that the
+// driver accepts, else from source (then stored there). On failure throws RuntimeFailure
+// whose message holds the options and every device's build log.
 cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
-                         const ProgramConfig& config);
+                         const ProgramConfig& config, const ProgramCache& cache = {});
 
 } // namespace rc

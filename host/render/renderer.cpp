@@ -83,7 +83,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     validateTileSize(options.tile_size);
     config_ = configureProgram(scene, device,
                                {options.arithmetic, options.lanes, options.constant_memory_limit});
-    program_ = buildProgram(context_, device_, config_);
+    program_ = buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
     subset_kernel_ = cl::Kernel(program_, RC_TILE_SUBSET_KERNEL_NAME);

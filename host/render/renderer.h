@@ -13,6 +13,7 @@
 #include "host/tiles/tile_mode.h"
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,7 @@ struct RendererOptions {
     TileSize tile_size = kDefaultTileSize;
     std::size_t constant_memory_limit = 0; // 0: the device's; tests simulate a small one
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
+    std::filesystem::path cache_folder{};  // where built programs are kept; empty: nowhere
 };
 
 // The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.

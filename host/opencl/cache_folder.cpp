@@ -1,0 +1,36 @@
+#include "host/opencl/cache_folder.h"
+
+#include <cstdlib>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+
+namespace {
+constexpr const char* kOwnFolder = "raycaster";
+}
+
+fs::path cacheFolder(const EnvironmentLookup& environment)
+{
+    const char* xdg_cache_home = environment("XDG_CACHE_HOME");
+    if (xdg_cache_home && xdg_cache_home[0] != '\0')
+        return fs::path(xdg_cache_home) / kOwnFolder;
+    const char* home = environment("HOME");
+    if (home && home[0] != '\0')
+        return fs::path(home) / ".cache" / kOwnFolder;
+    return {};
+}
+
+UsableCacheFolder usableCacheFolder()
+{
+    const fs::path folder = cacheFolder([](const char* name) { return std::getenv(name); });
+    if (folder.empty())
+        return {};
+    if (const auto problem = folderWriteProblem(folder))
+        return {{},
+                "note: cache folder \"" + folder.string() + "\" is not writable (" + *problem +
+                    "); kernels are built, and launch shapes chosen, afresh each run"};
+    return {folder, ""};
+}
+
+} // namespace rc

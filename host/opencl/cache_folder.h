@@ -1,0 +1,25 @@
+// The program's own cache folder, where built kernels and measured launch shapes are kept
+// between runs: $XDG_CACHE_HOME/raycaster, else $HOME/.cache/raycaster.
+#pragma once
+
+#include "host/opencl/pocl_cache.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace rc {
+
+// The folder for `environment`, or an empty path when neither variable is set.
+std::filesystem::path cacheFolder(const EnvironmentLookup& environment);
+
+// The folder for this process's environment, or nullopt, after writing `note` (one
+// line: which folder, why) when it cannot be written: the program then builds and tunes
+// without keeping anything.
+struct UsableCacheFolder {
+    std::filesystem::path folder; // empty: keep nothing
+    std::string note;             // why nothing is kept, when a folder was named but is unusable
+};
+UsableCacheFolder usableCacheFolder();
+
+} // namespace rc

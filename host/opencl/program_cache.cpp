@@ -1,0 +1,133 @@
+#include "host/opencl/program_cache.h"
+
+#include "host/opencl/stable_hash.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+
+namespace {
+
+constexpr const char* kEntrySuffix = ".clbin";
+constexpr const char* kMagic = "raycaster-program-1\n";
+constexpr const char* kPartialMark = ".partial-";
+// A partial file this old belongs to a run that was killed while writing it.
+constexpr std::chrono::hours kAbandonedPartialAge{1};
+
+// 16 hexadecimal digits: every entry's header line has the same length.
+std::string hexHash(std::string_view bytes)
+{
+    std::ostringstream name;
+    name << std::hex << std::setw(16) << std::setfill('0') << stableHash(bytes);
+    return name.str();
+}
+
+// The file's bytes, or nullopt when it is missing, unreadable or larger than `limit`.
+std::optional<std::string> readSmallFile(const fs::path& path, std::size_t limit)
+{
+    std::error_code error;
+    const auto size = fs::file_size(path, error);
+    if (error || size > limit)
+        return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(size, '\0');
+    if (!in.read(bytes.data(), std::streamsize(size)))
+        return std::nullopt;
+    return bytes;
+}
+
+// The first lines of an entry: the format, the key and the binary's own hash, so that a
+// damaged or truncated file is a miss before any driver sees it (rusticl aborts the
+// process on a malformed binary).
+std::string entryHeader(const std::string& key, std::string_view binary)
+{
+    return kMagic + key + '\n' + hexHash(binary) + '\n';
+}
+
+} // namespace
+
+ProgramCache::ProgramCache(fs::path folder)
+    : folder_(folder.empty() ? fs::path() : folder / "programs")
+{
+}
+
+fs::path ProgramCache::entryPath(const std::string& key) const
+{
+    return folder_ / (hexHash(key) + kEntrySuffix);
+}
+
+std::optional<ProgramBinary> ProgramCache::load(const std::string& key) const
+{
+    if (!enabled())
+        return std::nullopt;
+    const std::size_t header_size = entryHeader(key, {}).size();
+    const auto bytes = readSmallFile(entryPath(key), header_size + kMaxProgramBytes);
+    if (!bytes || bytes->size() <= header_size)
+        return std::nullopt;
+    const std::string_view binary = std::string_view(*bytes).substr(header_size);
+    if (bytes->compare(0, header_size, entryHeader(key, binary)) != 0)
+        return std::nullopt;
+    std::error_code error; // a hit counts as a use: eviction removes the least recently used
+    fs::last_write_time(entryPath(key), fs::file_time_type::clock::now(), error);
+    return ProgramBinary(binary.begin(), binary.end());
+}
+
+bool ProgramCache::store(const std::string& key, const ProgramBinary& binary) const
+{
+    if (!enabled() || binary.empty() || binary.size() > kMaxProgramBytes)
+        return false;
+    std::error_code error;
+    fs::create_directories(folder_, error);
+    if (error)
+        return false;
+    const fs::path entry = entryPath(key);
+    const fs::path partial = entry.string() + kPartialMark + std::to_string(::getpid());
+    {
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+        out << entryHeader(key, {reinterpret_cast<const char*>(binary.data()), binary.size()});
+        out.write(reinterpret_cast<const char*>(binary.data()), std::streamsize(binary.size()));
+        if (!out.flush()) {
+            out.close();
+            fs::remove(partial, error);
+            return false;
+        }
+    }
+    fs::rename(partial, entry, error);
+    if (error) {
+        fs::remove(partial, error);
+        return false;
+    }
+    evictOldest();
+    return true;
+}
+
+void ProgramCache::evictOldest() const
+{
+    std::vector<std::pair<fs::file_time_type, fs::path>> entries;
+    std::error_code error;
+    const auto now = fs::file_time_type::clock::now();
+    for (const auto& file : fs::directory_iterator(folder_, error)) {
+        const auto written = file.last_write_time(error);
+        if (file.path().extension() == kEntrySuffix)
+            entries.emplace_back(written, file.path());
+        else if (file.path().filename().string().find(kPartialMark) != std::string::npos &&
+                 now - written > kAbandonedPartialAge)
+            fs::remove(file.path(), error);
+    }
+    if (entries.size() <= kMaxCachedPrograms)
+        return;
+    std::sort(entries.begin(), entries.end());
+    for (std::size_t i = 0; i + kMaxCachedPrograms < entries.size(); ++i)
+        fs::remove(entries[i].second, error);
+}
+
+} // namespace rc

@@ -1,0 +1,46 @@
+// Built OpenCL programs kept on disk (CL_PROGRAM_BINARIES), so that a later start on the
+// same device, driver and build options skips the compiler: 1.7 s a start on Intel's CPU
+// runtime, which keeps nothing itself. PoCL and Mesa keep caches of their own; this one is
+// used for every device alike.
+//
+// Each entry is one file, named by a stable hash of its key and holding the key itself,
+// so a hash collision or a foreign file is a miss, never a wrong program. Files are
+// written to a temporary name and renamed, so an interrupted run leaves no partial entry.
+// The folder holds at most kMaxCachedPrograms entries, the oldest removed first.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rc {
+
+inline constexpr std::size_t kMaxCachedPrograms = 48;
+inline constexpr std::size_t kMaxProgramBytes = std::size_t(64) << 20;
+
+using ProgramBinary = std::vector<unsigned char>;
+
+class ProgramCache {
+public:
+    ProgramCache() = default; // keeps nothing
+    explicit ProgramCache(std::filesystem::path folder);
+
+    bool enabled() const { return !folder_.empty(); }
+
+    // The binary stored under exactly `key`, or nullopt.
+    std::optional<ProgramBinary> load(const std::string& key) const;
+
+    // Stores `binary` under `key`; false (and nothing left behind) where it cannot.
+    bool store(const std::string& key, const ProgramBinary& binary) const;
+
+    std::filesystem::path entryPath(const std::string& key) const;
+
+private:
+    void evictOldest() const;
+
+    std::filesystem::path folder_; // <cache folder>/programs; empty: keeps nothing
+};
+
+} // namespace rc

@@ -1,0 +1,160 @@
+// The on-disk cache of built programs: what it stores and refuses, how it stays bounded,
+// and that a program loaded from it renders exactly what a fresh build renders.
+#include "environment_of.h"
+#include "host/opencl/cache_folder.h"
+#include "host/opencl/program_cache.h"
+#include "host/render/renderer.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+#include "test_folder.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+namespace {
+
+using test::environmentOf;
+
+const ProgramBinary kBinary{0x7f, 'E', 'L', 'F', 0, 1, 2, 3};
+
+std::size_t entriesIn(const fs::path& folder)
+{
+    std::size_t count = 0;
+    for (const auto& file : fs::directory_iterator(folder / "programs"))
+        count += file.path().extension() == ".clbin";
+    return count;
+}
+
+TEST(CacheFolder, FollowsXdgThenHome)
+{
+    EXPECT_EQ(cacheFolder(environmentOf({{"XDG_CACHE_HOME", "/c"}, {"HOME", "/h"}})),
+              "/c/raycaster");
+    EXPECT_EQ(cacheFolder(environmentOf({{"XDG_CACHE_HOME", ""}, {"HOME", "/h"}})),
+              "/h/.cache/raycaster");
+    EXPECT_EQ(cacheFolder(environmentOf({})), "");
+}
+
+TEST(ProgramCache, StoresAndLoadsUnderExactlyItsKey)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const ProgramCache cache(folder);
+    EXPECT_EQ(cache.load("key"), std::nullopt);
+    ASSERT_TRUE(cache.store("key", kBinary));
+    EXPECT_EQ(cache.load("key"), kBinary);
+    EXPECT_EQ(cache.load("key "), std::nullopt);
+    EXPECT_EQ(entriesIn(folder), 1u);
+    fs::remove_all(folder);
+}
+
+// A file at the entry's name that holds another key (a hash collision) or no header is a
+// miss, not a program.
+TEST(ProgramCache, ForeignOrDamagedEntriesAreMisses)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const ProgramCache cache(folder);
+    ASSERT_TRUE(cache.store("other key", kBinary));
+    fs::rename(cache.entryPath("other key"), cache.entryPath("key"));
+    EXPECT_EQ(cache.load("key"), std::nullopt);
+    std::ofstream(cache.entryPath("key"), std::ios::trunc) << "raycaster-program-1\nkey\n";
+    EXPECT_EQ(cache.load("key"), std::nullopt) << "a header with no binary";
+    ASSERT_TRUE(cache.store("key", kBinary));
+    fs::resize_file(cache.entryPath("key"), fs::file_size(cache.entryPath("key")) - 1);
+    EXPECT_EQ(cache.load("key"), std::nullopt) << "a truncated binary";
+    std::ofstream(cache.entryPath("key"), std::ios::trunc) << "garbage";
+    EXPECT_EQ(cache.load("key"), std::nullopt);
+    fs::remove_all(folder);
+}
+
+TEST(ProgramCache, HoldsAtMostItsLimitDroppingTheLeastRecentlyUsed)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const ProgramCache cache(folder);
+    const auto old = fs::file_time_type::clock::now() - std::chrono::hours(2);
+    ASSERT_TRUE(cache.store("first", kBinary));
+    ASSERT_TRUE(cache.store("second", kBinary));
+    fs::last_write_time(cache.entryPath("first"), old);
+    fs::last_write_time(cache.entryPath("second"), old - std::chrono::minutes(1));
+    ASSERT_TRUE(cache.load("first")); // a use: "second" is now the oldest
+    for (std::size_t i = 0; i < kMaxCachedPrograms - 1; ++i)
+        ASSERT_TRUE(cache.store("entry " + std::to_string(i), kBinary));
+    EXPECT_EQ(entriesIn(folder), kMaxCachedPrograms);
+    EXPECT_TRUE(cache.load("first"));
+    EXPECT_EQ(cache.load("second"), std::nullopt);
+    fs::remove_all(folder);
+}
+
+TEST(ProgramCache, RemovesPartialFilesOfKilledRunsOnly)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const ProgramCache cache(folder);
+    ASSERT_TRUE(cache.store("key", kBinary));
+    const fs::path abandoned = cache.entryPath("a").string() + ".partial-1";
+    const fs::path in_progress = cache.entryPath("b").string() + ".partial-2";
+    std::ofstream(abandoned) << "x";
+    std::ofstream(in_progress) << "x";
+    fs::last_write_time(abandoned, fs::file_time_type::clock::now() - std::chrono::hours(2));
+    ASSERT_TRUE(cache.store("key 2", kBinary));
+    EXPECT_FALSE(fs::exists(abandoned));
+    EXPECT_TRUE(fs::exists(in_progress));
+    fs::remove_all(folder);
+}
+
+TEST(ProgramCache, UnwritableOrDisabledKeepsNothing)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    std::ofstream(folder / "file") << "x";
+    const ProgramCache below_a_file(folder / "file");
+    EXPECT_FALSE(below_a_file.store("key", kBinary));
+    EXPECT_EQ(below_a_file.load("key"), std::nullopt);
+    const ProgramCache disabled;
+    EXPECT_FALSE(disabled.enabled());
+    EXPECT_FALSE(disabled.store("key", kBinary));
+    fs::remove_all(folder);
+}
+
+Image renderAs4(const cl::Device& device, const fs::path& cache_folder)
+{
+    RendererOptions options;
+    options.cache_folder = cache_folder;
+    Renderer renderer(device, as4Scene(), options);
+    Image image;
+    renderer.render(97, 61, image);
+    return image;
+}
+
+// The second renderer loads the first one's binary; a damaged entry (its hash line no
+// longer matching) is rebuilt from source and replaced. Every image equals an uncached build's, bit for bit.
+TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
+{
+    RC_REQUIRE_DEVICE(device);
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const Image fresh = renderAs4(device, {});
+    const Image storing = renderAs4(device, folder);
+    ASSERT_EQ(entriesIn(folder), 1u);
+    const fs::path entry = fs::directory_iterator(folder / "programs")->path();
+    const auto stored_at = fs::last_write_time(entry);
+    const Image loaded = renderAs4(device, folder);
+    EXPECT_GE(fs::last_write_time(entry), stored_at);
+    const std::string key_line = [&] {
+        std::ifstream in(entry);
+        std::string magic, key, hash;
+        std::getline(in, magic);
+        std::getline(in, key);
+        std::getline(in, hash);
+        return magic + "\n" + key + "\n" + hash + "\n";
+    }();
+    std::ofstream(entry, std::ios::trunc) << key_line << "not a program";
+    const Image rebuilt = renderAs4(device, folder);
+    EXPECT_GT(fs::file_size(entry), key_line.size() + 100) << "the damaged entry was replaced";
+    for (const Image* image : {&storing, &loaded, &rebuilt})
+        EXPECT_TRUE(test::compareImages(fresh, *image, 0).beyond.empty());
+    fs::remove_all(folder);
+}
+
+} // namespace
+} // namespace rc
