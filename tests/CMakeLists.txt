@@ -38,4 +38,14 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
                                                        raycaster_scene_generators)
   endif()
 endif()
+# The kernels on Oclgrind's simulated device, which checks every memory access, data race
+# and use of an uninitialised value (ci/oclgrind.sh), where oclgrind is installed. Not in
+# a sanitizer build: oclgrind runs the program with LD_PRELOAD, which the ASan runtime
+# refuses ("ASan runtime does not come first in initial library list"), and the kernels
+# do not depend on how the host was instrumented.
+find_program(OCLGRIND_EXECUTABLE oclgrind)
+if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME oclgrind COMMAND bash ${CMAKE_SOURCE_DIR}/ci/oclgrind.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(oclgrind PROPERTIES TIMEOUT 300 ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
+endif()
 include(viewer/viewer_tests.cmake)
