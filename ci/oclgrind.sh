@@ -3,8 +3,7 @@
 # uninitialised-value checks (and its memory check, which is always on), at tiny sizes:
 # every lane count, --tiles off and on (render_frame, render_tiles), every --precision,
 # the built-in scene at 17x13 and 1x1 and one hard-case scene file. Any line Oclgrind
-# prints fails the case; so does an image that differs from PoCL's for the same command
-# (precise and double only: fast mode's native functions may differ between devices).
+# prints fails the case; so does an image that differs from PoCL's for the same command.
 # Usage: ci/oclgrind.sh [RAYCASTER] (default build/raycaster). Needs oclgrind and
 # oclgrind-kernel (Debian package oclgrind); OCLGRIND names another oclgrind binary.
 #
@@ -77,15 +76,10 @@ run_case() {
         echo "oclgrind: FAIL: $name did not run on Oclgrind's device: $(head -n 1 "$log")" >&2
         return
     fi
-    case " $* " in
-    *" --precision fast "*) ;;
-    *)
-        "$binary" --type cpu --headless "$@" --output "$image.pocl.bmp" >/dev/null 2>&1 ||
-            { failed+=("$name"); echo "oclgrind: FAIL: $name: PoCL could not run it" >&2; return; }
-        cmp -s "$image" "$image.pocl.bmp" ||
-            { failed+=("$name"); echo "oclgrind: FAIL: $name: image differs from PoCL's" >&2; return; }
-        ;;
-    esac
+    "$binary" --type cpu --headless "$@" --output "$image.pocl.bmp" >/dev/null 2>&1 ||
+        { failed+=("$name"); echo "oclgrind: FAIL: $name: PoCL could not run it" >&2; return; }
+    cmp -s "$image" "$image.pocl.bmp" ||
+        { failed+=("$name"); echo "oclgrind: FAIL: $name: image differs from PoCL's" >&2; return; }
     echo "ok $name"
 }
 
