@@ -9,6 +9,27 @@ function(raycaster_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# Runs `name`'s tests again on every implementation but the default one (which all the
+# tests run on), as "<implementation>.<suite>.<test>". Not in a sanitizer build: what it
+# checks is the kernels, which do not depend on how the host was instrumented, and the
+# other runtimes' own allocations would need suppressions of their own.
+include(${CMAKE_SOURCE_DIR}/cmake/opencl_implementations.cmake)
+function(raycaster_on_every_implementation name)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    return()
+  endif()
+  foreach(implementation IN LISTS RAYCASTER_OPENCL_IMPLEMENTATIONS)
+    if(NOT implementation STREQUAL "pocl")
+      gtest_discover_tests(${name} TEST_PREFIX "${implementation}."
+                           DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 300 LABELS ${implementation}
+                                      ENVIRONMENT "${RAYCASTER_OPENCL_ENV_${implementation}}"
+                                      ENVIRONMENT_MODIFICATION
+                                      "${RAYCASTER_OPENCL_SWITCH_${implementation}}")
+    endif()
+  endforeach()
+endfunction()
+
 raycaster_gtest(kernel_vs_reference_test kernel_vs_reference_test.cpp)
 raycaster_gtest(reference_test reference_test.cpp)
 raycaster_gtest(tile_binning_test tile_binning_test.cpp)
@@ -50,5 +71,14 @@ find_program(OCLGRIND_EXECUTABLE oclgrind)
 if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME oclgrind COMMAND bash ${CMAKE_SOURCE_DIR}/ci/oclgrind.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(oclgrind PROPERTIES TIMEOUT 300 ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
+endif()
+# The kernel against the reference, the hard cases, the tiled kernel against the
+# all-spheres one and the randomized scenes, on every implementation.
+foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test
+                    incremental_frames_test program_cache_test)
+  raycaster_on_every_implementation(${kernel_test})
+endforeach()
+if(TARGET tile_kernel_scenes_test)
+  raycaster_on_every_implementation(tile_kernel_scenes_test)
 endif()
 include(viewer/viewer_tests.cmake)

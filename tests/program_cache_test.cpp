@@ -120,7 +120,7 @@ TEST(ProgramCache, UnwritableOrDisabledKeepsNothing)
 Image renderAs4(const cl::Device& device, const fs::path& cache_folder)
 {
     RendererOptions options;
-    options.cache_folder = cache_folder;
+    options.cache_folder = cache_folder; // empty: no cache at all
     Renderer renderer(device, as4Scene(), options);
     Image image;
     renderer.render(97, 61, image);

@@ -21,9 +21,14 @@ fs::path cacheFolder(const EnvironmentLookup& environment)
     return {};
 }
 
+fs::path processCacheFolder()
+{
+    return cacheFolder([](const char* name) { return std::getenv(name); });
+}
+
 UsableCacheFolder usableCacheFolder()
 {
-    const fs::path folder = cacheFolder([](const char* name) { return std::getenv(name); });
+    const fs::path folder = processCacheFolder();
     if (folder.empty())
         return {};
     if (const auto problem = folderWriteProblem(folder))

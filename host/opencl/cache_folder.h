@@ -13,6 +13,9 @@ namespace rc {
 // The folder for `environment`, or an empty path when neither variable is set.
 std::filesystem::path cacheFolder(const EnvironmentLookup& environment);
 
+// cacheFolder() of this process's environment.
+std::filesystem::path processCacheFolder();
+
 // The folder for this process's environment, or nullopt, after writing `note` (one
 // line: which folder, why) when it cannot be written: the program then builds and tunes
 // without keeping anything.

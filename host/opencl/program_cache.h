@@ -17,7 +17,7 @@
 
 namespace rc {
 
-inline constexpr std::size_t kMaxCachedPrograms = 48;
+inline constexpr std::size_t kMaxCachedPrograms = 64;
 inline constexpr std::size_t kMaxProgramBytes = std::size_t(64) << 20;
 
 using ProgramBinary = std::vector<unsigned char>;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "host/image/image.h"
+#include "host/opencl/cache_folder.h"
 #include "host/opencl/device.h"
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
@@ -28,7 +29,8 @@ struct RendererOptions {
     TileSize tile_size = kDefaultTileSize;
     std::size_t constant_memory_limit = 0; // 0: the device's; tests simulate a small one
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
-    std::filesystem::path cache_folder{};  // where built programs are kept; empty: nowhere
+    // where built programs are kept (the user's cache folder by default); empty: nowhere
+    std::filesystem::path cache_folder = processCacheFolder();
 };
 
 // The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.

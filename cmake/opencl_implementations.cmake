@@ -1,0 +1,37 @@
+# The OpenCL implementations besides the system's default that the kernel tests also run
+# on, each registered through an ICD folder of its own (OCL_ICD_VENDORS names it for
+# those tests only), so that nothing changes any other program's default device:
+#   rusticl  Mesa's rusticl on llvmpipe (Debian mesa-opencl-icd, libclc-15); no fp64.
+#            It lists no device unless RUSTICL_ENABLE names a driver.
+#   intel    Intel's CPU runtime (PyPI opencl-rt, in the project's .venv: ci/setup-opencl-rt.sh)
+#   pocl     PoCL alone (Debian pocl-opencl-icd), for the benchmarks' side-by-side runs
+# Sets RAYCASTER_OPENCL_IMPLEMENTATIONS (names), RAYCASTER_OPENCL_ENV_<name> (the ICD
+# folder) and RAYCASTER_OPENCL_SWITCH_<name> (RUSTICL_ENABLE, set or unset).
+set(RAYCASTER_OPENCL_IMPLEMENTATIONS "")
+set(RAYCASTER_VENDOR_FOLDERS ${CMAKE_BINARY_DIR}/opencl-vendors)
+
+# `switch` is one ENVIRONMENT_MODIFICATION (gtest_discover_tests takes one value per
+# property): rusticl's driver choice, or its removal for the others.
+function(raycaster_opencl_implementation name library switch)
+  set(folder ${RAYCASTER_VENDOR_FOLDERS}/${name})
+  file(MAKE_DIRECTORY ${folder})
+  file(WRITE ${folder}/${name}.icd "${library}\n")
+  set(RAYCASTER_OPENCL_IMPLEMENTATIONS ${RAYCASTER_OPENCL_IMPLEMENTATIONS} ${name} PARENT_SCOPE)
+  set(RAYCASTER_OPENCL_ENV_${name} "OCL_ICD_VENDORS=${folder}" PARENT_SCOPE)
+  set(RAYCASTER_OPENCL_SWITCH_${name} "${switch}" PARENT_SCOPE)
+endfunction()
+
+find_library(RAYCASTER_POCL_LIBRARY NAMES libpocl.so.2)
+if(RAYCASTER_POCL_LIBRARY)
+  raycaster_opencl_implementation(pocl ${RAYCASTER_POCL_LIBRARY} RUSTICL_ENABLE=unset:)
+endif()
+find_library(RAYCASTER_RUSTICL_LIBRARY NAMES libRusticlOpenCL.so.1)
+if(RAYCASTER_RUSTICL_LIBRARY)
+  raycaster_opencl_implementation(rusticl ${RAYCASTER_RUSTICL_LIBRARY} RUSTICL_ENABLE=set:llvmpipe)
+endif()
+find_library(RAYCASTER_INTEL_OPENCL_LIBRARY NAMES libintelocl.so
+             PATHS ${CMAKE_SOURCE_DIR}/.venv/lib NO_DEFAULT_PATH)
+if(RAYCASTER_INTEL_OPENCL_LIBRARY)
+  raycaster_opencl_implementation(intel ${RAYCASTER_INTEL_OPENCL_LIBRARY} RUSTICL_ENABLE=unset:)
+endif()
+message(STATUS "OpenCL implementations for the kernel tests: ${RAYCASTER_OPENCL_IMPLEMENTATIONS}")
