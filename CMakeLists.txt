@@ -66,6 +66,8 @@ add_library(raycaster_host STATIC
   host/reference/reference.cpp
   host/render/conditioning.cpp
   host/render/frame_timer.cpp
+  host/render/lane_tuning.cpp
+  host/render/launch_cache.cpp
   host/render/renderer.cpp
   host/render/scene_layout.cpp
   host/scene/scene.cpp

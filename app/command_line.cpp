@@ -161,11 +161,15 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
         ->transform(oneOf(kTileModes))
         ->capture_default_str();
     app.add_option("--lanes", o.lanes,
-                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the device's "
-                   "preferred vector width")
+                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the count --tune measured "
+                   "fastest on this device, else 16 on a CPU and the preferred vector width "
+                   "on a GPU")
         ->transform(decimalMemberOf({0, 1, 2, 4, 8, 16},
-                                    "0 (the device's preferred width), 1, 2, 4, 8 or 16"))
+                                    "0 (measured, else a guess), 1, 2, 4, 8 or 16"))
         ->capture_default_str();
+    app.add_flag("--tune", o.tune,
+                 "first time every lane count on the device for this scene and size, and keep "
+                 "the fastest for later runs (in $XDG_CACHE_HOME/raycaster)");
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-d,--device", raw.device,

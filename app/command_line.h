@@ -26,7 +26,8 @@ struct CommandLine {
     std::optional<double> ksp;
     int frames = 1;
     Precision precision = Precision::Precise;
-    unsigned lanes = 0; // 0: the device's preferred vector width
+    unsigned lanes = 0; // 0: as measured by --tune (kept in the cache folder), else a guess
+    bool tune = false;  // time every lane count first and keep the fastest
     TileMode tiles = TileMode::Auto;
     DeviceRequest device;
     bool list_devices = false;

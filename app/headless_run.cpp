@@ -74,6 +74,17 @@ void logTiling(const TilingStats& t, std::ostream& log)
         log << "every sphere at every pixel (no tile lists)\n";
 }
 
+// "lanes: 16 (measured by --tune)", so a run says how it was launched.
+void logLanes(const Renderer& renderer, std::ostream& log)
+{
+    const char* source = "asked with --lanes";
+    if (renderer.laneSource() == LaneSource::Measured)
+        source = "measured by --tune";
+    else if (renderer.laneSource() == LaneSource::Guessed)
+        source = "a guess; --tune measures";
+    log << "raycaster: lanes: " << renderer.config().lanes << " (" << source << ")\n";
+}
+
 } // namespace
 
 void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& log)
@@ -89,6 +100,7 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
 
     const RenderDevice device = renderDeviceFor(options, setup, log);
     Renderer renderer(device.choice.device, setup.scene, device.renderer);
+    logLanes(renderer, log);
 
     Image image;
     FrameTimes times;

@@ -2,8 +2,10 @@
 
 #include "host/opencl/cache_folder.h"
 #include "host/render/conditioning.h"
+#include "host/render/lane_tuning.h"
 #include "host/scene/scene_file.h"
 
+#include <iomanip>
 #include <ostream>
 
 namespace rc {
@@ -31,6 +33,22 @@ RenderSetup renderSetupFor(const CommandLine& options)
     return setup;
 }
 
+namespace {
+
+void logTuning(const LaneTuning& tuning, unsigned asked_lanes, std::ostream& log)
+{
+    log << "raycaster: lane tuning:" << std::fixed << std::setprecision(2);
+    for (const LaneTiming& t : tuning.timings)
+        log << " " << t.lanes << " lanes " << t.median_ms << " ms;";
+    log << " chosen " << tuning.fastest << " (guess " << tuning.guess << "), in "
+        << tuning.seconds << " s"
+        << (tuning.stored ? "" : " (not kept: no usable cache folder)")
+        << (asked_lanes ? "; --lanes " + std::to_string(asked_lanes) + " overrides it" : "")
+        << std::endl;
+}
+
+} // namespace
+
 RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setup,
                              std::ostream& log)
 {
@@ -45,6 +63,9 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
     if (!cache.note.empty())
         log << "raycaster: " << cache.note << std::endl;
     d.renderer.cache_folder = cache.folder;
+    if (options.tune)
+        logTuning(tuneLanes(d.choice.device, setup.scene, setup.width, setup.height, d.renderer),
+                  options.lanes, log);
     return d;
 }
 

@@ -61,10 +61,10 @@ run_case() {
     cases=$((cases + 1))
     "$OCLGRIND" "${checks[@]}" --build-options "$BUILD_OPTIONS" \
         "$binary" --headless "$@" --output "$image" >/dev/null 2>"$log" || status=$?
-    # The raycaster's own lines are its device and, for a scene beyond float, a note; any
+    # The raycaster's own lines are its device, its lanes and, for a scene beyond float, a note; any
     # other line is Oclgrind's (a diagnostic, an API error, a fatal error).
     local foreign
-    foreign=$(grep -v -e '^raycaster: device: ' -e '^raycaster: note: ' -e '^$' "$log" || true)
+    foreign=$(grep -v -e '^raycaster: device: ' -e '^raycaster: note: ' -e '^raycaster: lanes: ' -e '^$' "$log" || true)
     if ((status != 0)) || [[ -n $foreign ]]; then
         failed+=("$name")
         echo "oclgrind: FAIL: $name (exit status $status): oclgrind ${checks[*]} --build-options $BUILD_OPTIONS raycaster --headless $*" >&2

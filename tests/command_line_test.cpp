@@ -175,7 +175,7 @@ TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
     expectUsageError("--headless --output a.bmp --lanes 010", {"--lanes", "010", "8 or 16"});
     expectUsageError("--headless --output a.bmp --lanes -1",
                      {"--lanes", "-1",
-                      "allowed: 0 (the device's preferred width), 1, 2, 4, 8 or "
+                      "allowed: 0 (measured, else a guess), 1, 2, 4, 8 or "
                       "16"});
     RC_REQUIRE_DEVICE(device);
     (void)device;
@@ -370,6 +370,33 @@ TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
     EXPECT_NE(at, std::string::npos) << noted.err;
     EXPECT_EQ(noted.err.find(note, at + 1), std::string::npos) << "noted more than once";
     EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / "b.bmp"));
+}
+
+// --tune times every lane count and keeps the choice; the next run says it launches
+// with it, and --lanes still overrides it.
+TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
+{
+    const std::string env = "XDG_CACHE_HOME='" + (folder_ / "cache").string() + "'";
+    const Outcome before = run("--headless --width 32 --height 24 --output a.bmp", env);
+    ASSERT_EQ(before.status, 0) << before.err;
+    EXPECT_NE(before.err.find("(a guess; --tune measures)"), std::string::npos) << before.err;
+
+    const Outcome tuned = run("--headless --tune --width 32 --height 24 --output b.bmp", env);
+    ASSERT_EQ(tuned.status, 0) << tuned.err;
+    for (const char* lanes : {" 1 lanes ", " 2 lanes ", " 4 lanes ", " 8 lanes ", " 16 lanes "})
+        EXPECT_NE(tuned.err.find(lanes), std::string::npos) << lanes << "\n" << tuned.err;
+    const auto chosen_at = tuned.err.find(" chosen ");
+    ASSERT_NE(chosen_at, std::string::npos) << tuned.err;
+    const unsigned chosen = unsigned(std::stoul(tuned.err.substr(chosen_at + 8)));
+    const std::string measured = "lanes: " + std::to_string(chosen) + " (measured by --tune)";
+    EXPECT_NE(tuned.err.find(measured), std::string::npos) << tuned.err;
+
+    const Outcome after = run("--headless --width 32 --height 24 --output c.bmp", env);
+    EXPECT_NE(after.err.find(measured), std::string::npos) << after.err;
+    const Outcome asked = run("--headless --lanes 2 --width 32 --height 24 --output d.bmp", env);
+    EXPECT_NE(asked.err.find("lanes: 2 (asked with --lanes)"), std::string::npos) << asked.err;
+    for (const char* image : {"b.bmp", "c.bmp", "d.bmp"})
+        EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / image)) << image;
 }
 
 TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)

@@ -26,21 +26,35 @@ std::string arithmeticName(KernelArithmetic a)
     return "float";
 }
 
-namespace {
-
 bool isSupportedLaneCount(unsigned lanes)
 {
     return lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8 || lanes == 16;
 }
 
-// The largest supported lane count not above `preferred`.
-unsigned laneCountFor(cl_uint preferred)
+namespace {
+
+// The largest supported lane count not above `width`.
+unsigned laneCountFor(cl_uint width)
 {
     unsigned lanes = 1;
-    while (lanes * 2 <= preferred && lanes * 2 <= kMaxLanes)
+    while (lanes * 2 <= width && lanes * 2 <= kMaxLanes)
         lanes *= 2;
     return lanes;
 }
+
+} // namespace
+
+unsigned startingLaneGuess(const cl::Device& device, KernelArithmetic arithmetic)
+{
+    if (device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU) {
+        const bool fp64 = arithmetic == KernelArithmetic::Double;
+        return laneCountFor(fp64 ? device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE>()
+                                 : device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>());
+    }
+    return kCpuLaneGuess;
+}
+
+namespace {
 
 // Bytes of the camera block, the spheres and the lights in the kernels' layout.
 struct SceneBytes {
@@ -78,13 +92,8 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
                              " does not have it");
     ProgramConfig c;
     c.arithmetic = arithmetic;
-    if (lanes == 0) {
-        // GPUs report 1 and are fastest scalar; CPUs report their SIMD width.
-        const cl_uint preferred = arithmetic == KernelArithmetic::Double
-                                      ? device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE>()
-                                      : device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>();
-        lanes = laneCountFor(preferred);
-    }
+    if (lanes == 0)
+        lanes = startingLaneGuess(device, arithmetic);
     if (!isSupportedLaneCount(lanes))
         throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
     c.lanes = lanes;

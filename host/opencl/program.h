@@ -27,12 +27,21 @@ struct ProgramConfig {
 };
 
 inline constexpr unsigned kMaxLanes = 16;
+// Every CPU runtime measured (PoCL, Intel's, rusticl on llvmpipe) is fastest at 16 lanes,
+// though Intel's and rusticl report a preferred float width of 1 (docs/performance.md).
+inline constexpr unsigned kCpuLaneGuess = 16;
+
+bool isSupportedLaneCount(unsigned lanes);
+
+// The lane count to use before any is measured: a GPU's preferred vector width (1 on
+// those seen: scalar work-items), kCpuLaneGuess on a CPU device.
+unsigned startingLaneGuess(const cl::Device& device, KernelArithmetic arithmetic);
 inline constexpr unsigned kMaxUnrolledSpheres = 8;
 
 // What a program is asked for; the rest comes from the scene and the device.
 struct ProgramRequest {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
-    unsigned lanes = 0;                    // 0: the device's preferred vector width
+    unsigned lanes = 0;                    // 0: startingLaneGuess()
     std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
 };
 

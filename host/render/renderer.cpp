@@ -1,6 +1,7 @@
 #include "host/render/renderer.h"
 
 #include "host/errors.h"
+#include "host/render/launch_cache.h"
 #include "host/render/scene_layout.h"
 
 #include <algorithm>
@@ -83,6 +84,12 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     validateTileSize(options.tile_size);
     config_ = configureProgram(scene, device,
                                {options.arithmetic, options.lanes, options.constant_memory_limit});
+    if (options.lanes == 0) {
+        const auto measured =
+            LaunchCache(options.cache_folder).lanes(LaunchCache::keyFor(device, config_));
+        lane_source_ = measured ? LaneSource::Measured : LaneSource::Guessed;
+        config_.lanes = measured.value_or(config_.lanes);
+    }
     program_ = buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);

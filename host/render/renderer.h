@@ -24,7 +24,7 @@ inline constexpr TileSize kDefaultTileSize{16, 16};
 
 struct RendererOptions {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
-    unsigned lanes = 0; // 0: the device's preferred float vector width
+    unsigned lanes = 0; // 0: measured (LaunchCache) where tuned, else startingLaneGuess()
     TileMode tiles = TileMode::Auto;
     TileSize tile_size = kDefaultTileSize;
     std::size_t constant_memory_limit = 0; // 0: the device's; tests simulate a small one
@@ -42,6 +42,13 @@ struct TilingStats {
     double binning_ms = 0; // host time of the last binning
     std::size_t tiles = 0;
     double mean_list_per_pixel = 0; // spheres a pixel tests, averaged (the all-spheres loop: N)
+};
+
+// Where the lane count of a renderer came from.
+enum class LaneSource {
+    Asked,    // RendererOptions::lanes
+    Measured, // the launch cache: lane tuning timed it on this device
+    Guessed,  // startingLaneGuess(), nothing measured yet
 };
 
 class Renderer {
@@ -66,6 +73,7 @@ public:
     PixelRect renderChanges(int width, int height, Image& out);
 
     const ProgramConfig& config() const { return config_; }
+    LaneSource laneSource() const { return lane_source_; }
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
 
@@ -91,6 +99,7 @@ private:
     cl::CommandQueue queue_;
     RendererOptions options_;
     ProgramConfig config_;
+    LaneSource lane_source_ = LaneSource::Asked;
     cl::Program program_;
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists

@@ -1,0 +1,74 @@
+#include "host/render/launch_cache.h"
+
+#include "host/opencl/stable_hash.h"
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace rc {
+
+namespace {
+constexpr const char* kLanesWord = "lanes";
+}
+
+LaunchCache::LaunchCache(fs::path folder) : folder_(folder.empty() ? fs::path() : folder / "launch")
+{
+}
+
+std::string LaunchCache::keyFor(const cl::Device& device, const ProgramConfig& config)
+{
+    ProgramConfig any_lanes = config;
+    any_lanes.lanes = 0;
+    return programCacheKey(device, buildOptions(any_lanes));
+}
+
+fs::path LaunchCache::entryPath(const std::string& key) const
+{
+    std::ostringstream name;
+    name << std::hex << std::setw(16) << std::setfill('0') << stableHash(key) << ".txt";
+    return folder_ / name.str();
+}
+
+std::optional<unsigned> LaunchCache::lanes(const std::string& key) const
+{
+    if (folder_.empty())
+        return std::nullopt;
+    std::ifstream in(entryPath(key));
+    std::string stored_key, word;
+    unsigned lanes = 0;
+    if (!std::getline(in, stored_key) || stored_key != key || !(in >> word >> lanes) ||
+        word != kLanesWord || !isSupportedLaneCount(lanes))
+        return std::nullopt;
+    return lanes;
+}
+
+bool LaunchCache::store(const std::string& key, unsigned lanes) const
+{
+    if (folder_.empty())
+        return false;
+    std::error_code error;
+    fs::create_directories(folder_, error);
+    if (error)
+        return false;
+    const fs::path entry = entryPath(key);
+    const fs::path partial = entry.string() + ".partial-" + std::to_string(::getpid());
+    {
+        std::ofstream out(partial, std::ios::trunc);
+        out << key << '\n' << kLanesWord << ' ' << lanes << '\n';
+        if (!out.flush()) {
+            out.close();
+            fs::remove(partial, error);
+            return false;
+        }
+    }
+    fs::rename(partial, entry, error);
+    if (error)
+        fs::remove(partial, error);
+    return !error;
+}
+
+} // namespace rc

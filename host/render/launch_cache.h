@@ -1,0 +1,33 @@
+// Measured lane counts kept on disk, one file per device, driver and kernel build (the
+// build options without RC_LANES), beside the built programs: <cache folder>/launch.
+// Each file holds its key, so a hash collision is a miss. Written to a temporary name and
+// renamed, like the program cache.
+#pragma once
+
+#include "host/opencl/opencl.h"
+#include "host/opencl/program.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace rc {
+
+class LaunchCache {
+public:
+    LaunchCache() = default; // keeps nothing
+    explicit LaunchCache(std::filesystem::path folder);
+
+    // The key of `config` on `device`, whatever its lanes.
+    static std::string keyFor(const cl::Device& device, const ProgramConfig& config);
+
+    std::optional<unsigned> lanes(const std::string& key) const;
+    bool store(const std::string& key, unsigned lanes) const;
+
+private:
+    std::filesystem::path entryPath(const std::string& key) const;
+
+    std::filesystem::path folder_; // empty: keeps nothing
+};
+
+} // namespace rc
