@@ -45,7 +45,8 @@ raycaster_gtest(program_cache_test program_cache_test.cpp)
 raycaster_gtest(lane_tuning_test lane_tuning_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)
 target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>"
-                                                     RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                                     RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           RAYCASTER_OPENCL_VENDOR_FOLDERS="${RAYCASTER_VENDOR_FOLDERS}")
 add_dependencies(command_line_test raycaster)
 raycaster_gtest(scene_file_test scene_file_test.cpp)
 target_compile_definitions(scene_file_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

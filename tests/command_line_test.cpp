@@ -399,6 +399,34 @@ TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
         EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / image)) << image;
 }
 
+// With every implementation registered, PoCL listed last, the default is still PoCL's
+// CPU device, and the log says which device it took.
+TEST_F(RaycasterProgram, DefaultCpuDeviceIsTheFastestPlatformsNotTheFirst)
+{
+    const fs::path vendors = folder_ / "all-vendors";
+    fs::create_directories(vendors);
+    std::vector<std::string> names;
+    for (const auto& implementation : fs::directory_iterator(RAYCASTER_OPENCL_VENDOR_FOLDERS))
+        for (const auto& icd : fs::directory_iterator(implementation.path())) {
+            names.push_back(icd.path().stem().string());
+            // "z-" puts PoCL last in the loader's (alphabetical) order
+            const std::string order = names.back() == "pocl" ? "z-" : "a-";
+            fs::copy_file(icd.path(), vendors / (order + icd.path().filename().string()));
+        }
+    if (names.size() < 2 || std::find(names.begin(), names.end(), "pocl") == names.end())
+        GTEST_SKIP() << "needs PoCL and another implementation";
+    const std::string env =
+        "OCL_ICD_VENDORS='" + vendors.string() + "' RUSTICL_ENABLE=llvmpipe";
+    const Outcome listed = run("--list-devices", env);
+    ASSERT_EQ(listed.status, 0) << listed.err;
+    EXPECT_EQ(listed.out.find("platform 0: Portable Computing Language"), std::string::npos)
+        << "PoCL is listed first, so the test would not tell:\n" << listed.out;
+    const Outcome o = run("--headless --width 4 --height 4 --output a.bmp", env);
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("(Portable Computing Language), CPU, platform"), std::string::npos)
+        << o.err;
+}
+
 TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
 {
     const std::string env = onlyPocl();

@@ -26,6 +26,16 @@ TEST(DeviceMessages, NoDeviceNamesTheTypeAskedForAndEveryPlatform)
               "Language (see --list-devices)");
 }
 
+// The default CPU device comes from the platform measured fastest, whatever the loader's
+// order: PoCL, then Intel's runtime, then any other, then rusticl and Clover.
+TEST(DefaultDevice, CpuPlatformsRankAsMeasured)
+{
+    EXPECT_LT(cpuPlatformRank(kPocl), cpuPlatformRank("Intel(R) OpenCL"));
+    EXPECT_LT(cpuPlatformRank("Intel(R) OpenCL"), cpuPlatformRank("Some Vendor's OpenCL"));
+    EXPECT_LT(cpuPlatformRank("Some Vendor's OpenCL"), cpuPlatformRank("rusticl"));
+    EXPECT_LT(cpuPlatformRank("rusticl"), cpuPlatformRank("Clover"));
+}
+
 TEST(DeviceMessages, NoDeviceOnAPlatformNamesIt)
 {
     EXPECT_EQ(noDeviceOnPlatformMessage(DeviceKind::Default, 0, kPocl),

@@ -4,6 +4,7 @@
 #include "host/opencl/pocl_cache.h"
 
 #include <algorithm>
+#include <iterator>
 #include <sstream>
 
 namespace rc {
@@ -82,6 +83,23 @@ std::optional<DeviceChoice> firstOfType(const std::vector<cl::Platform>& platfor
     return std::nullopt;
 }
 
+// The CPU device of the platform expected fastest (cpuPlatformRank), the first such
+// platform on a tie.
+std::optional<DeviceChoice> fastestCpu(const std::vector<cl::Platform>& platforms)
+{
+    std::optional<DeviceChoice> best;
+    unsigned best_rank = 0;
+    for (unsigned p = 0; p < platforms.size(); ++p) {
+        auto devices = devicesOf(platforms[p], CL_DEVICE_TYPE_CPU);
+        const std::string name = platforms[p].getInfo<CL_PLATFORM_NAME>();
+        if (!devices.empty() && (!best || cpuPlatformRank(name) < best_rank)) {
+            best = DeviceChoice{devices.front(), p, 0, name};
+            best_rank = cpuPlatformRank(name);
+        }
+    }
+    return best;
+}
+
 std::string platformsHint()
 {
     return "no OpenCL platform found (install an ICD such as pocl-opencl-icd, or check "
@@ -130,7 +148,7 @@ DeviceChoice selectDevice(const DeviceRequest& request)
     if (request.kind == DeviceKind::Default) {
         choice = firstOfType(platforms, CL_DEVICE_TYPE_GPU);
         if (!choice)
-            choice = firstOfType(platforms, CL_DEVICE_TYPE_CPU);
+            choice = fastestCpu(platforms);
     } else {
         choice = firstOfType(platforms, clTypeFor(request.kind));
     }
@@ -141,6 +159,19 @@ DeviceChoice selectDevice(const DeviceRequest& request)
         throw RuntimeFailure(withPoclCacheProblem(noDeviceMessage(request.kind, names), names));
     }
     return *choice;
+}
+
+unsigned cpuPlatformRank(const std::string& platform_name)
+{
+    const auto named = [&](const char* part) { return platform_name.find(part) != std::string::npos; };
+    const unsigned fast = unsigned(std::size(kFastCpuPlatforms));
+    for (unsigned rank = 0; rank < fast; ++rank)
+        if (named(kFastCpuPlatforms[rank]))
+            return rank;
+    for (unsigned rank = 0; rank < std::size(kSlowCpuPlatforms); ++rank)
+        if (named(kSlowCpuPlatforms[rank]))
+            return fast + 1 + rank;
+    return fast; // unknown: after the measured fast ones, before the measured slow ones
 }
 
 std::string noDeviceMessage(DeviceKind kind, const std::vector<std::string>& platform_names)

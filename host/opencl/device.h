@@ -10,7 +10,7 @@
 namespace rc {
 
 enum class DeviceKind {
-    Default, // the first GPU, else the first CPU device
+    Default, // the first GPU, else the CPU device expected fastest (cpuPlatformRank)
     Cpu,
     Gpu,
     All, // the first device of any type
@@ -32,6 +32,17 @@ struct DeviceChoice {
 
 // All platforms; an empty list (not an error) when the ICD loader finds none.
 std::vector<cl::Platform> findPlatforms();
+
+// CPU platforms by the AS4 frame they gave at 3840x2160 on the 2-core CI machine, fastest
+// first (docs/performance.md): PoCL 18 ms, Intel's runtime 31 ms, rusticl on llvmpipe
+// 240 ms. Matched as parts of CL_PLATFORM_NAME; a platform in neither list ranks after
+// the first and before the second.
+inline constexpr const char* kFastCpuPlatforms[] = {"Portable Computing Language",
+                                                    "Intel(R) OpenCL"};
+inline constexpr const char* kSlowCpuPlatforms[] = {"rusticl", "Clover"};
+
+// The rank of a platform for the default CPU device: lower is expected faster.
+unsigned cpuPlatformRank(const std::string& platform_name);
 
 // Throws RuntimeFailure with a one-line reason when nothing matches.
 DeviceChoice selectDevice(const DeviceRequest& request);
