@@ -93,3 +93,15 @@ endif()
 
 add_executable(fp32_peak fp32_peak.cpp)
 target_link_libraries(fp32_peak PRIVATE raycaster_host benchmark::benchmark)
+
+# The AS4 frame on every registered implementation at every lane count, and the cost of
+# --tune there (issue 10; ci/bench-implementations.sh registers them all for one run).
+add_executable(implementations_bench implementations_bench.cpp)
+target_link_libraries(implementations_bench PRIVATE raycaster_host benchmark::benchmark)
+if(RAYCASTER_BUILD_TESTS)
+  add_test(NAME implementations_bench_smoke
+           COMMAND implementations_bench --benchmark_filter=^frame/.*/default/512x512
+                   --benchmark_min_time=0.01)
+  set_tests_properties(implementations_bench_smoke PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "frame/pocl/default/512x512")
+endif()

@@ -1,0 +1,120 @@
+// The AS4 frame on every OpenCL implementation registered, at every lane count and with
+// the default (the starting guess, nothing tuned), and what --tune costs there. Each
+// benchmark's time is one frame, kernel plus read-back. Register every implementation for
+// one run with ci/bench-implementations.sh, which writes docs/implementations.json.
+//
+// Names: frame/<implementation>/<lanes: default|1|2|4|8|16>/<size>,
+//        tune/<implementation>/<size> (one tuning run each: builds from an empty program
+//        cache, the drivers' own caches as they are, then 6 frames per count).
+#include "host/opencl/device.h"
+#include "host/render/lane_tuning.h"
+#include "host/render/renderer.h"
+#include "host/scene/scene.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+namespace rc::bench {
+namespace {
+
+struct Size {
+    int width, height;
+    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
+};
+
+const Size kSizes[] = {{512, 512}, {3840, 2160}};
+const unsigned kLaneCounts[] = {0, 1, 2, 4, 8, 16};
+
+// "pocl", "intel", "rusticl", or the platform's name.
+std::string implementationName(const std::string& platform_name)
+{
+    if (platform_name.find("Portable Computing Language") != std::string::npos)
+        return "pocl";
+    if (platform_name.find("Intel(R) OpenCL") != std::string::npos)
+        return "intel";
+    if (platform_name.find("rusticl") != std::string::npos)
+        return "rusticl";
+    return platform_name;
+}
+
+void frame(benchmark::State& state, const std::shared_ptr<Renderer>& renderer, Size size)
+{
+    Image image;
+    renderer->render(size.width, size.height, image); // warm-up: allocation, first launch
+    for (auto _ : state) {
+        renderer->render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    state.counters["lanes"] = renderer->config().lanes;
+}
+
+void tune(benchmark::State& state, const cl::Device& device, Size size)
+{
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("raycaster-tune-bench-" + std::to_string(::getpid()));
+    unsigned chosen = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::filesystem::remove_all(folder);
+        RendererOptions options;
+        options.cache_folder = folder;
+        state.ResumeTiming();
+        chosen = tuneLanes(device, as4Scene(), size.width, size.height, options).fastest;
+    }
+    std::filesystem::remove_all(folder);
+    state.counters["lanes"] = chosen;
+}
+
+void registerDevice(const cl::Device& device, const std::string& implementation)
+{
+    for (const unsigned lanes : kLaneCounts) {
+        RendererOptions options;
+        options.lanes = lanes;
+        options.cache_folder.clear(); // the default is the guess, whatever was tuned here
+        auto renderer = std::make_shared<Renderer>(device, as4Scene(), options);
+        const std::string lane_name = lanes == 0 ? "default" : std::to_string(lanes);
+        for (const Size& s : kSizes)
+            benchmark::RegisterBenchmark(
+                ("frame/" + implementation + "/" + lane_name + "/" + s.name()).c_str(),
+                [renderer, s](benchmark::State& st) { frame(st, renderer, s); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+    }
+    const Size big = kSizes[1];
+    benchmark::RegisterBenchmark(("tune/" + implementation + "/" + big.name()).c_str(),
+                                 [device, big](benchmark::State& st) { tune(st, device, big); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
+}
+
+void registerAll()
+{
+    const auto platforms = findPlatforms();
+    for (const auto& platform : platforms) {
+        std::vector<cl::Device> devices;
+        try {
+            platform.getDevices(CL_DEVICE_TYPE_ALL, &devices);
+        } catch (const cl::Error&) {
+            continue; // a platform with no device (rusticl without RUSTICL_ENABLE, Clover)
+        }
+        const std::string name = implementationName(platform.getInfo<CL_PLATFORM_NAME>());
+        for (unsigned d = 0; d < devices.size(); ++d)
+            registerDevice(devices[d], devices.size() == 1 ? name : name + std::to_string(d));
+    }
+}
+
+} // namespace
+} // namespace rc::bench
+
+int main(int argc, char** argv)
+{
+    benchmark::Initialize(&argc, argv);
+    rc::bench::registerAll();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+}
