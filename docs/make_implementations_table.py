@@ -20,8 +20,9 @@ def main(path):
     with open(path) as f:
         runs = medians(json.load(f)["benchmarks"])
     implementations = sorted({n.split("/")[1] for n in runs if n.startswith("frame/")})
-    print("| implementation | size | default (lanes) | fastest (lanes) | default / fastest |")
-    print("| --- | --- | --- | --- | --- |")
+    print("| implementation | size | default (lanes) | fastest count (lanes) | default / fastest"
+          " | 1 lane (the old default on Intel and rusticl) |")
+    print("| --- | --- | --- | --- | --- | --- |")
     for impl in implementations:
         for size in ("512x512", "3840x2160"):
             default = runs.get(f"frame/{impl}/default/{size}")
@@ -30,8 +31,10 @@ def main(path):
             if not default or not counts:
                 continue
             best = min(counts)
+            scalar = runs.get(f"frame/{impl}/1/{size}", (float("nan"), 1))
             print(f"| {impl} | {size} | {default[0]:.2f} ms ({default[1]}) | "
-                  f"{best[0]:.2f} ms ({best[1]}) | {default[0] / best[0]:.2f} |")
+                  f"{best[0]:.2f} ms ({best[1]}) | {default[0] / best[0]:.2f} | "
+                  f"{scalar[0]:.2f} ms |")
     print()
     print("| implementation | --tune at 3840x2160 (empty program cache) | lanes chosen |")
     print("| --- | --- | --- |")

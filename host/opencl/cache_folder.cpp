@@ -1,6 +1,8 @@
 #include "host/opencl/cache_folder.h"
 
 #include <cstdlib>
+#include <fstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -36,6 +38,31 @@ UsableCacheFolder usableCacheFolder()
                 "note: cache folder \"" + folder.string() + "\" is not writable (" + *problem +
                     "); kernels are built, and launch shapes chosen, afresh each run"};
     return {folder, ""};
+}
+
+bool writeCacheEntry(const fs::path& entry, std::initializer_list<std::string_view> parts)
+{
+    std::error_code error;
+    fs::create_directories(entry.parent_path(), error);
+    if (error)
+        return false;
+    const fs::path partial = entry.string() + kPartialEntryMark + std::to_string(::getpid());
+    {
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+        for (const std::string_view part : parts)
+            out.write(part.data(), std::streamsize(part.size()));
+        if (!out.flush()) {
+            out.close();
+            fs::remove(partial, error);
+            return false;
+        }
+    }
+    fs::rename(partial, entry, error);
+    if (error) {
+        fs::remove(partial, error);
+        return false;
+    }
+    return true;
 }
 
 } // namespace rc

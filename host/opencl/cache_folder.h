@@ -5,8 +5,10 @@
 #include "host/opencl/pocl_cache.h"
 
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace rc {
 
@@ -24,5 +26,15 @@ struct UsableCacheFolder {
     std::string note;             // why nothing is kept, when a folder was named but is unusable
 };
 UsableCacheFolder usableCacheFolder();
+
+// What a cache file's temporary name holds before the process id: a file so named and
+// older than an hour belongs to a run killed while writing it.
+inline constexpr const char* kPartialEntryMark = ".partial-";
+
+// Writes `parts` one after the other into `entry`, in `entry`'s folder (made if needed),
+// under a temporary name renamed into place, so no reader ever sees part of it. False,
+// with nothing left behind, where it cannot.
+bool writeCacheEntry(const std::filesystem::path& entry,
+                     std::initializer_list<std::string_view> parts);
 
 } // namespace rc

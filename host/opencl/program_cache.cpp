@@ -1,5 +1,6 @@
 #include "host/opencl/program_cache.h"
 
+#include "host/opencl/cache_folder.h"
 #include "host/opencl/stable_hash.h"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -19,7 +19,6 @@ namespace {
 
 constexpr const char* kEntrySuffix = ".clbin";
 constexpr const char* kMagic = "raycaster-program-1\n";
-constexpr const char* kPartialMark = ".partial-";
 // A partial file this old belongs to a run that was killed while writing it.
 constexpr std::chrono::hours kAbandonedPartialAge{1};
 
@@ -85,27 +84,9 @@ bool ProgramCache::store(const std::string& key, const ProgramBinary& binary) co
 {
     if (!enabled() || binary.empty() || binary.size() > kMaxProgramBytes)
         return false;
-    std::error_code error;
-    fs::create_directories(folder_, error);
-    if (error)
+    const std::string_view bytes(reinterpret_cast<const char*>(binary.data()), binary.size());
+    if (!writeCacheEntry(entryPath(key), {entryHeader(key, bytes), bytes}))
         return false;
-    const fs::path entry = entryPath(key);
-    const fs::path partial = entry.string() + kPartialMark + std::to_string(::getpid());
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out << entryHeader(key, {reinterpret_cast<const char*>(binary.data()), binary.size()});
-        out.write(reinterpret_cast<const char*>(binary.data()), std::streamsize(binary.size()));
-        if (!out.flush()) {
-            out.close();
-            fs::remove(partial, error);
-            return false;
-        }
-    }
-    fs::rename(partial, entry, error);
-    if (error) {
-        fs::remove(partial, error);
-        return false;
-    }
     evictOldest();
     return true;
 }
@@ -119,7 +100,7 @@ void ProgramCache::evictOldest() const
         const auto written = file.last_write_time(error);
         if (file.path().extension() == kEntrySuffix)
             entries.emplace_back(written, file.path());
-        else if (file.path().filename().string().find(kPartialMark) != std::string::npos &&
+        else if (file.path().filename().string().find(kPartialEntryMark) != std::string::npos &&
                  now - written > kAbandonedPartialAge)
             fs::remove(file.path(), error);
     }

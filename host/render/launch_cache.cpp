@@ -1,11 +1,11 @@
 #include "host/render/launch_cache.h"
 
+#include "host/opencl/cache_folder.h"
 #include "host/opencl/stable_hash.h"
 
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -50,25 +50,8 @@ bool LaunchCache::store(const std::string& key, unsigned lanes) const
 {
     if (folder_.empty())
         return false;
-    std::error_code error;
-    fs::create_directories(folder_, error);
-    if (error)
-        return false;
-    const fs::path entry = entryPath(key);
-    const fs::path partial = entry.string() + ".partial-" + std::to_string(::getpid());
-    {
-        std::ofstream out(partial, std::ios::trunc);
-        out << key << '\n' << kLanesWord << ' ' << lanes << '\n';
-        if (!out.flush()) {
-            out.close();
-            fs::remove(partial, error);
-            return false;
-        }
-    }
-    fs::rename(partial, entry, error);
-    if (error)
-        fs::remove(partial, error);
-    return !error;
+    const std::string text = key + '\n' + kLanesWord + ' ' + std::to_string(lanes) + '\n';
+    return writeCacheEntry(entryPath(key), {text});
 }
 
 } // namespace rc
