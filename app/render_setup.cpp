@@ -54,8 +54,11 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
 {
     RenderDevice d{selectDevice(options.device), {}};
     log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
+    // A headless frame renders sphere 1's exponent as given; the viewer's drags can raise it.
+    const FirstSphereExponent first =
+        options.headless ? FirstSphereExponent::AsGiven : FirstSphereExponent::Draggable;
     const ArithmeticChoice arithmetic = chooseArithmetic(
-        options.precision, setup.scene, setup.width, setup.height, d.choice.device);
+        options.precision, setup.scene, setup.width, setup.height, first, d.choice.device);
     if (!arithmetic.note.empty())
         log << "raycaster: " << arithmetic.note << std::endl;
     d.renderer = {arithmetic.arithmetic, options.lanes, options.tiles};

@@ -69,13 +69,16 @@ TEST_P(HardCase, DefaultModeMatchesDoubleReference)
     RC_REQUIRE_DEVICE(device);
     const SceneFile f = hardScene(GetParam());
     const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
-    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, f.scene, w, h, device);
+    // What a headless run picks: sphere 1's exponent as the file gives it.
+    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, f.scene, w, h,
+                                                     FirstSphereExponent::AsGiven, device);
     const Outcome o = renderAndCompare(device, f, choice.arithmetic);
     std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << "): " << o
               << "\n";
     // Without fp64 a scene beyond float has no better path yet (float-float is to come):
     // say so, with the figures, rather than pass or fail it.
-    if (o.share_off > kMaxShareOff && assessFloatConditioning(f.scene, w, h).beyond_float &&
+    if (o.share_off > kMaxShareOff &&
+        assessFloatConditioning(f.scene, w, h, FirstSphereExponent::AsGiven).beyond_float &&
         !deviceSupportsDouble(device))
         GTEST_SKIP() << GetParam() << " is beyond float and " << device.getInfo<CL_DEVICE_NAME>()
                      << " has no fp64 (float-float is not built yet): " << o;
@@ -92,7 +95,8 @@ TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
     for (const char* name : kScenes) {
         const SceneFile f = hardScene(name);
         const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
-        const FloatConditioning c = assessFloatConditioning(f.scene, w, h);
+        const FloatConditioning c =
+            assessFloatConditioning(f.scene, w, h, FirstSphereExponent::AsGiven);
         const Outcome plain = renderAndCompare(device, f, KernelArithmetic::Float);
         std::cout << "  " << name << ": beyond float " << c.beyond_float << " (normal "
                   << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
@@ -109,7 +113,43 @@ TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
 
 TEST(HardCaseConditioning, As4SceneStaysInFloat)
 {
-    EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160).beyond_float);
+    for (const auto first : {FirstSphereExponent::AsGiven, FirstSphereExponent::Draggable})
+        EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160, first).beyond_float);
+}
+
+// A headless frame renders sphere 1's exponent as given, so it is judged by that one;
+// the viewer judges it by the highest a drag can reach. Moving sphere 1 (exponent 1) away
+// grows only the normal's error, so there is a distance where the drag's exponent needs
+// fp64 and the frame's own does not, and float renders that frame right.
+TEST(HardCaseConditioning, HeadlessJudgesSphereOneByTheExponentItRenders)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr int kSize = 256;
+    constexpr double kStep = 1.25;
+    Scene scene = as4Scene();
+    scene.spheres[0].material.ksp = 1;
+    const Vec3 start = scene.spheres[0].center;
+    bool found = false;
+    for (double scale = 1; scale < 1e6 && !found; scale *= kStep) {
+        scene.spheres[0].center = scale * start;
+        found = assessFloatConditioning(scene, kSize, kSize, FirstSphereExponent::Draggable)
+                    .beyond_float;
+    }
+    ASSERT_TRUE(found) << "no distance makes the drag's exponent need fp64";
+    EXPECT_FALSE(
+        assessFloatConditioning(scene, kSize, kSize, FirstSphereExponent::AsGiven).beyond_float);
+    const auto headless = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                           FirstSphereExponent::AsGiven, device);
+    EXPECT_EQ(headless.arithmetic, KernelArithmetic::Float);
+    if (deviceSupportsDouble(device))
+        EXPECT_EQ(chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                   FirstSphereExponent::Draggable, device)
+                      .arithmetic,
+                  KernelArithmetic::Double);
+    Image image;
+    Renderer(device, scene, {KernelArithmetic::Float, 0}).render(kSize, kSize, image);
+    const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
+    EXPECT_LE(double(cmp.beyond.size()) / (kSize * kSize), kMaxShareOff) << cmp.max_delta;
 }
 
 // Discrimination: the textbook quadratic in float (fast mode) fails the far spheres.

@@ -26,8 +26,6 @@ constexpr double kRoundings = 4;
 constexpr double kNormalErrorLimit = 2e-3;
 constexpr double kSilhouetteErrorLimit = 0.1; // pixels
 constexpr double kClearanceErrorLimit = 0.05;
-// The viewer lets a drag take sphere 1's exponent this high.
-constexpr double kDraggableKsp = 1000;
 
 double angularPixelSize(const Camera& c, int width, int height)
 {
@@ -53,7 +51,8 @@ std::string estimateText(double estimate)
 
 } // namespace
 
-FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height)
+FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
+                                          FirstSphereExponent first)
 {
     FloatConditioning worst;
     const Vec3 e = scene.camera.eye;
@@ -64,7 +63,8 @@ FloatConditioning assessFloatConditioning(const Scene& scene, int width, int hei
         const double distance = length(e - s.center);
         const double scale = std::max({length(e), length(s.center), distance});
         const double position_error = kFloatEpsilon * kRoundings * scale;
-        const double ksp = k == 0 ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
+        const bool draggable = k == 0 && first == FirstSphereExponent::Draggable;
+        const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
         const double normal_error = position_error / s.radius * (1 + std::sqrt(ksp));
         const double silhouette_distance =
             distance > s.radius ? std::sqrt(distance * distance - s.radius * s.radius) : distance;
@@ -85,7 +85,7 @@ FloatConditioning assessFloatConditioning(const Scene& scene, int width, int hei
 }
 
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
-                                  const cl::Device& device)
+                                  FirstSphereExponent first, const cl::Device& device)
 {
     const bool has_double = deviceSupportsDouble(device);
     switch (requested) {
@@ -99,7 +99,7 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
     case Precision::Precise:
         break;
     }
-    const FloatConditioning c = assessFloatConditioning(scene, width, height);
+    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
     if (!c.beyond_float)
         return {KernelArithmetic::Float, {}};
     std::ostringstream why;

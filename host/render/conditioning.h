@@ -22,7 +22,18 @@ struct FloatConditioning {
     bool beyond_float = false;
 };
 
-FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height);
+// Which exponent sphere 1 is judged with: the one it has (a headless frame renders just
+// that), or the highest a drag in the viewer can give it (kDraggableKsp).
+enum class FirstSphereExponent {
+    AsGiven,
+    Draggable,
+};
+
+// The viewer lets a drag take sphere 1's exponent this high.
+inline constexpr double kDraggableKsp = 1000;
+
+FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
+                                          FirstSphereExponent first);
 
 struct ArithmeticChoice {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
@@ -33,6 +44,6 @@ struct ArithmeticChoice {
 // RuntimeFailure; a precise scene beyond float on a device without fp64 stays float with
 // a warning in `note`.
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
-                                  const cl::Device& device);
+                                  FirstSphereExponent first, const cl::Device& device);
 
 } // namespace rc
