@@ -164,8 +164,8 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
                    "pixels per work-item (1, 2, 4, 8, 16); 0 = the count --tune measured "
                    "fastest on this device, else 16 on a CPU and the preferred vector width "
                    "on a GPU")
-        ->transform(decimalMemberOf({0, 1, 2, 4, 8, 16},
-                                    "0 (measured, else a guess), 1, 2, 4, 8 or 16"))
+        ->transform(
+            decimalMemberOf({0, 1, 2, 4, 8, 16}, "0 (measured, else a guess), 1, 2, 4, 8 or 16"))
         ->capture_default_str();
     app.add_flag("--tune", o.tune,
                  "first time every lane count on the device for this scene and size, and keep "

@@ -40,9 +40,8 @@ void logTuning(const LaneTuning& tuning, unsigned asked_lanes, std::ostream& log
     log << "raycaster: lane tuning:" << std::fixed << std::setprecision(2);
     for (const LaneTiming& t : tuning.timings)
         log << " " << t.lanes << " lanes " << t.median_ms << " ms;";
-    log << " chosen " << tuning.fastest << " (guess " << tuning.guess << "), in "
-        << tuning.seconds << " s"
-        << (tuning.stored ? "" : " (not kept: no usable cache folder)")
+    log << " chosen " << tuning.fastest << " (guess " << tuning.guess << "), in " << tuning.seconds
+        << " s" << (tuning.stored ? "" : " (not kept: no usable cache folder)")
         << (asked_lanes ? "; --lanes " + std::to_string(asked_lanes) + " overrides it" : "")
         << std::endl;
 }

@@ -12,7 +12,7 @@
 __kernel void render_frame(__constant const rc_camera* cam,
                            RC_SPHERE_SPACE const rc_sphere* spheres,
                            RC_LIGHT_SPACE const rc_light* lights, uint sphere_count,
-                           float first_ksm, float first_ksp, uint width, uint height,
+                           real_t first_ksm, real_t first_ksp, uint width, uint height,
                            uint row_pitch, __global uint* pixels)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;

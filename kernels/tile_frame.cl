@@ -12,8 +12,8 @@
 /* The RC_LANES pixels from (column0, row) of tile `tile`. */
 void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                     RC_LIGHT_SPACE const rc_light* lights, __global const uint* tile_offsets,
-                    __global const rc_tile_entry* tile_entries, float first_ksm,
-                    float first_ksp, uint width, uint height, uint tile, uint column0, uint row,
+                    __global const rc_tile_entry* tile_entries, real_t first_ksm,
+                    real_t first_ksp, uint width, uint height, uint tile, uint column0, uint row,
                     __global uint* out)
 {
     const uint begin = tile_offsets[tile];
@@ -42,8 +42,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 __kernel void render_tiles(__constant const rc_camera* cam,
                            RC_SPHERE_SPACE const rc_sphere* spheres,
                            RC_LIGHT_SPACE const rc_light* lights, __global const uint* tile_offsets,
-                           __global const rc_tile_entry* tile_entries, float first_ksm,
-                           float first_ksp, uint width, uint height, uint row_pitch,
+                           __global const rc_tile_entry* tile_entries, real_t first_ksm,
+                           real_t first_ksp, uint width, uint height, uint row_pitch,
                            uint tile_width, uint tile_height, uint tile_columns,
                            __global uint* pixels)
 {
@@ -60,8 +60,8 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
                                  RC_SPHERE_SPACE const rc_sphere* spheres,
                                  RC_LIGHT_SPACE const rc_light* lights,
                                  __global const uint* tile_offsets,
-                                 __global const rc_tile_entry* tile_entries, float first_ksm,
-                                 float first_ksp, uint width, uint height, uint row_pitch,
+                                 __global const rc_tile_entry* tile_entries, real_t first_ksm,
+                                 real_t first_ksp, uint width, uint height, uint row_pitch,
                                  uint tile_width, uint tile_height, uint tile_columns,
                                  __global uint* pixels, __global const uint* tiles)
 {

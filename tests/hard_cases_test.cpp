@@ -7,8 +7,10 @@
 // The tests also show that they can tell a good kernel from a bad one: the textbook
 // quadratic in float (fast mode) fails them, and so does plain float on the scenes the
 // conditioning model sends to fp64.
+#include "host/errors.h"
 #include "host/reference/reference.h"
 #include "host/render/conditioning.h"
+#include "host/render/float_range.h"
 #include "host/render/renderer.h"
 #include "host/scene/scene_file.h"
 #include "image_compare.h"
@@ -70,8 +72,8 @@ TEST_P(HardCase, DefaultModeMatchesDoubleReference)
     const SceneFile f = hardScene(GetParam());
     const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
     // What a headless run picks: sphere 1's exponent as the file gives it.
-    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, f.scene, w, h,
-                                                     FirstSphereExponent::AsGiven, device);
+    const ArithmeticChoice choice =
+        chooseArithmetic(Precision::Precise, f.scene, w, h, FirstSphereExponent::AsGiven, device);
     const Outcome o = renderAndCompare(device, f, choice.arithmetic);
     std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << "): " << o
               << "\n";
@@ -141,15 +143,62 @@ TEST(HardCaseConditioning, HeadlessJudgesSphereOneByTheExponentItRenders)
     const auto headless = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
                                            FirstSphereExponent::AsGiven, device);
     EXPECT_EQ(headless.arithmetic, KernelArithmetic::Float);
-    if (deviceSupportsDouble(device))
+    if (deviceSupportsDouble(device)) {
         EXPECT_EQ(chooseArithmetic(Precision::Precise, scene, kSize, kSize,
                                    FirstSphereExponent::Draggable, device)
                       .arithmetic,
                   KernelArithmetic::Double);
+    }
     Image image;
     Renderer(device, scene, {KernelArithmetic::Float, 0}).render(kSize, kSize, image);
     const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
     EXPECT_LE(double(cmp.beyond.size()) / (kSize * kSize), kMaxShareOff) << cmp.max_delta;
+}
+
+// Values beyond float's range (float_range.h), each of which a float kernel rendered
+// wrong by up to 255/255: the default mode renders them in fp64 and matches the double
+// reference; without fp64 it refuses, naming the field; fast mode refuses.
+TEST(HardCaseFloatRange, BeyondFloatsRangeRendersInFp64OrIsRefused)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr int kSize = 128;
+    std::vector<std::pair<std::string, Scene>> cases;
+    Scene eye_in_huge = as4Scene();
+    eye_in_huge.spheres.push_back({{0, 0, 0}, 1e20, {0.3, 0.6, 0.9}, {0.5, 0.5, 0.2, 10, 0}});
+    cases.emplace_back("spheres[3].radius", eye_in_huge);
+    Scene bright = as4Scene();
+    bright.spheres[1].color = {1e39, 0.4, 0.5};
+    cases.emplace_back("spheres[1].color[0]", bright);
+    Scene bright_light = as4Scene();
+    std::get<PointLight>(bright_light.lights[2]).color = {0.2, 4e38, 0.2};
+    cases.emplace_back("lights[2].color[1]", bright_light);
+    Scene tiny_exponent = as4Scene();
+    tiny_exponent.spheres[0].material.ksp = 1e-46;
+    cases.emplace_back("spheres[0].material.ksp", tiny_exponent);
+    for (const auto& [field, scene] : cases) {
+        SCOPED_TRACE(field);
+        validateScene(scene, "test");
+        const auto problem = floatRangeProblem(scene);
+        ASSERT_TRUE(problem);
+        EXPECT_EQ(problem->field, field);
+        EXPECT_THROW(chooseArithmetic(Precision::Fast, scene, kSize, kSize,
+                                      FirstSphereExponent::AsGiven, device),
+                     UsageError);
+        if (!deviceSupportsDouble(device)) {
+            EXPECT_THROW(chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                          FirstSphereExponent::AsGiven, device),
+                         RuntimeFailure);
+            continue;
+        }
+        const auto choice = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                             FirstSphereExponent::AsGiven, device);
+        EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double);
+        EXPECT_NE(choice.note.find(field), std::string::npos) << choice.note;
+        Image image;
+        Renderer(device, scene, {choice.arithmetic, 0}).render(kSize, kSize, image);
+        const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
+        EXPECT_LE(double(cmp.beyond.size()) / (kSize * kSize), kMaxShareOff) << cmp.max_delta;
+    }
 }
 
 // Discrimination: the textbook quadratic in float (fast mode) fails the far spheres.

@@ -128,7 +128,8 @@ Image renderAs4(const cl::Device& device, const fs::path& cache_folder)
 }
 
 // The second renderer loads the first one's binary; a damaged entry (its hash line no
-// longer matching) is rebuilt from source and replaced. Every image equals an uncached build's, bit for bit.
+// longer matching) is rebuilt from source and replaced. Every image equals an uncached build's, bit
+// for bit.
 TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
 {
     RC_REQUIRE_DEVICE(device);

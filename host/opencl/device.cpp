@@ -163,7 +163,9 @@ DeviceChoice selectDevice(const DeviceRequest& request)
 
 unsigned cpuPlatformRank(const std::string& platform_name)
 {
-    const auto named = [&](const char* part) { return platform_name.find(part) != std::string::npos; };
+    const auto named = [&](const char* part) {
+        return platform_name.find(part) != std::string::npos;
+    };
     const unsigned fast = unsigned(std::size(kFastCpuPlatforms));
     for (unsigned rank = 0; rank < fast; ++rank)
         if (named(kFastCpuPlatforms[rank]))

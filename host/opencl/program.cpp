@@ -3,8 +3,8 @@
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/opencl/kernel_source.h"
-#include "host/opencl/stable_hash.h"
 #include "host/opencl/pocl_cache.h"
+#include "host/opencl/stable_hash.h"
 
 #include "kernels/raycaster_types.h"
 

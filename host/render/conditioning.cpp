@@ -2,6 +2,7 @@
 
 #include "host/errors.h"
 #include "host/opencl/device.h"
+#include "host/render/float_range.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +91,9 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
     const bool has_double = deviceSupportsDouble(device);
     switch (requested) {
     case Precision::Fast:
+        if (const auto problem = floatRangeProblem(scene))
+            throw UsageError("--precision fast renders in float, and " + describe(*problem) +
+                             "; use --precision precise or double");
         return {KernelArithmetic::FastFloat, {}};
     case Precision::Double:
         if (!has_double)
@@ -98,6 +102,12 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
         return {KernelArithmetic::Double, {}};
     case Precision::Precise:
         break;
+    }
+    if (const auto problem = floatRangeProblem(scene)) {
+        if (!has_double)
+            throw RuntimeFailure(describe(*problem) + ", and " + device.getInfo<CL_DEVICE_NAME>() +
+                                 " has no fp64 (float-float is not built yet)");
+        return {KernelArithmetic::Double, "note: " + describe(*problem) + "; rendering in fp64"};
     }
     const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
     if (!c.beyond_float)

@@ -41,8 +41,10 @@ struct ArithmeticChoice {
 };
 
 // Resolves --precision for this scene, image size and device. Double without fp64 is a
-// RuntimeFailure; a precise scene beyond float on a device without fp64 stays float with
-// a warning in `note`.
+// RuntimeFailure. A value beyond float's range (float_range.h) renders in fp64 in the
+// precise mode; without fp64 it is a RuntimeFailure, and in the fast mode a UsageError. A
+// precise scene beyond float's rounding on a device without fp64 stays float with a
+// warning in `note`.
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
                                   FirstSphereExponent first, const cl::Device& device);
 

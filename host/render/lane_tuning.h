@@ -25,10 +25,10 @@ struct LaneTiming {
 
 struct LaneTuning {
     std::vector<LaneTiming> timings; // every candidate, fewest lanes first
-    unsigned guess = 0;   // startingLaneGuess()
-    unsigned fastest = 0; // the chosen count: the guess unless beaten by kTuningMargin
-    bool stored = false;  // kept in the launch cache
-    double seconds = 0;   // the whole tuning: builds (or cache loads) and frames
+    unsigned guess = 0;              // startingLaneGuess()
+    unsigned fastest = 0;            // the chosen count: the guess unless beaten by kTuningMargin
+    bool stored = false;             // kept in the launch cache
+    double seconds = 0;              // the whole tuning: builds (or cache loads) and frames
 };
 
 // Times each lane count for `scene` at `width` x `height` (scaled down, keeping its shape,

@@ -115,11 +115,19 @@ void Renderer::setFirstSphereMaterial(double ksm, double ksp)
         throw UsageError("ksm " + std::to_string(ksm) + "; allowed: [0, 1]");
     if (!(std::isfinite(ksp) && ksp >= 0))
         throw UsageError("ksp " + std::to_string(ksp) + "; allowed: finite and >= 0");
-    frame_kernel_.setArg(kFrameFirstKsm, float(ksm));
-    frame_kernel_.setArg(kFrameFirstKsp, float(ksp));
-    setTiledArg(kTileFirstKsm, float(ksm));
-    setTiledArg(kTileFirstKsp, float(ksp));
+    if (config_.arithmetic == KernelArithmetic::Double)
+        setFirstSphereArgs(ksm, ksp); // a float would lose ksp 1e-46 (to 0) or 1e39
+    else
+        setFirstSphereArgs(float(ksm), float(ksp));
     material_changed_ = true;
+}
+
+template <class Real> void Renderer::setFirstSphereArgs(Real ksm, Real ksp)
+{
+    frame_kernel_.setArg(kFrameFirstKsm, ksm);
+    frame_kernel_.setArg(kFrameFirstKsp, ksp);
+    setTiledArg(kTileFirstKsm, ksm);
+    setTiledArg(kTileFirstKsp, ksp);
 }
 
 template <class Real> void Renderer::uploadScene()

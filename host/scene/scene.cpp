@@ -116,11 +116,6 @@ private:
     std::string origin_;
 };
 
-std::string indexed(const std::string& array, std::size_t i)
-{
-    return array + "[" + std::to_string(i) + "]";
-}
-
 // The largest magnitude among v's components: a length that cannot overflow.
 double extent(Vec3 v)
 {
