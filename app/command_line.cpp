@@ -168,8 +168,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
             decimalMemberOf({0, 1, 2, 4, 8, 16}, "0 (measured, else a guess), 1, 2, 4, 8 or 16"))
         ->capture_default_str();
     app.add_flag("--tune", o.tune,
-                 "first time every lane count on the device for this scene and size, and keep "
-                 "the fastest for later runs (in $XDG_CACHE_HOME/raycaster)");
+                 "first time every lane count on the device at this size, and keep the fastest "
+                 "for later runs of this device and kernel build (in "
+                 "$XDG_CACHE_HOME/raycaster)");
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-d,--device", raw.device,

@@ -65,9 +65,12 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
     if (!cache.note.empty())
         log << "raycaster: " << cache.note << std::endl;
     d.renderer.cache_folder = cache.folder;
-    if (options.tune)
-        logTuning(tuneLanes(d.choice.device, setup.scene, setup.width, setup.height, d.renderer),
-                  options.lanes, log);
+    if (options.tune) {
+        const LaneTuning tuning =
+            tuneLanes(d.choice.device, setup.scene, setup.width, setup.height, d.renderer);
+        logTuning(tuning, options.lanes, log);
+        d.renderer.measured_lanes = tuning.fastest; // this run uses it, kept or not
+    }
     return d;
 }
 

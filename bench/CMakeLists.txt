@@ -103,5 +103,6 @@ if(RAYCASTER_BUILD_TESTS)
            COMMAND implementations_bench --benchmark_filter=^frame/.*/default/512x512
                    --benchmark_min_time=0.01)
   set_tests_properties(implementations_bench_smoke PROPERTIES TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "frame/pocl/default/512x512")
+                       PASS_REGULAR_EXPRESSION "frame/pocl/default/512x512"
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match;terminate")
 endif()

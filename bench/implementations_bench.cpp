@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <unistd.h>
@@ -103,8 +104,15 @@ void registerAll()
             continue; // a platform with no device (rusticl without RUSTICL_ENABLE, Clover)
         }
         const std::string name = implementationName(platform.getInfo<CL_PLATFORM_NAME>());
-        for (unsigned d = 0; d < devices.size(); ++d)
-            registerDevice(devices[d], devices.size() == 1 ? name : name + std::to_string(d));
+        for (unsigned d = 0; d < devices.size(); ++d) {
+            const std::string label = devices.size() == 1 ? name : name + std::to_string(d);
+            try {
+                registerDevice(devices[d], label);
+            } catch (const std::exception& e) { // a device the kernel cannot build for
+                std::cerr << "implementations_bench: skipping " << label << ": " << e.what()
+                          << "\n";
+            }
+        }
     }
 }
 

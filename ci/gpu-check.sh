@@ -15,8 +15,14 @@ mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-nvidia="${GPU_CHECK_ICD_LIBRARY:-$(find /usr/lib /usr/lib64 /usr/local/nvidia /usr/lib/x86_64-linux-gnu \
-  -name 'libnvidia-opencl.so.1*' 2>/dev/null | head -n 1 || true)}"
+# The 64-bit library: ldconfig's, else the x86_64 folders first (a 32-bit copy under
+# /usr/lib/i386-linux-gnu cannot be loaded).
+find_nvidia() {
+  ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so\.1 .*x86-64/ {print $NF; exit}'
+  find /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/local/nvidia /usr/lib \
+    -name 'libnvidia-opencl.so.1*' -not -path '*i386*' 2>/dev/null | head -n 1
+}
+nvidia="${GPU_CHECK_ICD_LIBRARY:-$(find_nvidia | head -n 1 || true)}"
 kind="${GPU_CHECK_KIND:-GPU}"
 bench_runs=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json)
 [ -n "${GPU_CHECK_QUICK:-}" ] && bench_runs=(--benchmark_min_time=0.01 --benchmark_format=json)
@@ -26,12 +32,13 @@ if [ -z "$nvidia" ]; then
 fi
 mkdir -p "$work/vendors"
 echo "$nvidia" >"$work/vendors/nvidia.icd"
+# Built first, without CI=true: an offline machine skips Intel's runtime download then.
+[ -x build/raycaster ] || CI= bash ci/build.sh
 export OCL_ICD_VENDORS="$work/vendors" CI=true XDG_CACHE_HOME="$work/cache"
 if [ -n "${OPENCL_LOADER_DEB:-}" ]; then
   dpkg -x "$OPENCL_LOADER_DEB" "$work/loader"
   export LD_LIBRARY_PATH="$work/loader/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 fi
-[ -x build/raycaster ] || bash ci/build.sh
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv >"$out/gpu.txt" 2>&1 || true
 build/raycaster --list-devices | tee "$out/devices.txt"
 

@@ -38,6 +38,9 @@ oclgrind_kernel=$(dirname "$(command -v "$OCLGRIND")")/oclgrind-kernel
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/oclgrind.XXXXXX")
 trap 'rm -rf "$work"' EXIT
+# A program cache of its own: a binary Oclgrind built without -cl-opt-disable (the key
+# cannot see Oclgrind's own --build-options) must never be loaded here.
+export XDG_CACHE_HOME="$work/cache"
 
 # Whether Oclgrind still reports the 16-lane fold of kernels/lanes.cl (see above).
 reports_any16_fold() {

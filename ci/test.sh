@@ -9,5 +9,8 @@ bash ci/build.sh
 bash ci/sanitize.sh
 bash ci/fuzz.sh
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}"
+# The program's own cache (built kernels, measured lanes) for the tests: the build's, not
+# the user's.
+export XDG_CACHE_HOME="${XDG_CACHE_HOME_FOR_TESTS:-$PWD/build/test-cache}"
 cd build
 ctest --output-on-failure -j"$(nproc)" --timeout 600

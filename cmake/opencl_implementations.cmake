@@ -11,8 +11,13 @@ set(RAYCASTER_OPENCL_IMPLEMENTATIONS "")
 set(RAYCASTER_VENDOR_FOLDERS ${CMAKE_BINARY_DIR}/opencl-vendors)
 
 # `switch` is one ENVIRONMENT_MODIFICATION (gtest_discover_tests takes one value per
-# property): rusticl's driver choice, or its removal for the others.
+# property): rusticl's driver choice, or its removal for the others. The fourth argument
+# names the cache variable that found `library`, forgotten if the library is gone.
 function(raycaster_opencl_implementation name library switch)
+  if(NOT EXISTS "${library}") # found at an earlier configure, removed since
+    unset(${ARGV3} CACHE)
+    return()
+  endif()
   set(folder ${RAYCASTER_VENDOR_FOLDERS}/${name})
   file(MAKE_DIRECTORY ${folder})
   file(WRITE ${folder}/${name}.icd "${library}\n")
@@ -23,15 +28,18 @@ endfunction()
 
 find_library(RAYCASTER_POCL_LIBRARY NAMES libpocl.so.2)
 if(RAYCASTER_POCL_LIBRARY)
-  raycaster_opencl_implementation(pocl ${RAYCASTER_POCL_LIBRARY} RUSTICL_ENABLE=unset:)
+  raycaster_opencl_implementation(pocl ${RAYCASTER_POCL_LIBRARY} RUSTICL_ENABLE=unset:
+                                  RAYCASTER_POCL_LIBRARY)
 endif()
 find_library(RAYCASTER_RUSTICL_LIBRARY NAMES libRusticlOpenCL.so.1)
 if(RAYCASTER_RUSTICL_LIBRARY)
-  raycaster_opencl_implementation(rusticl ${RAYCASTER_RUSTICL_LIBRARY} RUSTICL_ENABLE=set:llvmpipe)
+  raycaster_opencl_implementation(rusticl ${RAYCASTER_RUSTICL_LIBRARY} RUSTICL_ENABLE=set:llvmpipe
+                                  RAYCASTER_RUSTICL_LIBRARY)
 endif()
 find_library(RAYCASTER_INTEL_OPENCL_LIBRARY NAMES libintelocl.so
              PATHS ${CMAKE_SOURCE_DIR}/.venv/lib NO_DEFAULT_PATH)
 if(RAYCASTER_INTEL_OPENCL_LIBRARY)
-  raycaster_opencl_implementation(intel ${RAYCASTER_INTEL_OPENCL_LIBRARY} RUSTICL_ENABLE=unset:)
+  raycaster_opencl_implementation(intel ${RAYCASTER_INTEL_OPENCL_LIBRARY} RUSTICL_ENABLE=unset:
+                                  RAYCASTER_INTEL_OPENCL_LIBRARY)
 endif()
 message(STATUS "OpenCL implementations for the kernel tests: ${RAYCASTER_OPENCL_IMPLEMENTATIONS}")

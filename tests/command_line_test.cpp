@@ -342,9 +342,6 @@ TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
     EXPECT_TRUE(workFiles().empty());
 }
 
-// Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
-// POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
-// platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
 // The program's own cache (built kernels, launch shapes): a second run finds what the
 // first stored; a folder that cannot be written is one note, and the frame still renders.
 TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
@@ -404,6 +401,8 @@ TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
 // CPU device, and the log says which device it took.
 TEST_F(RaycasterProgram, DefaultCpuDeviceIsTheFastestPlatformsNotTheFirst)
 {
+    if (!fs::is_directory(RAYCASTER_OPENCL_VENDOR_FOLDERS))
+        GTEST_SKIP() << "CMake found no OpenCL implementation to register";
     const fs::path vendors = folder_ / "all-vendors";
     fs::create_directories(vendors);
     std::vector<std::string> names;
@@ -422,12 +421,19 @@ TEST_F(RaycasterProgram, DefaultCpuDeviceIsTheFastestPlatformsNotTheFirst)
     ASSERT_EQ(listed.status, 0) << listed.err;
     EXPECT_EQ(listed.out.find("platform 0: Portable Computing Language"), std::string::npos)
         << "PoCL is listed first, so the test would not tell:\n" << listed.out;
-    const Outcome o = run("--headless --width 4 --height 4 --output a.bmp", env);
-    ASSERT_EQ(o.status, 0) << o.err;
-    EXPECT_NE(o.err.find("(Portable Computing Language), CPU, platform"), std::string::npos)
-        << o.err;
+    for (const char* kind : {"", "-t cpu"}) {
+        const Outcome o = run(std::string("--headless --width 4 --height 4 --output a.bmp ") +
+                                  kind,
+                              env);
+        ASSERT_EQ(o.status, 0) << kind << "\n" << o.err;
+        EXPECT_NE(o.err.find("(Portable Computing Language), CPU, platform"), std::string::npos)
+            << kind << "\n" << o.err;
+    }
 }
 
+// Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
+// POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
+// platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
 TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
 {
     const std::string env = onlyPocl();

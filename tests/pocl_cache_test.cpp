@@ -25,6 +25,7 @@ TEST(PoclCache, FolderFollowsPoclsOrderOfVariables)
     EXPECT_EQ(poclCacheFolder(environmentOf({{"XDG_CACHE_HOME", ""}, {"HOME", "/h"}})),
               "/h/.cache/pocl/kcache");
     EXPECT_EQ(poclCacheFolder(environmentOf({})), "/tmp/pocl/kcache");
+    EXPECT_EQ(poclCacheFolder(environmentOf({{"HOME", ""}})), "/.cache/pocl/kcache");
     EXPECT_EQ(poclCacheFolder(environmentOf({{"POCL_KERNEL_CACHE", "0"}, {"HOME", "/h"}})),
               "/h/.cache/pocl/uncached");
     EXPECT_EQ(poclCacheFolder(environmentOf({{"POCL_KERNEL_CACHE", "1"}, {"HOME", "/h"}})),

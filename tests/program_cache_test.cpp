@@ -117,30 +117,37 @@ TEST(ProgramCache, UnwritableOrDisabledKeepsNothing)
     fs::remove_all(folder);
 }
 
-Image renderAs4(const cl::Device& device, const fs::path& cache_folder)
+struct CachedRender {
+    Image image;
+    bool from_cache = false;
+};
+
+CachedRender renderAs4(const cl::Device& device, const fs::path& cache_folder)
 {
     RendererOptions options;
     options.cache_folder = cache_folder; // empty: no cache at all
     Renderer renderer(device, as4Scene(), options);
-    Image image;
-    renderer.render(97, 61, image);
-    return image;
+    CachedRender r;
+    renderer.render(97, 61, r.image);
+    r.from_cache = renderer.programFromCache();
+    return r;
 }
 
 // The second renderer loads the first one's binary; a damaged entry (its hash line no
-// longer matching) is rebuilt from source and replaced. Every image equals an uncached build's, bit
-// for bit.
+// longer matching) is rebuilt from source and replaced. Every image equals an uncached
+// build's, bit for bit.
 TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
 {
     RC_REQUIRE_DEVICE(device);
     const fs::path folder = test::freshTestFolder("program-cache");
-    const Image fresh = renderAs4(device, {});
-    const Image storing = renderAs4(device, folder);
+    const CachedRender fresh = renderAs4(device, {});
+    const CachedRender storing = renderAs4(device, folder);
+    EXPECT_FALSE(fresh.from_cache);
+    EXPECT_FALSE(storing.from_cache);
     ASSERT_EQ(entriesIn(folder), 1u);
     const fs::path entry = fs::directory_iterator(folder / "programs")->path();
-    const auto stored_at = fs::last_write_time(entry);
-    const Image loaded = renderAs4(device, folder);
-    EXPECT_GE(fs::last_write_time(entry), stored_at);
+    const CachedRender loaded = renderAs4(device, folder);
+    EXPECT_TRUE(loaded.from_cache);
     const std::string key_line = [&] {
         std::ifstream in(entry);
         std::string magic, key, hash;
@@ -150,10 +157,11 @@ TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
         return magic + "\n" + key + "\n" + hash + "\n";
     }();
     std::ofstream(entry, std::ios::trunc) << key_line << "not a program";
-    const Image rebuilt = renderAs4(device, folder);
-    EXPECT_GT(fs::file_size(entry), key_line.size() + 100) << "the damaged entry was replaced";
-    for (const Image* image : {&storing, &loaded, &rebuilt})
-        EXPECT_TRUE(test::compareImages(fresh, *image, 0).beyond.empty());
+    const CachedRender rebuilt = renderAs4(device, folder);
+    EXPECT_FALSE(rebuilt.from_cache);
+    EXPECT_TRUE(renderAs4(device, folder).from_cache) << "the damaged entry was replaced";
+    for (const CachedRender* r : {&storing, &loaded, &rebuilt})
+        EXPECT_TRUE(test::compareImages(fresh.image, r->image, 0).beyond.empty());
     fs::remove_all(folder);
 }
 

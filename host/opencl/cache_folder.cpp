@@ -46,7 +46,14 @@ bool writeCacheEntry(const fs::path& entry, std::initializer_list<std::string_vi
     fs::create_directories(entry.parent_path(), error);
     if (error)
         return false;
-    const fs::path partial = entry.string() + kPartialEntryMark + std::to_string(::getpid());
+    // A name of its own for each writer (threads, or processes of the same pid in two
+    // containers sharing a home), so no two writers ever share a temporary file.
+    std::string name = entry.string() + kPartialEntryMark + "XXXXXX";
+    const int made = ::mkstemp(name.data());
+    if (made < 0)
+        return false;
+    ::close(made);
+    const fs::path partial = name;
     {
         std::ofstream out(partial, std::ios::binary | std::ios::trunc);
         for (const std::string_view part : parts)

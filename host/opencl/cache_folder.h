@@ -27,7 +27,7 @@ struct UsableCacheFolder {
 };
 UsableCacheFolder usableCacheFolder();
 
-// What a cache file's temporary name holds before the process id: a file so named and
+// What a cache file's temporary name holds before its unique suffix: a file so named and
 // older than an hour belongs to a run killed while writing it.
 inline constexpr const char* kPartialEntryMark = ".partial-";
 

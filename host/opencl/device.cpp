@@ -149,6 +149,8 @@ DeviceChoice selectDevice(const DeviceRequest& request)
         choice = firstOfType(platforms, CL_DEVICE_TYPE_GPU);
         if (!choice)
             choice = fastestCpu(platforms);
+    } else if (request.kind == DeviceKind::Cpu) {
+        choice = fastestCpu(platforms);
     } else {
         choice = firstOfType(platforms, clTypeFor(request.kind));
     }

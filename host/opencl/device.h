@@ -11,7 +11,7 @@ namespace rc {
 
 enum class DeviceKind {
     Default, // the first GPU, else the CPU device expected fastest (cpuPlatformRank)
-    Cpu,
+    Cpu,     // the CPU device expected fastest, as for Default
     Gpu,
     All, // the first device of any type
 };

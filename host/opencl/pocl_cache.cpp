@@ -23,8 +23,8 @@ fs::path poclCacheFolder(const EnvironmentLookup& environment)
     const char* xdg_cache_home = environment("XDG_CACHE_HOME");
     if (xdg_cache_home && xdg_cache_home[0] != '\0')
         return xdg_cache_home / own;
-    if (const char* home = environment("HOME"))
-        return home / fs::path(".cache") / own;
+    if (const char* home = environment("HOME")) // "" gives "/.cache/...", as in PoCL
+        return fs::path(std::string(home) + "/.cache") / own;
     return "/tmp" / own;
 }
 

@@ -148,6 +148,10 @@ std::optional<cl::Program> programFromCache(const cl::Context& context, const cl
     try {
         cl::Program program(context, {device}, cl::Program::Binaries{std::move(*binary)});
         program.build({device}, options.c_str());
+        std::vector<cl::Kernel> kernels; // a binary that builds may still make no kernels
+        program.createKernels(&kernels);
+        if (kernels.empty())
+            return std::nullopt;
         return program;
     } catch (const cl::Error&) {
         return std::nullopt;
@@ -182,20 +186,23 @@ cl::Program programFromSource(const cl::Context& context, const cl::Device& devi
 
 } // namespace
 
-cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
-                         const ProgramConfig& config, const ProgramCache& cache)
+BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
+                          const ProgramConfig& config, const ProgramCache& cache)
 {
     const std::string options = buildOptions(config);
     if (!cache.enabled())
-        return programFromSource(context, device, options);
+        return {programFromSource(context, device, options), false};
     const std::string key = programCacheKey(device, options);
     if (auto cached = programFromCache(context, device, options, cache, key))
-        return std::move(*cached);
+        return {std::move(*cached), true};
     cl::Program program = programFromSource(context, device, options);
-    const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
-    if (binaries.size() == 1)
-        cache.store(key, binaries.front());
-    return program;
+    try { // keeping the binary is optional: a driver that cannot hand it back still renders
+        const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
+        if (binaries.size() == 1)
+            cache.store(key, binaries.front());
+    } catch (const cl::Error&) {
+    }
+    return {program, false};
 }
 
 } // namespace rc

@@ -60,9 +60,14 @@ std::string buildOptions(const ProgramConfig& config);
 std::string programCacheKey(const cl::Device& device, const std::string& options);
 
 // Builds the kernels for `device`, from `cache`'s binary where it holds one that the
-// driver accepts, else from source (then stored there). On failure throws RuntimeFailure
+// driver builds and makes kernels of, else from source (then stored there, where the
+// driver hands its binary back). On failure throws RuntimeFailure
 // whose message holds the options and every device's build log.
-cl::Program buildProgram(const cl::Context& context, const cl::Device& device,
-                         const ProgramConfig& config, const ProgramCache& cache = {});
+struct BuiltProgram {
+    cl::Program program;
+    bool from_cache = false; // loaded from `cache`'s binary rather than compiled
+};
+BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
+                          const ProgramConfig& config, const ProgramCache& cache = {});
 
 } // namespace rc

@@ -96,13 +96,17 @@ void ProgramCache::evictOldest() const
     std::vector<std::pair<fs::file_time_type, fs::path>> entries;
     std::error_code error;
     const auto now = fs::file_time_type::clock::now();
-    for (const auto& file : fs::directory_iterator(folder_, error)) {
-        const auto written = file.last_write_time(error);
-        if (file.path().extension() == kEntrySuffix)
-            entries.emplace_back(written, file.path());
-        else if (file.path().filename().string().find(kPartialEntryMark) != std::string::npos &&
+    // increment(error), not a range-for, whose ++ throws on a failed readdir
+    for (fs::directory_iterator file(folder_, error), end; !error && file != end;
+         file.increment(error)) {
+        std::error_code ignored;
+        const auto written = file->last_write_time(ignored);
+        const fs::path path = file->path();
+        if (path.extension() == kEntrySuffix)
+            entries.emplace_back(written, path);
+        else if (path.filename().string().find(kPartialEntryMark) != std::string::npos &&
                  now - written > kAbandonedPartialAge)
-            fs::remove(file.path(), error);
+            fs::remove(path, ignored);
     }
     if (entries.size() <= kMaxCachedPrograms)
         return;

@@ -86,11 +86,16 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
                                {options.arithmetic, options.lanes, options.constant_memory_limit});
     if (options.lanes == 0) {
         const auto measured =
-            LaunchCache(options.cache_folder).lanes(LaunchCache::keyFor(device, config_));
+            options.measured_lanes
+                ? options.measured_lanes
+                : LaunchCache(options.cache_folder).lanes(LaunchCache::keyFor(device, config_));
         lane_source_ = measured ? LaneSource::Measured : LaneSource::Guessed;
         config_.lanes = measured.value_or(config_.lanes);
     }
-    program_ = buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
+    BuiltProgram built =
+        buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
+    program_ = std::move(built.program);
+    program_from_cache_ = built.from_cache;
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
     subset_kernel_ = cl::Kernel(program_, RC_TILE_SUBSET_KERNEL_NAME);

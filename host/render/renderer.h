@@ -31,6 +31,8 @@ struct RendererOptions {
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
     // where built programs are kept (the user's cache folder by default); empty: nowhere
     std::filesystem::path cache_folder = processCacheFolder();
+    // with lanes 0: a count just measured (--tune), used whether or not it could be kept
+    std::optional<unsigned> measured_lanes{};
 };
 
 // The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.
@@ -74,6 +76,7 @@ public:
 
     const ProgramConfig& config() const { return config_; }
     LaneSource laneSource() const { return lane_source_; }
+    bool programFromCache() const { return program_from_cache_; } // not compiled this time
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
 
@@ -101,6 +104,7 @@ private:
     RendererOptions options_;
     ProgramConfig config_;
     LaneSource lane_source_ = LaneSource::Asked;
+    bool program_from_cache_ = false;
     cl::Program program_;
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists
