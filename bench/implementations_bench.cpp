@@ -7,6 +7,7 @@
 //        tune/<implementation>/<size> (one tuning run each: builds from an empty program
 //        cache, the drivers' own caches as they are, then 6 frames per count).
 #include "host/opencl/device.h"
+#include "host/opencl/pocl_cache.h"
 #include "host/render/lane_tuning.h"
 #include "host/render/renderer.h"
 #include "host/scene/scene.h"
@@ -33,7 +34,7 @@ const unsigned kLaneCounts[] = {0, 1, 2, 4, 8, 16};
 // "pocl", "intel", "rusticl", or the platform's name.
 std::string implementationName(const std::string& platform_name)
 {
-    if (platform_name.find("Portable Computing Language") != std::string::npos)
+    if (isPoclPlatform(platform_name))
         return "pocl";
     if (platform_name.find("Intel(R) OpenCL") != std::string::npos)
         return "intel";

@@ -92,9 +92,10 @@ std::optional<DeviceChoice> fastestCpu(const std::vector<cl::Platform>& platform
     for (unsigned p = 0; p < platforms.size(); ++p) {
         auto devices = devicesOf(platforms[p], CL_DEVICE_TYPE_CPU);
         const std::string name = platforms[p].getInfo<CL_PLATFORM_NAME>();
-        if (!devices.empty() && (!best || cpuPlatformRank(name) < best_rank)) {
+        const unsigned rank = cpuPlatformRank(name);
+        if (!devices.empty() && (!best || rank < best_rank)) {
             best = DeviceChoice{devices.front(), p, 0, name};
-            best_rank = cpuPlatformRank(name);
+            best_rank = rank;
         }
     }
     return best;

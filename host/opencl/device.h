@@ -2,6 +2,7 @@
 #pragma once
 
 #include "host/opencl/opencl.h"
+#include "host/opencl/pocl_cache.h"
 
 #include <optional>
 #include <string>
@@ -37,8 +38,7 @@ std::vector<cl::Platform> findPlatforms();
 // first (docs/performance.md): PoCL 18 ms, Intel's runtime 31 ms, rusticl on llvmpipe
 // 240 ms. Matched as parts of CL_PLATFORM_NAME; a platform in neither list ranks after
 // the first and before the second.
-inline constexpr const char* kFastCpuPlatforms[] = {"Portable Computing Language",
-                                                    "Intel(R) OpenCL"};
+inline constexpr const char* kFastCpuPlatforms[] = {kPoclPlatformName, "Intel(R) OpenCL"};
 inline constexpr const char* kSlowCpuPlatforms[] = {"rusticl", "Clover"};
 
 // The rank of a platform for the default CPU device: lower is expected faster.

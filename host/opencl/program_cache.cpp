@@ -8,8 +8,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -21,14 +19,6 @@ constexpr const char* kEntrySuffix = ".clbin";
 constexpr const char* kMagic = "raycaster-program-1\n";
 // A partial file this old belongs to a run that was killed while writing it.
 constexpr std::chrono::hours kAbandonedPartialAge{1};
-
-// 16 hexadecimal digits: every entry's header line has the same length.
-std::string hexHash(std::string_view bytes)
-{
-    std::ostringstream name;
-    name << std::hex << std::setw(16) << std::setfill('0') << stableHash(bytes);
-    return name.str();
-}
 
 // The file's bytes, or nullopt when it is missing, unreadable or larger than `limit`.
 std::optional<std::string> readSmallFile(const fs::path& path, std::size_t limit)
@@ -49,7 +39,7 @@ std::optional<std::string> readSmallFile(const fs::path& path, std::size_t limit
 // process on a malformed binary).
 std::string entryHeader(const std::string& key, std::string_view binary)
 {
-    return kMagic + key + '\n' + hexHash(binary) + '\n';
+    return kMagic + key + '\n' + stableHashHex(binary) + '\n';
 }
 
 } // namespace
@@ -61,22 +51,23 @@ ProgramCache::ProgramCache(fs::path folder)
 
 fs::path ProgramCache::entryPath(const std::string& key) const
 {
-    return folder_ / (hexHash(key) + kEntrySuffix);
+    return folder_ / (stableHashHex(key) + kEntrySuffix);
 }
 
 std::optional<ProgramBinary> ProgramCache::load(const std::string& key) const
 {
     if (!enabled())
         return std::nullopt;
+    const fs::path entry = entryPath(key);
     const std::size_t header_size = entryHeader(key, {}).size();
-    const auto bytes = readSmallFile(entryPath(key), header_size + kMaxProgramBytes);
+    const auto bytes = readSmallFile(entry, header_size + kMaxProgramBytes);
     if (!bytes || bytes->size() <= header_size)
         return std::nullopt;
     const std::string_view binary = std::string_view(*bytes).substr(header_size);
     if (bytes->compare(0, header_size, entryHeader(key, binary)) != 0)
         return std::nullopt;
     std::error_code error; // a hit counts as a use: eviction removes the least recently used
-    fs::last_write_time(entryPath(key), fs::file_time_type::clock::now(), error);
+    fs::last_write_time(entry, fs::file_time_type::clock::now(), error);
     return ProgramBinary(binary.begin(), binary.end());
 }
 

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <string>
 #include <string_view>
 
 namespace rc {
@@ -17,6 +20,14 @@ inline std::uint64_t stableHash(std::string_view bytes, std::uint64_t hash = kFn
         hash *= kFnvPrime;
     }
     return hash;
+}
+
+// stableHash as 16 hexadecimal digits: names of the same length for cache files.
+inline std::string stableHashHex(std::string_view bytes)
+{
+    std::ostringstream text;
+    text << std::hex << std::setw(16) << std::setfill('0') << stableHash(bytes);
+    return text.str();
 }
 
 } // namespace rc

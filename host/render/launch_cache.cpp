@@ -4,8 +4,6 @@
 #include "host/opencl/stable_hash.h"
 
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -28,9 +26,7 @@ std::string LaunchCache::keyFor(const cl::Device& device, const ProgramConfig& c
 
 fs::path LaunchCache::entryPath(const std::string& key) const
 {
-    std::ostringstream name;
-    name << std::hex << std::setw(16) << std::setfill('0') << stableHash(key) << ".txt";
-    return folder_ / name.str();
+    return folder_ / (stableHashHex(key) + ".txt");
 }
 
 std::optional<unsigned> LaunchCache::lanes(const std::string& key) const
