@@ -35,9 +35,11 @@ endif()
 set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/raycaster_types.h
   ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
+  ${CMAKE_SOURCE_DIR}/kernels/extended_real.cl
   ${CMAKE_SOURCE_DIR}/kernels/scene_memory.cl
   ${CMAKE_SOURCE_DIR}/kernels/camera.cl
   ${CMAKE_SOURCE_DIR}/kernels/intersection.cl
+  ${CMAKE_SOURCE_DIR}/kernels/extended_intersection.cl
   ${CMAKE_SOURCE_DIR}/kernels/power.cl
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/pixels.cl

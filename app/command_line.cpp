@@ -115,7 +115,10 @@ const std::map<std::string, DeviceKind> kDeviceKinds{
     {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
 
 const std::map<std::string, Precision> kPrecisions{
-    {"precise", Precision::Precise}, {"fast", Precision::Fast}, {"double", Precision::Double}};
+    {"precise", Precision::Precise},
+    {"fast", Precision::Fast},
+    {"double", Precision::Double},
+    {"float-float", Precision::FloatFloat}};
 
 const std::map<std::string, TileMode> kTileModes{
     {"auto", TileMode::Auto}, {"on", TileMode::Always}, {"off", TileMode::Never}};
@@ -151,8 +154,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
         ->transform(intWithin(1, kMaxFrames))
         ->capture_default_str();
     app.add_option("--precision", raw.precision,
-                   "precise: float, and fp64 where the scene is beyond float; fast: the "
-                   "textbook roots, fewer Newton steps; double: fp64 throughout")
+                   "precise: float, and the spheres beyond float in fp64 or float-float; "
+                   "fast: the textbook roots, fewer Newton steps; double: fp64 throughout; "
+                   "float-float: every sphere in float-float")
         ->transform(oneOf(kPrecisions))
         ->capture_default_str();
     app.add_option("--tiles", raw.tiles,

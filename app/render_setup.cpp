@@ -60,7 +60,9 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
         options.precision, setup.scene, setup.width, setup.height, first, d.choice.device);
     if (!arithmetic.note.empty())
         log << "raycaster: " << arithmetic.note << std::endl;
-    d.renderer = {arithmetic.arithmetic, options.lanes, options.tiles};
+    d.renderer = rendererOptionsFor(arithmetic, first);
+    d.renderer.lanes = options.lanes;
+    d.renderer.tiles = options.tiles;
     const UsableCacheFolder cache = usableCacheFolder();
     if (!cache.note.empty())
         log << "raycaster: " << cache.note << std::endl;

@@ -28,3 +28,34 @@ lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint r
                row_start.z + u * row_step.z};
     return lvec3_normalize(d);
 }
+
+/* A work-item's rays: from the eye along each lane's unit direction, in the kernel's
+ * arithmetic. A build with RC_EXTENDED also keeps the pixel, so that the first sphere
+ * that needs the extended path can form the same rays in xreal
+ * (kernels/extended_intersection.cl), once per work-item. */
+typedef struct {
+    uvec3 eye;
+    lvec3 dir;
+#if RC_EXTENDED
+    vreal column;
+    uint row, width, height;
+    int extended_ready; /* xeye and xdir are formed */
+    xvec3 xeye, xdir;
+#endif
+} primary_ray;
+
+primary_ray primary_ray_through(__constant const rc_camera* cam, vreal column, uint row,
+                                uint width, uint height)
+{
+    primary_ray ray;
+    ray.eye = uvec3_load(cam->eye);
+    ray.dir = camera_ray_direction(cam, column, row, width, height);
+#if RC_EXTENDED
+    ray.column = column;
+    ray.row = row;
+    ray.width = width;
+    ray.height = height;
+    ray.extended_ready = 0;
+#endif
+    return ray;
+}

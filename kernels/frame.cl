@@ -11,7 +11,10 @@
 
 __kernel void render_frame(__constant const rc_camera* cam,
                            RC_SPHERE_SPACE const rc_sphere* spheres,
-                           RC_LIGHT_SPACE const rc_light* lights, uint sphere_count,
+                           RC_LIGHT_SPACE const rc_light* lights,
+                           __constant const rc_camera_lo* cam_lo,
+                           __global const rc_sphere_lo* spheres_lo,
+                           __global const rc_light_lo* lights_lo, uint sphere_count,
                            real_t first_ksm, real_t first_ksp, uint width, uint height,
                            uint row_pitch, __global uint* pixels)
 {
@@ -26,13 +29,12 @@ __kernel void render_frame(__constant const rc_camera* cam,
 #endif
 
     const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
-    const lvec3 dir = camera_ray_direction(cam, column, row, width, height);
-    const uvec3 eye = uvec3_load(cam->eye);
+    primary_ray ray = primary_ray_through(cam, column, row, width, height);
 
     nearest_hit hit = nearest_hit_none();
     for (int k = 0; k < count; ++k)
-        intersect_sphere(&spheres[k], k, eye, dir, &hit);
+        intersect_scene_sphere(spheres, spheres_lo, cam, cam_lo, k, &ray, &hit);
 
-    store_pixels(shade_hits(cam, spheres, lights, &hit, dir, first_ksm, first_ksp),
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  work_item_pixels(pixels, row_pitch, column0, row));
 }

@@ -13,6 +13,9 @@ typedef struct {
     vreal t;      /* ray parameter of the hit; RC_NO_HIT where none */
     lvec3 normal; /* unit outward normal at the hit */
     lvec3 point;  /* the hit point, centre + (hit - centre) */
+#if RC_EXTENDED
+    lvec3 point_lo; /* what rounding `point` to float dropped; zero for a float sphere's hit */
+#endif
     vmask sphere; /* index of the sphere hit, -1 where none */
 } nearest_hit;
 
@@ -24,8 +27,27 @@ nearest_hit nearest_hit_none(void)
     h.t = (vreal)(RC_NO_HIT);
     h.normal.x = h.normal.y = h.normal.z = (vreal)(0);
     h.point = h.normal;
+#if RC_EXTENDED
+    h.point_lo = h.normal;
+#endif
     h.sphere = (vmask)(-1);
     return h;
+}
+
+/* Takes `found`'s hit in the lanes where it crosses, lies ahead of the eye and is nearer
+ * than `best`'s (of equal ones the lower sphere index). */
+void keep_nearer(nearest_hit* best, const nearest_hit* found, vmask crosses)
+{
+    const vmask nearer =
+        crosses & (found->t > (real_t)0) &
+        ((found->t < best->t) | ((found->t == best->t) & (found->sphere < best->sphere)));
+    best->t = select(best->t, found->t, nearer);
+    best->normal = lvec3_select(best->normal, found->normal, nearer);
+    best->point = lvec3_select(best->point, found->point, nearer);
+#if RC_EXTENDED
+    best->point_lo = lvec3_select(best->point_lo, found->point_lo, nearer);
+#endif
+    best->sphere = select(best->sphere, found->sphere, nearer);
 }
 
 /* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. The nearest
@@ -79,15 +101,15 @@ void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 e
     const lvec3 from_center = lvec3_madd(closest, along, dir);
 #endif
 
-    const vmask nearer = crosses & (t > (real_t)0) &
-                         ((t < best->t) | ((t == best->t) & ((vmask)(index) < best->sphere)));
-
-    const lvec3 normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
+    nearest_hit found;
+    found.t = t;
+    found.normal = lvec3_scale(from_center, (vreal)((real_t)1 / radius));
     const lvec3 point = {center.x + from_center.x, center.y + from_center.y,
                          center.z + from_center.z};
-
-    best->t = select(best->t, t, nearer);
-    best->normal = lvec3_select(best->normal, normal, nearer);
-    best->point = lvec3_select(best->point, point, nearer);
-    best->sphere = select(best->sphere, (vmask)(index), nearer);
+    found.point = point;
+#if RC_EXTENDED
+    found.point_lo.x = found.point_lo.y = found.point_lo.z = (vreal)(0);
+#endif
+    found.sphere = (vmask)(index);
+    keep_nearer(best, &found, crosses);
 }

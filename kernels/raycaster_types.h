@@ -48,6 +48,31 @@ RC_SCENE_TYPES(double, _f64)
 RC_SCENE_TYPES(double, _f64)
 #endif
 
+/* What a float kernel adds for the spheres beyond float (RC_EXTENDED, kernels/
+ * extended_real.cl): the remainder value - (float)value of each input those spheres need,
+ * as a float, so that hi + lo holds the double to about 48 bits. Only the float kernels
+ * read these; the host fills them for every kernel. */
+typedef struct rc_camera_lo {
+    float eye[4];
+    float p00[4];
+    float pu[4];
+    float pv[4];
+    float puv[4];
+} rc_camera_lo;
+typedef struct rc_sphere_lo {
+    float center[3];
+    float radius;
+    unsigned int extended; /* 1: this sphere takes the extended path, 0: plain float */
+} rc_sphere_lo;
+typedef struct rc_light_lo {
+    float vec[4]; /* a point light's position; zero for a directional light */
+} rc_light_lo;
+
+/* RC_EXTENDED's values: which arithmetic the extended path uses. */
+#define RC_EXTENDED_NONE 0
+#define RC_EXTENDED_FLOAT_FLOAT 1
+#define RC_EXTENDED_FP64 2
+
 /* One sphere of a tile's list: its index and the nearest ray parameter t at which any ray
  * can hit it (a lower bound, rounded down, with room for the kernel's rounding). A
  * tile's list is sorted by nearest_t, so a ray whose hit so far lies before an entry's

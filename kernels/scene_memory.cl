@@ -24,3 +24,10 @@ uvec3 light_vec3(RC_LIGHT_SPACE const RC_REAL* v)
     uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
     return r;
 }
+
+/* The remainders of kernels/raycaster_types.h's rc_*_lo, which are always __global. */
+uvec3 remainder_vec3(__global const float* v)
+{
+    uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};
+    return r;
+}

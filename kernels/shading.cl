@@ -72,7 +72,8 @@ void add_light(light_sums* sums, lvec3 l, uvec3 intensity, lvec3 n, vreal n_dot_
 
 /* Linear colour of each lane's hit, before clamping. */
 lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* lights,
-            const nearest_hit* hit, const lane_material* m, lvec3 dir)
+            __global const rc_light_lo* lights_lo, const nearest_hit* hit, const lane_material* m,
+            lvec3 dir)
 {
     const lvec3 n = hit->normal;
     const lvec3 v = {-dir.x, -dir.y, -dir.z};
@@ -88,7 +89,14 @@ lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* ligh
     }
     for (int k = RC_DIRECTIONAL_COUNT; k < RC_DIRECTIONAL_COUNT + RC_POINT_COUNT; ++k) {
         const uvec3 q = light_vec3(lights[k].vec);
-        const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+        lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+#if RC_EXTENDED
+        /* A light near a far sphere: the high parts cancel, the remainders are what is left. */
+        const uvec3 q_lo = remainder_vec3(lights_lo[k].vec);
+        to_light.x += q_lo.x - hit->point_lo.x;
+        to_light.y += q_lo.y - hit->point_lo.y;
+        to_light.z += q_lo.z - hit->point_lo.z;
+#endif
         add_light(&sums, lvec3_normalize(to_light), light_vec3(lights[k].color), n, n_dot_v, v,
                   m->ksp);
     }
@@ -109,13 +117,13 @@ lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* ligh
  * of pixels that see only background (most of a sparse scene) skip the shading with one
  * uniform branch per work-item, not per lane, so the code stays vector. */
 lvec3 shade_hits(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                 RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit, lvec3 dir,
-                 real_t first_ksm, real_t first_ksp)
+                 RC_LIGHT_SPACE const rc_light* lights, __global const rc_light_lo* lights_lo,
+                 const nearest_hit* hit, lvec3 dir, real_t first_ksm, real_t first_ksp)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     const vmask missed = hit->sphere < (vmask)(0);
     if (!RC_ANY(hit->sphere >= (vmask)(0)))
         return background;
     const lane_material m = gather_material(spheres, hit->sphere, first_ksm, first_ksp);
-    return lvec3_select(shade(cam, lights, hit, &m, dir), background, missed);
+    return lvec3_select(shade(cam, lights, lights_lo, hit, &m, dir), background, missed);
 }

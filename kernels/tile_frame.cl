@@ -11,7 +11,9 @@
 
 /* The RC_LANES pixels from (column0, row) of tile `tile`. */
 void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                    RC_LIGHT_SPACE const rc_light* lights, __global const uint* tile_offsets,
+                    RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
+                    __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
+                    __global const uint* tile_offsets,
                     __global const rc_tile_entry* tile_entries, real_t first_ksm,
                     real_t first_ksp, uint width, uint height, uint tile, uint column0, uint row,
                     __global uint* out)
@@ -24,8 +26,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
     }
 
     const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
-    const lvec3 dir = camera_ray_direction(cam, column, row, width, height);
-    const uvec3 eye = uvec3_load(cam->eye);
+    primary_ray ray = primary_ray_through(cam, column, row, width, height);
 
     nearest_hit hit = nearest_hit_none();
     for (uint k = begin; k < end; ++k) {
@@ -33,15 +34,20 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
         /* Every lane's hit lies before anything this entry or a later one can show. */
         if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
-        intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, eye, dir, &hit);
+        intersect_scene_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
+                               &hit);
     }
 
-    store_pixels(shade_hits(cam, spheres, lights, &hit, dir, first_ksm, first_ksp), out);
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
+                 out);
 }
 
 __kernel void render_tiles(__constant const rc_camera* cam,
                            RC_SPHERE_SPACE const rc_sphere* spheres,
-                           RC_LIGHT_SPACE const rc_light* lights, __global const uint* tile_offsets,
+                           RC_LIGHT_SPACE const rc_light* lights,
+                           __constant const rc_camera_lo* cam_lo,
+                           __global const rc_sphere_lo* spheres_lo,
+                           __global const rc_light_lo* lights_lo, __global const uint* tile_offsets,
                            __global const rc_tile_entry* tile_entries, real_t first_ksm,
                            real_t first_ksp, uint width, uint height, uint row_pitch,
                            uint tile_width, uint tile_height, uint tile_columns,
@@ -52,13 +58,17 @@ __kernel void render_tiles(__constant const rc_camera* cam,
     if (row >= height || column0 >= width)
         return;
     const uint tile = (row / tile_height) * tile_columns + column0 / tile_width;
-    tile_work_item(cam, spheres, lights, tile_offsets, tile_entries, first_ksm, first_ksp, width,
-                   height, tile, column0, row, work_item_pixels(pixels, row_pitch, column0, row));
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, tile_offsets, tile_entries,
+                   first_ksm, first_ksp, width, height, tile, column0, row,
+                   work_item_pixels(pixels, row_pitch, column0, row));
 }
 
 __kernel void render_tile_subset(__constant const rc_camera* cam,
                                  RC_SPHERE_SPACE const rc_sphere* spheres,
                                  RC_LIGHT_SPACE const rc_light* lights,
+                                 __constant const rc_camera_lo* cam_lo,
+                                 __global const rc_sphere_lo* spheres_lo,
+                                 __global const rc_light_lo* lights_lo,
                                  __global const uint* tile_offsets,
                                  __global const rc_tile_entry* tile_entries, real_t first_ksm,
                                  real_t first_ksp, uint width, uint height, uint row_pitch,
@@ -70,6 +80,7 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
     const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
     if (row >= height || column0 >= width)
         return;
-    tile_work_item(cam, spheres, lights, tile_offsets, tile_entries, first_ksm, first_ksp, width,
-                   height, tile, column0, row, work_item_pixels(pixels, row_pitch, column0, row));
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, tile_offsets, tile_entries,
+                   first_ksm, first_ksp, width, height, tile, column0, row,
+                   work_item_pixels(pixels, row_pitch, column0, row));
 }

@@ -3,6 +3,7 @@
 // failure with one line of explanation; never a file left behind on failure.
 #include "host/image/image.h"
 #include "host/reference/reference.h"
+#include "host/render/conditioning.h"
 #include "host/scene/scene.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
@@ -611,16 +612,34 @@ TEST_F(RaycasterProgram, SceneThatIsNotARegularFileIsABadArgument)
                      {"--scene /dev/zero is not a regular file"});
 }
 
-TEST_F(RaycasterProgram, SceneBeyondFloatIsRenderedInFp64WithANote)
+// On every device, fp64 or not: the one sphere beyond float takes the extended path, and
+// the log says which and why; the AS4 scene stays in float without a word about it.
+TEST_F(RaycasterProgram, SceneBeyondFloatTakesTheExtendedPathWithANote)
 {
     RC_REQUIRE_DEVICE(device);
-    if (!deviceSupportsDouble(device))
-        GTEST_SKIP() << "device has no fp64";
     const Outcome o = run("--headless --output far.bmp --scene '" RAYCASTER_SOURCE_DIR
                           "/tests/scenes/far_sphere_1e5_oblique.json'");
     ASSERT_EQ(o.status, 0) << o.err;
-    EXPECT_NE(o.err.find("rendering in fp64"), std::string::npos) << o.err;
-    EXPECT_EQ(run("--headless --output as4.bmp").err.find("fp64"), std::string::npos);
+    const std::string path = extendedPathName(preferredExtendedPath(device));
+    EXPECT_NE(o.err.find("1 of 1 sphere(s) beyond float at 256x256"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("they take the " + path + " path"), std::string::npos) << o.err;
+    EXPECT_EQ(o.err.find("warning"), std::string::npos) << o.err;
+    EXPECT_EQ(run("--headless --output as4.bmp").err.find("beyond float"), std::string::npos);
+}
+
+// --precision float-float has float's range: a value beyond it is refused, naming it.
+TEST_F(RaycasterProgram, FloatFloatModeRefusesValuesBeyondFloatsRange)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o =
+        run("--headless --output ff.bmp --precision float-float --ksp 1e-46 --width 8 --height 8");
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find("float-float has float's range"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("spheres[0].material.ksp"), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(folder_ / "work" / "ff.bmp"));
+    EXPECT_EQ(run("--headless --output ff.bmp --precision float-float --width 8 --height 8").status,
+              0);
 }
 
 // Regression: the fp64 note printed "normal error inf, silhouette error -nan px" for a

@@ -4,9 +4,11 @@
 // Tolerance: at most kMaxShareOff of the pixels may differ by more than 2/255. The
 // acceptance bound is 0.5%; we hold the default mode to a tenth of it.
 //
-// The tests also show that they can tell a good kernel from a bad one: the textbook
-// quadratic in float (fast mode) fails them, and so does plain float on the scenes the
-// conditioning model sends to fp64.
+// Every device passes them in the default mode: the spheres the conditioning model finds
+// beyond float take the extended path (fp64 or float-float), so a device without fp64
+// (rusticl) needs no exception. The tests also show that they can tell a good kernel from
+// a bad one: the textbook quadratic in float (fast mode) fails them, and so does plain
+// float on the scenes the conditioning model extends.
 #include "host/errors.h"
 #include "host/reference/reference.h"
 #include "host/render/conditioning.h"
@@ -37,11 +39,25 @@ struct Outcome {
     int max_delta = 0;
 };
 
-Outcome renderAndCompare(const cl::Device& device, const SceneFile& f, KernelArithmetic arithmetic)
+RendererOptions plain(KernelArithmetic arithmetic)
+{
+    return {arithmetic, 0};
+}
+
+RendererOptions extendedPath(ExtendedPath path, ExtendedSpheres spheres)
+{
+    RendererOptions o;
+    o.extended = path;
+    o.extended_spheres = spheres;
+    return o;
+}
+
+Outcome renderAndCompare(const cl::Device& device, const SceneFile& f,
+                         const RendererOptions& options)
 {
     const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
     Image image;
-    Renderer(device, f.scene, {arithmetic, 0}).render(w, h, image);
+    Renderer(device, f.scene, options).render(w, h, image);
     const auto cmp = test::compareImages(image, renderReference(f.scene, w, h), kLevels);
     return {double(cmp.beyond.size()) / (double(w) * h), cmp.max_delta};
 }
@@ -74,24 +90,39 @@ TEST_P(HardCase, DefaultModeMatchesDoubleReference)
     // What a headless run picks: sphere 1's exponent as the file gives it.
     const ArithmeticChoice choice =
         chooseArithmetic(Precision::Precise, f.scene, w, h, FirstSphereExponent::AsGiven, device);
-    const Outcome o = renderAndCompare(device, f, choice.arithmetic);
-    std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << "): " << o
-              << "\n";
-    // Without fp64 a scene beyond float has no better path yet (float-float is to come):
-    // say so, with the figures, rather than pass or fail it.
-    if (o.share_off > kMaxShareOff &&
-        assessFloatConditioning(f.scene, w, h, FirstSphereExponent::AsGiven).beyond_float &&
-        !deviceSupportsDouble(device))
-        GTEST_SKIP() << GetParam() << " is beyond float and " << device.getInfo<CL_DEVICE_NAME>()
-                     << " has no fp64 (float-float is not built yet): " << o;
+    const Outcome o = renderAndCompare(device, f, rendererOptionsFor(choice));
+    std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << ", extended "
+              << extendedPathName(choice.extended) << "): " << o << "\n";
+    EXPECT_EQ(choice.note.find("warning"), std::string::npos) << choice.note;
     EXPECT_LE(o.share_off, kMaxShareOff) << o;
+}
+
+// Both extended paths on every scene, whichever the device would pick: float-float for
+// the spheres beyond float, float-float for every sphere (--precision float-float), and
+// fp64 for the spheres beyond float where the device has it.
+TEST_P(HardCase, ExtendedPathsMatchDoubleReference)
+{
+    RC_REQUIRE_DEVICE(device);
+    const SceneFile f = hardScene(GetParam());
+    std::vector<std::pair<std::string, RendererOptions>> paths{
+        {"float-float beyond float",
+         extendedPath(ExtendedPath::FloatFloat, ExtendedSpheres::BeyondFloat)},
+        {"float-float everywhere", extendedPath(ExtendedPath::FloatFloat, ExtendedSpheres::Every)}};
+    if (deviceSupportsDouble(device))
+        paths.emplace_back("fp64 beyond float",
+                           extendedPath(ExtendedPath::Fp64, ExtendedSpheres::BeyondFloat));
+    for (const auto& [name, options] : paths) {
+        const Outcome o = renderAndCompare(device, f, options);
+        std::cout << "  " << GetParam() << " (" << name << "): " << o << "\n";
+        EXPECT_LE(o.share_off, kMaxShareOff) << name << ": " << o;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HardCase, ::testing::ValuesIn(kScenes));
 
-// Where the model says float is enough, float alone must pass; where it says fp64, float
+// Where the model says float is enough, float alone must pass; where it says beyond, float
 // alone must visibly fail on at least the farthest sphere (else the model wastes speed).
-TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
+TEST(HardCaseConditioning, ModelExtendsExactlyWhatFloatCannotDo)
 {
     RC_REQUIRE_DEVICE(device);
     for (const char* name : kScenes) {
@@ -99,24 +130,31 @@ TEST(HardCaseConditioning, ModelSendsToFp64ExactlyWhatFloatCannotDo)
         const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
         const FloatConditioning c =
             assessFloatConditioning(f.scene, w, h, FirstSphereExponent::AsGiven);
-        const Outcome plain = renderAndCompare(device, f, KernelArithmetic::Float);
+        const Outcome float_only = renderAndCompare(device, f, plain(KernelArithmetic::Float));
         std::cout << "  " << name << ": beyond float " << c.beyond_float << " (normal "
                   << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
-                  << c.clearance_error << "); float: " << plain << "\n";
+                  << c.clearance_error << "); float: " << float_only << "\n";
         if (!c.beyond_float) {
-            EXPECT_LE(plain.share_off, kMaxShareOff) << name << " passes as float only narrowly";
+            EXPECT_LE(float_only.share_off, kMaxShareOff)
+                << name << " passes as float only narrowly";
         }
     }
     const SceneFile farthest = hardScene("far_sphere_1e5_oblique");
-    EXPECT_GT(renderAndCompare(device, farthest, KernelArithmetic::Float).share_off,
+    EXPECT_GT(renderAndCompare(device, farthest, plain(KernelArithmetic::Float)).share_off,
               10 * kMaxShareOff)
         << "float passes the farthest sphere: the test no longer tells";
 }
 
 TEST(HardCaseConditioning, As4SceneStaysInFloat)
 {
-    for (const auto first : {FirstSphereExponent::AsGiven, FirstSphereExponent::Draggable})
+    RC_REQUIRE_DEVICE(device);
+    for (const auto first : {FirstSphereExponent::AsGiven, FirstSphereExponent::Draggable}) {
         EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160, first).beyond_float);
+        const auto choice = chooseArithmetic(Precision::Precise, as4Scene(), 3840, 2160, first,
+                                             device);
+        EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float);
+        EXPECT_EQ(choice.extended, ExtendedPath::None); // the AS4 path stays pure float
+    }
 }
 
 // A headless frame renders sphere 1's exponent as given, so it is judged by that one;
@@ -143,12 +181,13 @@ TEST(HardCaseConditioning, HeadlessJudgesSphereOneByTheExponentItRenders)
     const auto headless = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
                                            FirstSphereExponent::AsGiven, device);
     EXPECT_EQ(headless.arithmetic, KernelArithmetic::Float);
-    if (deviceSupportsDouble(device)) {
-        EXPECT_EQ(chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                   FirstSphereExponent::Draggable, device)
-                      .arithmetic,
-                  KernelArithmetic::Double);
-    }
+    EXPECT_EQ(headless.extended, ExtendedPath::None);
+    const auto viewer = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                         FirstSphereExponent::Draggable, device);
+    EXPECT_EQ(viewer.arithmetic, KernelArithmetic::Float);
+    EXPECT_EQ(viewer.extended, preferredExtendedPath(device));
+    EXPECT_EQ(spheresBeyondFloat(scene, kSize, kSize, FirstSphereExponent::Draggable),
+              (std::vector<bool>{true, false, false}));
     Image image;
     Renderer(device, scene, {KernelArithmetic::Float, 0}).render(kSize, kSize, image);
     const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
@@ -195,7 +234,7 @@ TEST(HardCaseFloatRange, BeyondFloatsRangeRendersInFp64OrIsRefused)
         EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double);
         EXPECT_NE(choice.note.find(field), std::string::npos) << choice.note;
         Image image;
-        Renderer(device, scene, {choice.arithmetic, 0}).render(kSize, kSize, image);
+        Renderer(device, scene, rendererOptionsFor(choice)).render(kSize, kSize, image);
         const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
         EXPECT_LE(double(cmp.beyond.size()) / (kSize * kSize), kMaxShareOff) << cmp.max_delta;
     }
@@ -207,7 +246,8 @@ TEST(HardCaseDiscrimination, TextbookFloatRootsFailTheFarSpheres)
     RC_REQUIRE_DEVICE(device);
     for (const char* name :
          {"far_sphere_1e3", "far_sphere_1e4_oblique", "far_sphere_1e5_oblique"}) {
-        const Outcome o = renderAndCompare(device, hardScene(name), KernelArithmetic::FastFloat);
+        const Outcome o =
+            renderAndCompare(device, hardScene(name), plain(KernelArithmetic::FastFloat));
         std::cout << "  " << name << " (textbook float): " << o << "\n";
         EXPECT_GT(o.share_off, kMaxShareOff) << name;
     }

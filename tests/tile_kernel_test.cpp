@@ -1,7 +1,7 @@
 // The tiled kernel against the all-spheres loop, bit for bit, and against the double
 // reference. Walking a tile's list front to back with "nearest, then lowest index" must
 // give exactly the pixels of testing every sphere in index order, for every lane count,
-// every arithmetic, every hard-case scene and random scenes of hundreds of spheres with
+// every arithmetic (with the extended paths), every hard-case scene and random scenes of hundreds of spheres with
 // bilinear viewports and eyes inside spheres.
 #include "covering_scenes.h"
 #include "host/errors.h"
@@ -23,12 +23,16 @@ struct KernelSetup {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned lanes = 0;
     TileSize tile = kDefaultTileSize;
+    ExtendedPath extended = ExtendedPath::None;
+    ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
 };
 
 Image renderWith(const cl::Device& device, const Scene& scene, int w, int h, const KernelSetup& s,
                  TileMode mode)
 {
     RendererOptions options{s.arithmetic, s.lanes, mode, s.tile};
+    options.extended = s.extended;
+    options.extended_spheres = s.extended_spheres;
     Renderer renderer(device, scene, options);
     Image image;
     renderer.render(w, h, image);
@@ -82,8 +86,16 @@ TEST(TileKernel, EveryHardCaseSceneIsBitIdentical)
         SCOPED_TRACE(entry.path().filename().string());
         expectBitIdentical(device, f.scene, w, h, {KernelArithmetic::Float, 0});
         expectBitIdentical(device, f.scene, w, h, {KernelArithmetic::FastFloat, 0});
-        if (hasDouble(device))
+        // the extended path: float-float for every sphere, and fp64 for those beyond float
+        expectBitIdentical(device, f.scene, w, h,
+                           {KernelArithmetic::Float, 0, kDefaultTileSize,
+                            ExtendedPath::FloatFloat, ExtendedSpheres::Every});
+        if (hasDouble(device)) {
             expectBitIdentical(device, f.scene, w, h, {KernelArithmetic::Double, 0});
+            expectBitIdentical(device, f.scene, w, h,
+                               {KernelArithmetic::Float, 0, kDefaultTileSize, ExtendedPath::Fp64,
+                                ExtendedSpheres::BeyondFloat});
+        }
         ++scenes;
     }
     EXPECT_GE(scenes, 11);
@@ -100,8 +112,11 @@ TEST(TileKernel, RandomManySphereScenesAreBitIdenticalAndMatchTheReference)
         shape.eye_inside_one = seed % 2 == 0;
         shape.bilinear_viewport = seed % 4 != 1;
         const Scene scene = test::randomManySphereScene(seed, shape);
+        // every third scene puts all its spheres on the float-float path
         const KernelSetup setup{KernelArithmetic::Float, seed % 3 == 0 ? 1u : 0u,
-                                seed % 2 ? TileSize{16, 16} : TileSize{32, 8}};
+                                seed % 2 ? TileSize{16, 16} : TileSize{32, 8},
+                                seed % 3 == 1 ? ExtendedPath::FloatFloat : ExtendedPath::None,
+                                ExtendedSpheres::Every};
         const Image tiled = expectBitIdentical(device, scene, 160, 96, setup);
         test::expectMatchesReference(tiled, scene);
     }

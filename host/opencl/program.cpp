@@ -26,6 +26,19 @@ std::string arithmeticName(KernelArithmetic a)
     return "float";
 }
 
+std::string extendedPathName(ExtendedPath p)
+{
+    switch (p) {
+    case ExtendedPath::FloatFloat:
+        return "float-float";
+    case ExtendedPath::Fp64:
+        return "fp64";
+    case ExtendedPath::None:
+        break;
+    }
+    return "none";
+}
+
 bool isSupportedLaneCount(unsigned lanes)
 {
     return lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8 || lanes == 16;
@@ -90,15 +103,26 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
         throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
                              " does not have it");
+    if (request.extended != ExtendedPath::None && arithmetic != KernelArithmetic::Float)
+        throw UsageError("the extended path is for the precise float kernel, not " +
+                         arithmeticName(arithmetic));
+    if (request.extended == ExtendedPath::Fp64 && !deviceSupportsDouble(device))
+        throw RuntimeFailure("the fp64 extended path needs fp64, and " +
+                             device.getInfo<CL_DEVICE_NAME>() + " does not have it");
     ProgramConfig c;
     c.arithmetic = arithmetic;
+    c.extended = request.extended;
+    c.fused_multiply_add =
+        (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_FMA) != 0;
     if (lanes == 0)
         lanes = startingLaneGuess(device, arithmetic);
     if (!isSupportedLaneCount(lanes))
         throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
     c.lanes = lanes;
-    c.unrolled_spheres =
-        scene.spheres.size() <= kMaxUnrolledSpheres ? unsigned(scene.spheres.size()) : 0;
+    // Unrolling copies the extended path into every iteration: its build time, not speed.
+    const bool unroll =
+        scene.spheres.size() <= kMaxUnrolledSpheres && c.extended == ExtendedPath::None;
+    c.unrolled_spheres = unroll ? unsigned(scene.spheres.size()) : 0;
     c.directional_count = unsigned(lightsOf<DirectionalLight>(scene).size());
     c.point_count = unsigned(lightsOf<PointLight>(scene).size());
     const std::size_t limit =
@@ -115,6 +139,8 @@ std::string buildOptions(const ProgramConfig& config)
     o << "-DRC_LANES=" << config.lanes
       << " -DRC_USE_DOUBLE=" << (config.arithmetic == KernelArithmetic::Double ? 1 : 0)
       << " -DRC_FAST=" << (config.arithmetic == KernelArithmetic::FastFloat ? 1 : 0)
+      << " -DRC_EXTENDED=" << static_cast<int>(config.extended)
+      << " -DRC_FMA=" << (config.fused_multiply_add ? 1 : 0)
       << " -DRC_DIRECTIONAL_COUNT=" << config.directional_count
       << " -DRC_POINT_COUNT=" << config.point_count
       << " -DRC_SPHERES_CONSTANT=" << (config.spheres_in_constant ? 1 : 0)

@@ -17,6 +17,8 @@ namespace rc {
 struct ProgramConfig {
     unsigned lanes = 1; // pixels per work-item, 1/2/4/8/16
     KernelArithmetic arithmetic = KernelArithmetic::Float;
+    ExtendedPath extended = ExtendedPath::None; // precise float kernels only
+    bool fused_multiply_add = false; // CL_FP_FMA in hardware: float-float's products use it
     unsigned unrolled_spheres = 0; // the all-spheres loop's count at build time; 0: an argument
     unsigned directional_count = 0;
     unsigned point_count = 0;
@@ -43,10 +45,12 @@ struct ProgramRequest {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned lanes = 0;                    // 0: startingLaneGuess()
     std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
+    ExtendedPath extended = ExtendedPath::None;
 };
 
-// The configuration for `scene` on `device`. Double throws RuntimeFailure where the
-// device has no fp64.
+// The configuration for `scene` on `device`. Double, or an fp64 extended path, throws
+// RuntimeFailure where the device has no fp64; an extended path outside the precise
+// float kernel is a UsageError.
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
                                const ProgramRequest& request);
 

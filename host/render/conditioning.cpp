@@ -27,6 +27,9 @@ constexpr double kRoundings = 4;
 constexpr double kNormalErrorLimit = 2e-3;
 constexpr double kSilhouetteErrorLimit = 0.1; // pixels
 constexpr double kClearanceErrorLimit = 0.05;
+// The extended path's inputs are hi + lo pairs of floats (48 bits); float-float's
+// operations keep about 46 of them. The fp64 path starts from the same pairs.
+constexpr double kExtendedUnitRoundoff = 0x1p-46;
 
 double angularPixelSize(const Camera& c, int width, int height)
 {
@@ -52,38 +55,129 @@ std::string estimateText(double estimate)
 
 } // namespace
 
-FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
-                                          FirstSphereExponent first)
+namespace {
+
+// One sphere's errors under a kernel whose rounding is `unit_roundoff`, and the worst of
+// their ratios to the limits (above 1: beyond that arithmetic).
+struct SphereErrors {
+    double normal = 0, silhouette = 0, clearance = 0, ratio = 0;
+};
+
+SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
+                          FirstSphereExponent first, double unit_roundoff)
+{
+    const Vec3 e = scene.camera.eye;
+    const Sphere& s = scene.spheres[k];
+    const double distance = length(e - s.center);
+    const double scale = std::max({length(e), length(s.center), distance});
+    const double position_error = unit_roundoff * kRoundings * scale;
+    const bool draggable = k == 0 && first == FirstSphereExponent::Draggable;
+    const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
+    SphereErrors out;
+    out.normal = position_error / s.radius * (1 + std::sqrt(ksp));
+    const double silhouette_distance =
+        distance > s.radius ? std::sqrt(distance * distance - s.radius * s.radius) : distance;
+    const double footprint = pixel_angle * std::max(silhouette_distance, s.radius);
+    out.silhouette = position_error / footprint;
+    const double clearance = std::abs(distance * distance - s.radius * s.radius);
+    out.clearance =
+        clearance > 0 ? unit_roundoff * kRoundings * distance * distance / clearance : HUGE_VAL;
+    out.ratio = std::max({out.normal / kNormalErrorLimit, out.silhouette / kSilhouetteErrorLimit,
+                          out.clearance / kClearanceErrorLimit});
+    return out;
+}
+
+FloatConditioning assessConditioning(const Scene& scene, int width, int height,
+                                     FirstSphereExponent first, double unit_roundoff)
 {
     FloatConditioning worst;
-    const Vec3 e = scene.camera.eye;
     const double pixel_angle = angularPixelSize(scene.camera, width, height);
     double worst_ratio = 0;
     for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
-        const Sphere& s = scene.spheres[k];
-        const double distance = length(e - s.center);
-        const double scale = std::max({length(e), length(s.center), distance});
-        const double position_error = kFloatEpsilon * kRoundings * scale;
-        const bool draggable = k == 0 && first == FirstSphereExponent::Draggable;
-        const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
-        const double normal_error = position_error / s.radius * (1 + std::sqrt(ksp));
-        const double silhouette_distance =
-            distance > s.radius ? std::sqrt(distance * distance - s.radius * s.radius) : distance;
-        const double footprint = pixel_angle * std::max(silhouette_distance, s.radius);
-        const double silhouette_error = position_error / footprint;
-        const double clearance = std::abs(distance * distance - s.radius * s.radius);
-        const double clearance_error =
-            clearance > 0 ? kFloatEpsilon * kRoundings * distance * distance / clearance : HUGE_VAL;
-        const double ratio =
-            std::max({normal_error / kNormalErrorLimit, silhouette_error / kSilhouetteErrorLimit,
-                      clearance_error / kClearanceErrorLimit});
-        if (ratio > worst_ratio) {
-            worst_ratio = ratio;
-            worst = {normal_error, silhouette_error, clearance_error, k, ratio > 1};
+        const SphereErrors e = sphereErrors(scene, k, pixel_angle, first, unit_roundoff);
+        if (e.ratio > worst_ratio) {
+            worst_ratio = e.ratio;
+            worst = {e.normal, e.silhouette, e.clearance, k, e.ratio > 1};
         }
     }
     return worst;
 }
+
+} // namespace
+
+FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
+                                          FirstSphereExponent first)
+{
+    return assessConditioning(scene, width, height, first, kFloatEpsilon);
+}
+
+FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
+                                             FirstSphereExponent first)
+{
+    return assessConditioning(scene, width, height, first, kExtendedUnitRoundoff);
+}
+
+std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
+                                     FirstSphereExponent first)
+{
+    const double pixel_angle = angularPixelSize(scene.camera, width, height);
+    std::vector<bool> beyond(scene.spheres.size());
+    for (std::size_t k = 0; k < scene.spheres.size(); ++k)
+        beyond[k] = sphereErrors(scene, k, pixel_angle, first, kFloatEpsilon).ratio > 1;
+    return beyond;
+}
+
+ExtendedPath preferredExtendedPath(const cl::Device& device)
+{
+    const bool cpu = (device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
+    return cpu && deviceSupportsDouble(device) ? ExtendedPath::Fp64 : ExtendedPath::FloatFloat;
+}
+
+namespace {
+
+std::string conditioningText(const FloatConditioning& c)
+{
+    return "estimated normal error " + estimateText(c.normal_error) + ", silhouette error " +
+           estimateText(c.silhouette_error) + " px, clearance error " +
+           estimateText(c.clearance_error);
+}
+
+std::size_t countOf(const std::vector<bool>& marks)
+{
+    return std::size_t(std::count(marks.begin(), marks.end(), true));
+}
+
+// The precise mode for a scene within float's range.
+ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
+                               FirstSphereExponent first, const cl::Device& device)
+{
+    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
+    if (!c.beyond_float)
+        return {};
+    const bool has_double = deviceSupportsDouble(device);
+    std::ostringstream size;
+    size << width << "x" << height;
+    const FloatConditioning x = assessExtendedConditioning(scene, width, height, first);
+    if (x.beyond_float) {
+        const std::string why = "spheres[" + std::to_string(x.worst_sphere) +
+                                "] is beyond float-float at " + size.str() + " (" +
+                                conditioningText(x) + ")";
+        if (has_double)
+            return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
+                    "note: " + why + "; rendering in fp64"};
+        return {KernelArithmetic::Float, ExtendedPath::FloatFloat, ExtendedSpheres::BeyondFloat,
+                "warning: " + why + ", and this device has no fp64: expect visible error"};
+    }
+    const ExtendedPath path = preferredExtendedPath(device);
+    const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
+    return {KernelArithmetic::Float, path, ExtendedSpheres::BeyondFloat,
+            "note: " + std::to_string(beyond) + " of " + std::to_string(scene.spheres.size()) +
+                " sphere(s) beyond float at " + size.str() + " (worst spheres[" +
+                std::to_string(c.worst_sphere) + "]: " + conditioningText(c) +
+                "); they take the " + extendedPathName(path) + " path"};
+}
+
+} // namespace
 
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
                                   FirstSphereExponent first, const cl::Device& device)
@@ -94,34 +188,28 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
         if (const auto problem = floatRangeProblem(scene))
             throw UsageError("--precision fast renders in float, and " + describe(*problem) +
                              "; use --precision precise or double");
-        return {KernelArithmetic::FastFloat, {}};
+        return {KernelArithmetic::FastFloat, ExtendedPath::None, ExtendedSpheres::BeyondFloat, {}};
+    case Precision::FloatFloat:
+        if (const auto problem = floatRangeProblem(scene))
+            throw UsageError("--precision float-float has float's range, and " +
+                             describe(*problem) + "; use --precision precise or double");
+        return {KernelArithmetic::Float, ExtendedPath::FloatFloat, ExtendedSpheres::Every, {}};
     case Precision::Double:
         if (!has_double)
             throw RuntimeFailure("--precision double needs fp64, which " +
                                  device.getInfo<CL_DEVICE_NAME>() + " does not have");
-        return {KernelArithmetic::Double, {}};
+        return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat, {}};
     case Precision::Precise:
         break;
     }
     if (const auto problem = floatRangeProblem(scene)) {
         if (!has_double)
             throw RuntimeFailure(describe(*problem) + ", and " + device.getInfo<CL_DEVICE_NAME>() +
-                                 " has no fp64 (float-float is not built yet)");
-        return {KernelArithmetic::Double, "note: " + describe(*problem) + "; rendering in fp64"};
+                                 " has no fp64 (float-float has float's range)");
+        return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
+                "note: " + describe(*problem) + "; rendering in fp64"};
     }
-    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
-    if (!c.beyond_float)
-        return {KernelArithmetic::Float, {}};
-    std::ostringstream why;
-    why.precision(2);
-    why << "spheres[" << c.worst_sphere << "] is beyond float at " << width << "x" << height
-        << " (estimated normal error " << estimateText(c.normal_error) << ", silhouette error "
-        << estimateText(c.silhouette_error) << " px, clearance error "
-        << estimateText(c.clearance_error) << ")";
-    if (has_double)
-        return {KernelArithmetic::Double, "note: " + why.str() + "; rendering in fp64"};
-    return {KernelArithmetic::Float,
-            "warning: " + why.str() + ", and this device has no fp64: expect visible error"};
+    return choosePrecise(scene, width, height, first, device);
 }
 
 } // namespace rc

@@ -8,6 +8,7 @@
 #include "host/scene/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace rc {
 
@@ -35,16 +36,33 @@ inline constexpr double kDraggableKsp = 1000;
 FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
                                           FirstSphereExponent first);
 
+// The same model for the extended path's rounding (kernels/extended_real.cl): whether
+// even that is not enough for some sphere.
+FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
+                                             FirstSphereExponent first);
+
+// Per sphere: whether it is beyond float, so that it takes the extended path. Cheap
+// (a few operations per sphere): the renderer asks again per camera and image size.
+std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
+                                     FirstSphereExponent first);
+
+// The extended path for this device: fp64 on a CPU device that has it (faster there:
+// docs/performance.md), else float-float.
+ExtendedPath preferredExtendedPath(const cl::Device& device);
+
 struct ArithmeticChoice {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
+    ExtendedPath extended = ExtendedPath::None; // for the spheres `extended_spheres` names
+    ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
     std::string note; // one line for the log when the choice is not the obvious one
 };
 
 // Resolves --precision for this scene, image size and device. Double without fp64 is a
 // RuntimeFailure. A value beyond float's range (float_range.h) renders in fp64 in the
-// precise mode; without fp64 it is a RuntimeFailure, and in the fast mode a UsageError. A
-// precise scene beyond float's rounding on a device without fp64 stays float with a
-// warning in `note`.
+// precise mode; without fp64 it is a RuntimeFailure, and in the fast and float-float
+// modes a UsageError. A precise scene with spheres beyond float stays in float, with
+// those spheres on the extended path; where even that is not enough, fp64 throughout, or
+// without fp64 the extended path with a warning in `note`.
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
                                   FirstSphereExponent first, const cl::Device& device);
 

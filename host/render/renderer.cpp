@@ -18,6 +18,9 @@ enum FrameKernelArg : cl_uint {
     kFrameCamera,
     kFrameSpheres,
     kFrameLights,
+    kFrameCameraLo,
+    kFrameSpheresLo,
+    kFrameLightsLo,
     kFrameSphereCount,
     kFrameFirstKsm,
     kFrameFirstKsp,
@@ -31,6 +34,9 @@ enum TileKernelArg : cl_uint {
     kTileCamera,
     kTileSpheres,
     kTileLights,
+    kTileCameraLo,
+    kTileSpheresLo,
+    kTileLightsLo,
     kTileOffsets,
     kTileEntries,
     kTileFirstKsm,
@@ -78,12 +84,23 @@ constexpr double kTiledShareOfTests = 0.9;
 
 } // namespace
 
+RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, FirstSphereExponent first)
+{
+    RendererOptions o;
+    o.arithmetic = choice.arithmetic;
+    o.extended = choice.extended;
+    o.extended_spheres = choice.extended_spheres;
+    o.first_exponent = first;
+    return o;
+}
+
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
     : device_(device), context_(device), queue_(context_, device), options_(options), scene_(scene)
 {
     validateTileSize(options.tile_size);
     config_ = configureProgram(scene, device,
-                               {options.arithmetic, options.lanes, options.constant_memory_limit});
+                               {options.arithmetic, options.lanes, options.constant_memory_limit,
+                                options.extended});
     if (options.lanes == 0) {
         const auto measured =
             options.measured_lanes
@@ -110,6 +127,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     setTiledArg(kTileCamera, camera_);
     setTiledArg(kTileSpheres, spheres_);
     setTiledArg(kTileLights, lights_);
+    uploadRemainders();
     frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
@@ -149,6 +167,51 @@ template <class Real> void Renderer::uploadScene()
     lights_ = readOnlyBuffer(context_, laid_out.lights);
 }
 
+// The extended path's inputs, with every sphere marked where it takes them all; the marks
+// of the spheres beyond float follow per camera and size (markExtendedSpheres).
+void Renderer::uploadRemainders()
+{
+    const bool every = config_.extended != ExtendedPath::None &&
+                       options_.extended_spheres == ExtendedSpheres::Every;
+    const SceneRemainders lo =
+        layOutRemainders(scene_, std::vector<bool>(every ? scene_.spheres.size() : 0, true));
+    camera_lo_ =
+        cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
+                   const_cast<rc_camera_lo*>(&lo.camera));
+    spheres_lo_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                             sizeof(rc_sphere_lo) * lo.spheres.size(),
+                             const_cast<rc_sphere_lo*>(lo.spheres.data()));
+    lights_lo_ = readOnlyBuffer(context_, lo.lights);
+    frame_kernel_.setArg(kFrameCameraLo, camera_lo_);
+    frame_kernel_.setArg(kFrameSpheresLo, spheres_lo_);
+    frame_kernel_.setArg(kFrameLightsLo, lights_lo_);
+    setTiledArg(kTileCameraLo, camera_lo_);
+    setTiledArg(kTileSpheresLo, spheres_lo_);
+    setTiledArg(kTileLightsLo, lights_lo_);
+}
+
+// Which spheres take the extended path at this camera and size: those beyond float.
+void Renderer::markExtendedSpheres()
+{
+    if (config_.extended == ExtendedPath::None ||
+        options_.extended_spheres != ExtendedSpheres::BeyondFloat)
+        return;
+    const std::vector<bool> beyond =
+        spheresBeyondFloat(scene_, width_, height_, options_.first_exponent);
+    const SceneRemainders lo = layOutRemainders(scene_, beyond);
+    queue_.enqueueWriteBuffer(spheres_lo_, CL_TRUE, 0, sizeof(rc_sphere_lo) * lo.spheres.size(),
+                              lo.spheres.data());
+    extended_sphere_count_ = std::size_t(std::count(beyond.begin(), beyond.end(), true));
+}
+
+std::size_t Renderer::extendedSphereCount() const
+{
+    if (config_.extended == ExtendedPath::None)
+        return 0;
+    return options_.extended_spheres == ExtendedSpheres::Every ? scene_.spheres.size()
+                                                                : extended_sphere_count_;
+}
+
 void Renderer::uploadCamera()
 {
     auto write = [this](const auto& camera) {
@@ -158,6 +221,8 @@ void Renderer::uploadCamera()
         write(layOutCamera<double>(scene_));
     else
         write(layOutCamera<float>(scene_));
+    const rc_camera_lo lo = layOutCameraRemainders(scene_);
+    queue_.enqueueWriteBuffer(camera_lo_, CL_TRUE, 0, sizeof(lo), &lo);
 }
 
 void Renderer::setCamera(const Camera& camera)
@@ -367,8 +432,10 @@ void Renderer::render(int width, int height, Image& out)
     last_frame_ = nullptr; // until this frame is complete
     if (width != width_ || height != height_)
         allocateFor(width, height);
-    if (tiles_stale_) // before the frame's memory, so lists that do not fit fail fast
+    if (tiles_stale_) { // before the frame's memory, so lists that do not fit fail fast
         prepareTiles();
+        markExtendedSpheres();
+    }
     if (out.width != width || out.height != height)
         out = Image(width, height);
     const bool in_place = row_pitch_ == unsigned(width);

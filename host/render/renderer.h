@@ -7,6 +7,7 @@
 #include "host/opencl/device.h"
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
+#include "host/render/conditioning.h"
 #include "host/render/pixel_rect.h"
 #include "host/scene/scene.h"
 #include "host/tiles/tile_binning.h"
@@ -33,7 +34,15 @@ struct RendererOptions {
     std::filesystem::path cache_folder = processCacheFolder();
     // with lanes 0: a count just measured (--tune), used whether or not it could be kept
     std::optional<unsigned> measured_lanes{};
+    // the precise float kernel's extended path (chooseArithmetic), and which spheres take it
+    ExtendedPath extended = ExtendedPath::None;
+    ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
+    FirstSphereExponent first_exponent = FirstSphereExponent::AsGiven; // judging sphere 1
 };
+
+// The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.
+RendererOptions rendererOptionsFor(const ArithmeticChoice& choice,
+                                   FirstSphereExponent first = FirstSphereExponent::AsGiven);
 
 // The most list entries (8 bytes each) a frame's tile lists may hold: 512 MiB.
 inline constexpr std::size_t kMaxTileEntries = std::size_t(1) << 26;
@@ -79,6 +88,8 @@ public:
     bool programFromCache() const { return program_from_cache_; } // not compiled this time
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
+    // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)
+    std::size_t extendedSphereCount() const;
 
 private:
     void allocateFor(int width, int height);
@@ -114,10 +125,14 @@ private:
     // tracer crash in the cold-cache sanitizer run)
     std::optional<cl::NDRange> frame_group_, tile_group_, subset_group_;
     template <class Real> void uploadScene();
+    void uploadRemainders();
+    void markExtendedSpheres();
     void uploadCamera();
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
+    cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
+    std::size_t extended_sphere_count_ = 0;
     cl::Buffer tile_offsets_, tile_entries_;
     cl::Buffer changed_tiles_; // the tiles that list sphere 1
     cl_uint changed_tile_count_ = 0;

@@ -8,6 +8,9 @@ static_assert(sizeof(rc_light_f32) == 8 * sizeof(float));
 static_assert(sizeof(rc_camera_f64) == 7 * 4 * sizeof(double));
 static_assert(sizeof(rc_sphere_f64) == 12 * sizeof(double));
 static_assert(sizeof(rc_light_f64) == 8 * sizeof(double));
+static_assert(sizeof(rc_camera_lo) == 5 * 4 * sizeof(float));
+static_assert(sizeof(rc_sphere_lo) == 5 * sizeof(float));
+static_assert(sizeof(rc_light_lo) == 4 * sizeof(float));
 
 namespace {
 
@@ -24,6 +27,25 @@ template <class Real> typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb 
     store(l.vec, vec);
     store(l.color, color);
     return l;
+}
+
+// What float(value) drops of value.
+float remainder(double value)
+{
+    return float(value - double(float(value)));
+}
+
+template <std::size_t N> void storeRemainders(float (&out)[N], const double (&in)[N])
+{
+    for (std::size_t k = 0; k < N; ++k)
+        out[k] = remainder(in[k]);
+}
+
+void storeRemainders(float* out, Vec3 v)
+{
+    out[0] = remainder(v.x);
+    out[1] = remainder(v.y);
+    out[2] = remainder(v.z);
 }
 
 } // namespace
@@ -65,6 +87,39 @@ template <class Real> DeviceScene<Real> layOutScene(const Scene& scene)
         out.lights.push_back(packLight<Real>(-normalize(l.direction), l.color));
     for (const auto& l : lightsOf<PointLight>(scene))
         out.lights.push_back(packLight<Real>(l.position, l.color));
+    return out;
+}
+
+rc_camera_lo layOutCameraRemainders(const Scene& scene)
+{
+    const rc_camera_f64 exact = layOutCamera<double>(scene); // the float layout rounds this
+    rc_camera_lo out{};
+    storeRemainders(out.eye, exact.eye);
+    storeRemainders(out.p00, exact.p00);
+    storeRemainders(out.pu, exact.pu);
+    storeRemainders(out.pv, exact.pv);
+    storeRemainders(out.puv, exact.puv);
+    return out;
+}
+
+SceneRemainders layOutRemainders(const Scene& scene, const std::vector<bool>& extended)
+{
+    SceneRemainders out;
+    out.camera = layOutCameraRemainders(scene);
+    for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
+        const Sphere& s = scene.spheres[k];
+        rc_sphere_lo lo{};
+        storeRemainders(lo.center, s.center);
+        lo.radius = remainder(s.radius);
+        lo.extended = k < extended.size() && extended[k] ? 1u : 0u;
+        out.spheres.push_back(lo);
+    }
+    out.lights.resize(lightsOf<DirectionalLight>(scene).size());
+    for (const auto& l : lightsOf<PointLight>(scene)) {
+        rc_light_lo lo{};
+        storeRemainders(lo.vec, l.position);
+        out.lights.push_back(lo);
+    }
     return out;
 }
 

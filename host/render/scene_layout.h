@@ -36,4 +36,17 @@ template <class Real> DeviceScene<Real> layOutScene(const Scene& scene);
 // Just the camera block: eye, viewport, ambient, background.
 template <class Real> typename SceneLayout<Real>::Camera layOutCamera(const Scene& scene);
 
+// What rounding the float layout dropped (kernels/raycaster_types.h's rc_*_lo): for each
+// value the extended path reads, double(value) - double(float(value)) as a float, so that
+// the float layout's value plus this one holds the double to about 48 bits.
+struct SceneRemainders {
+    rc_camera_lo camera{};
+    std::vector<rc_sphere_lo> spheres; // with the extended path's marks
+    std::vector<rc_light_lo> lights;   // in layOutScene's order; zero for directional lights
+};
+
+// `extended[k]` marks sphere k for the extended path (an empty vector marks none).
+SceneRemainders layOutRemainders(const Scene& scene, const std::vector<bool>& extended);
+rc_camera_lo layOutCameraRemainders(const Scene& scene);
+
 } // namespace rc

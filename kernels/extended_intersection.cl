@@ -1,0 +1,98 @@
+/* Which path each sphere takes, and the extended one. In a build with RC_EXTENDED the
+ * host marks the spheres that float cannot render (rc_sphere_lo.extended, from the
+ * conditioning model, per camera and image size); those take the steps the model says
+ * float gets wrong in xreal (kernels/extended_real.cl):
+ *   the ray's direction (formed again from the viewport, and normalised, in xreal),
+ *   f = e - c from the full inputs (hi + lo), b = -f.d, the closest point l = f + b d,
+ *   the discriminant r^2 - |l|^2, the clearance |f|^2 - r^2, the roots, and
+ *   hit - centre = l -/+ sqrt(disc) d, the hit point itself (hi and lo, for the light
+ *   vectors of point lights: kernels/shading.cl).
+ * The result is rounded to float from there on: normals, t for the nearest-hit test
+ * and shading are well-conditioned once those inputs are right. The same uniform branch
+ * per sphere that skips a sphere no lane crosses keeps the code vector. */
+
+#if RC_EXTENDED
+
+/* The work-item's rays in xreal, formed by the first extended sphere it meets. */
+__attribute__((noinline)) void prepare_extended_ray(primary_ray* ray, __constant const rc_camera* cam,
+                          __constant const rc_camera_lo* lo)
+{
+    if (ray->extended_ready)
+        return;
+    ray->extended_ready = 1;
+    const xreal v = xr_div(xr_lanes((vreal)((real_t)ray->row + (real_t)0.5)),
+                           xr_lanes((vreal)((real_t)ray->height)));
+    const xreal u =
+        xr_div(xr_lanes(ray->column + (real_t)0.5), xr_lanes((vreal)((real_t)ray->width)));
+    const xvec3 eye = xvec3_parts(uvec3_load(cam->eye), uvec3_load(lo->eye));
+    const xvec3 p00 = xvec3_parts(uvec3_load(cam->p00), uvec3_load(lo->p00));
+    const xvec3 pu = xvec3_parts(uvec3_load(cam->pu), uvec3_load(lo->pu));
+    const xvec3 pv = xvec3_parts(uvec3_load(cam->pv), uvec3_load(lo->pv));
+    const xvec3 puv = xvec3_parts(uvec3_load(cam->puv), uvec3_load(lo->puv));
+
+    /* P(u,v) - e = (p00 + v pv - e) + u (pu + v puv), as camera_ray_direction has it */
+    const xvec3 row_start = xvec3_sub(xvec3_madd(p00, v, pv), eye);
+    const xvec3 row_step = xvec3_madd(pu, v, puv);
+    const xvec3 d = xvec3_madd(row_start, u, row_step);
+    const xreal inverse_length = xr_div(xr_lanes((vreal)(1)), xr_sqrt(xvec3_dot(d, d)));
+    ray->xeye = eye;
+    ray->xdir = xvec3_scale(d, inverse_length);
+}
+
+__attribute__((noinline)) void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global const rc_sphere_lo* lo,
+                               RC_MASK index, const primary_ray* ray, nearest_hit* best)
+{
+    const xvec3 center = xvec3_parts(sphere_vec3(s->center), remainder_vec3(lo->center));
+    const xvec3 dir = ray->xdir;
+    const xvec3 f = xvec3_sub(ray->xeye, center);
+    const xreal radius = xr_parts((real_t)s->radius, lo->radius);
+    const xreal r2 = xr_mul(radius, radius);
+    const xreal c = xr_sub(xvec3_dot(f, f), r2); /* < 0: the eye is inside */
+
+    const xreal b = xr_neg(xvec3_dot(dir, f));
+    const xvec3 closest = xvec3_madd(f, b, dir);
+    const xreal disc = xr_sub(r2, xvec3_dot(closest, closest));
+    const vmask crosses = xr_at_least_zero(disc);
+    if (!RC_ANY(crosses))
+        return;
+    const xreal root = xr_sqrt(disc);
+
+    const xreal q = xr_add(b, xr_select(root, xr_neg(root), xr_sign_negative(b)));
+    const xreal t_a = q;
+    const xreal t_b = xr_div(c, q); /* q == 0 only when b == 0 == root: c >= 0, a miss */
+    const vmask a_first = xr_less(t_a, t_b);
+    const xreal t_near = xr_select(t_b, t_a, a_first);
+    const xreal t_far = xr_select(t_a, t_b, a_first);
+    const vmask use_near = xr_less(xr_lanes((vreal)(0)), t_near);
+    const xreal t = xr_select(t_far, t_near, use_near);
+
+    const xreal along = xr_select(root, xr_neg(root), use_near);
+    const xvec3 from_center = xvec3_madd(closest, along, dir);
+    const xvec3 point = xvec3_add(center, from_center);
+
+    nearest_hit found;
+    found.t = xr_round(t);
+    found.normal = lvec3_scale(xvec3_round(from_center), (vreal)((real_t)1 / (real_t)s->radius));
+    found.point = xvec3_round(point);
+    found.point_lo = xvec3_round(xvec3_sub(point, xvec3_lanes(found.point)));
+    found.sphere = (vmask)(index);
+    keep_nearer(best, &found, crosses);
+}
+
+#endif
+
+/* Sphere k for the work-item's rays, on the path the host chose for it. */
+void intersect_scene_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
+                            __global const rc_sphere_lo* spheres_lo,
+                            __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,
+                            RC_MASK k, primary_ray* ray, nearest_hit* best)
+{
+#if RC_EXTENDED
+    if (spheres_lo[k].extended) {
+        prepare_extended_ray(ray, cam, cam_lo);
+        intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, ray, best);
+        return;
+    }
+#endif
+    intersect_sphere(&spheres[k], k, ray->eye, ray->dir, best);
+}
