@@ -50,6 +50,7 @@ target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FIL
 add_dependencies(command_line_test raycaster)
 raycaster_gtest(scene_file_test scene_file_test.cpp)
 target_compile_definitions(scene_file_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+raycaster_gtest(float_float_test float_float_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)
 target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench/
@@ -76,7 +77,7 @@ if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.
-foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test
+foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test float_float_test
                     incremental_frames_test program_cache_test lane_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
