@@ -106,3 +106,16 @@ if(RAYCASTER_BUILD_TESTS)
                        PASS_REGULAR_EXPRESSION "frame/pocl/default/512x512"
                        FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match;terminate")
 endif()
+
+# Speed against error per scene and precision mode (issue 9; docs/make_precision_plot.sh).
+add_executable(precision_bench precision_bench.cpp image_error.cpp)
+target_link_libraries(precision_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+target_compile_definitions(precision_bench PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(RAYCASTER_BUILD_TESTS)
+  add_test(NAME precision_bench_smoke
+           COMMAND precision_bench --benchmark_filter=^precision/as4/
+                   --benchmark_min_time=0.01)
+  set_tests_properties(precision_bench_smoke PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "precision/as4/precise/960x540.*share_off_gt2"
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()

@@ -13,7 +13,8 @@ ImageError measureError(const Image& image, const Image& reference)
     constexpr double kIdenticalPsnr = 999.0;
     ImageError e;
     double squared = 0;
-    long off = 0;
+    long off = 0, off_by_more_than_2 = 0;
+    constexpr int kHardCaseLevels = 2;
     const long pixels = long(image.width) * image.height;
     for (long p = 0; p < pixels; ++p) {
         int worst = 0;
@@ -25,8 +26,10 @@ ImageError measureError(const Image& image, const Image& reference)
         }
         e.max_abs = std::max(e.max_abs, worst);
         off += worst > 1;
+        off_by_more_than_2 += worst > kHardCaseLevels;
     }
     e.share_off_by_more = double(off) / double(pixels);
+    e.share_off_by_more_than_2 = double(off_by_more_than_2) / double(pixels);
     const double mse = squared / (double(pixels) * kColourChannels);
     e.psnr_db = mse == 0 ? kIdenticalPsnr : 10 * std::log10(kPeak * kPeak / mse);
     return e;

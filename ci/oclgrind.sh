@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The kernels under Oclgrind's simulated device, with its API, data-race and
 # uninitialised-value checks (and its memory check, which is always on), at tiny sizes:
-# every lane count, --tiles off and on (render_frame, render_tiles), every --precision,
+# every lane count, --tiles off and on (render_frame, render_tiles), every --precision
+# (float-float: the extended path, kernels/extended_*.cl),
 # the built-in scene at 17x13 and 1x1 and one hard-case scene file. Any line Oclgrind
 # prints fails the case; so does an image that differs from PoCL's for the same command.
 # Usage: ci/oclgrind.sh [RAYCASTER] (default build/raycaster). Needs oclgrind and
@@ -96,7 +97,7 @@ for lanes in 1 2 4 8 16; do
     checks=("${CHECKS[@]}")
     ((lanes != 16)) || checks=("${lanes16_checks[@]}")
     for tiles in off on; do
-        for precision in precise fast double; do
+        for precision in precise fast double float-float; do
             common=(--lanes "$lanes" --tiles "$tiles" --precision "$precision")
             for size in "${SIZES[@]}"; do
                 run_case "as4-$size-lanes$lanes-tiles-$tiles-$precision" "${checks[@]}" -- \

@@ -13,6 +13,33 @@
 
 #if RC_EXTENDED
 
+/* Whether some lane's ray may cross sphere `s`: float's test, with room for float's error,
+ * so that the extended path runs only where a ray can hit (a tiny sphere is flagged for
+ * the pixels it covers, and most work-items meet it only to miss). The float closest point
+ * is within `slack` of the exact one: e - c, b = -f.d and the direction's rounding each
+ * move it by a few epsilon of the largest coordinate, and RC_CROSSING_SLACK epsilons of
+ * |e| + |c| (L1 norms, which bound |e - c|) cover them with a wide margin. A crossing ray
+ * has |l| <= r, so its float |l|^2 - r^2 is at most 2 (r + slack) slack, plus the rounding
+ * of the squares themselves. */
+#define RC_CROSSING_SLACK 32.0f
+#define RC_SQUARE_ROUNDINGS 4.0f
+
+int may_cross(RC_SPHERE_SPACE const rc_sphere* s, const primary_ray* ray)
+{
+    const uvec3 center = sphere_vec3(s->center);
+    const uvec3 f = uvec3_sub(ray->eye, center);
+    const real_t radius = (real_t)s->radius;
+    const vreal b = -lvec3_dot_uniform(ray->dir, f);
+    const lvec3 closest = {f.x + b * ray->dir.x, f.y + b * ray->dir.y, f.z + b * ray->dir.z};
+    const vreal excess = lvec3_dot(closest, closest) - radius * radius;
+    const real_t scale = fabs(ray->eye.x) + fabs(ray->eye.y) + fabs(ray->eye.z) + fabs(center.x) +
+                         fabs(center.y) + fabs(center.z);
+    const real_t slack = RC_CROSSING_SLACK * FLT_EPSILON * scale;
+    const real_t reach = radius + slack;
+    const real_t room = (real_t)2 * reach * slack + RC_SQUARE_ROUNDINGS * FLT_EPSILON * reach * reach;
+    return RC_ANY(excess <= room);
+}
+
 /* The work-item's rays in xreal, formed by the first extended sphere it meets. */
 __attribute__((noinline)) void prepare_extended_ray(primary_ray* ray, __constant const rc_camera* cam,
                           __constant const rc_camera_lo* lo)
@@ -89,6 +116,8 @@ void intersect_scene_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
 {
 #if RC_EXTENDED
     if (spheres_lo[k].extended) {
+        if (!may_cross(&spheres[k], ray))
+            return;
         prepare_extended_ray(ray, cam, cam_lo);
         intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, ray, best);
         return;

@@ -1,7 +1,8 @@
 // The tiled kernel on the benchmark's scenes at small sizes (bench/scene_generators.h): bit
 // for bit the all-spheres loop's pixels, and within the reference tolerance of the double
-// reference. These are the scenes the tile lists were built for: a grid field, a depth
-// stack (the early exit), Haines' sphereflake over a huge ground, and clutter.
+// reference, in the default mode. These are the scenes the tile lists were built for: a
+// grid field, a depth stack (the early exit), Haines' sphereflake over a huge ground, and
+// clutter (radii from 1e-3 to 3, whose smallest spheres take the extended path).
 #include "bench/scene_generators.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
@@ -22,9 +23,11 @@ struct NamedScene {
 
 class TileKernelOnBenchScenes : public ::testing::TestWithParam<NamedScene> {};
 
+// In the default mode: the clutter scene's tiny far spheres take the extended path.
 Image render(const cl::Device& device, const Scene& scene, TileMode mode, int w, int h)
 {
-    RendererOptions options;
+    RendererOptions options = rendererOptionsFor(
+        chooseArithmetic(Precision::Precise, scene, w, h, FirstSphereExponent::AsGiven, device));
     options.tiles = mode;
     Renderer renderer(device, scene, options);
     Image image;
