@@ -30,17 +30,16 @@ lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint r
 }
 
 /* A work-item's rays: from the eye along each lane's unit direction, in the kernel's
- * arithmetic. A build with RC_EXTENDED also keeps the pixel, so that the first sphere
- * that needs the extended path can form the same rays in xreal
- * (kernels/extended_intersection.cl), once per work-item. */
+ * arithmetic. A build with RC_EXTENDED also keeps the pixels, so that a sphere that needs
+ * the extended path can form the same rays in xreal (kernels/extended_intersection.cl).
+ * It forms them each time rather than keeping them: on llvmpipe, 24 more registers per lane
+ * held across the sphere loop made every frame of such a build 5x slower. */
 typedef struct {
     uvec3 eye;
     lvec3 dir;
 #if RC_EXTENDED
     vreal column;
     uint row, width, height;
-    int extended_ready; /* xeye and xdir are formed */
-    xvec3 xeye, xdir;
 #endif
 } primary_ray;
 
@@ -55,7 +54,6 @@ primary_ray primary_ray_through(__constant const rc_camera* cam, vreal column, u
     ray.row = row;
     ray.width = width;
     ray.height = height;
-    ray.extended_ready = 0;
 #endif
     return ray;
 }

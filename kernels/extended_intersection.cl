@@ -40,38 +40,41 @@ int may_cross(RC_SPHERE_SPACE const rc_sphere* s, const primary_ray* ray)
     return RC_ANY(excess <= room);
 }
 
-/* The work-item's rays in xreal, formed by the first extended sphere it meets. */
-__attribute__((noinline)) void prepare_extended_ray(primary_ray* ray, __constant const rc_camera* cam,
-                          __constant const rc_camera_lo* lo)
+/* The work-item's rays in xreal: the eye, and unit directions formed from the viewport
+ * as camera_ray_direction forms them. */
+typedef struct {
+    xvec3 eye, dir;
+} extended_ray;
+
+extended_ray extended_ray_for(const primary_ray* ray, __constant const rc_camera* cam,
+                              __constant const rc_camera_lo* lo)
 {
-    if (ray->extended_ready)
-        return;
-    ray->extended_ready = 1;
     const xreal v = xr_div(xr_lanes((vreal)((real_t)ray->row + (real_t)0.5)),
                            xr_lanes((vreal)((real_t)ray->height)));
     const xreal u =
         xr_div(xr_lanes(ray->column + (real_t)0.5), xr_lanes((vreal)((real_t)ray->width)));
-    const xvec3 eye = xvec3_parts(uvec3_load(cam->eye), uvec3_load(lo->eye));
     const xvec3 p00 = xvec3_parts(uvec3_load(cam->p00), uvec3_load(lo->p00));
     const xvec3 pu = xvec3_parts(uvec3_load(cam->pu), uvec3_load(lo->pu));
     const xvec3 pv = xvec3_parts(uvec3_load(cam->pv), uvec3_load(lo->pv));
     const xvec3 puv = xvec3_parts(uvec3_load(cam->puv), uvec3_load(lo->puv));
+    extended_ray r;
+    r.eye = xvec3_parts(uvec3_load(cam->eye), uvec3_load(lo->eye));
 
     /* P(u,v) - e = (p00 + v pv - e) + u (pu + v puv), as camera_ray_direction has it */
-    const xvec3 row_start = xvec3_sub(xvec3_madd(p00, v, pv), eye);
+    const xvec3 row_start = xvec3_sub(xvec3_madd(p00, v, pv), r.eye);
     const xvec3 row_step = xvec3_madd(pu, v, puv);
     const xvec3 d = xvec3_madd(row_start, u, row_step);
     const xreal inverse_length = xr_div(xr_lanes((vreal)(1)), xr_sqrt(xvec3_dot(d, d)));
-    ray->xeye = eye;
-    ray->xdir = xvec3_scale(d, inverse_length);
+    r.dir = xvec3_scale(d, inverse_length);
+    return r;
 }
 
-__attribute__((noinline)) void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global const rc_sphere_lo* lo,
-                               RC_MASK index, const primary_ray* ray, nearest_hit* best)
+void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global const rc_sphere_lo* lo,
+                               RC_MASK index, const extended_ray* ray, nearest_hit* best)
 {
     const xvec3 center = xvec3_parts(sphere_vec3(s->center), remainder_vec3(lo->center));
-    const xvec3 dir = ray->xdir;
-    const xvec3 f = xvec3_sub(ray->xeye, center);
+    const xvec3 dir = ray->dir;
+    const xvec3 f = xvec3_sub(ray->eye, center);
     const xreal radius = xr_parts((real_t)s->radius, lo->radius);
     const xreal r2 = xr_mul(radius, radius);
     const xreal c = xr_sub(xvec3_dot(f, f), r2); /* < 0: the eye is inside */
@@ -112,14 +115,14 @@ __attribute__((noinline)) void intersect_sphere_extended(RC_SPHERE_SPACE const r
 void intersect_scene_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
                             __global const rc_sphere_lo* spheres_lo,
                             __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,
-                            RC_MASK k, primary_ray* ray, nearest_hit* best)
+                            RC_MASK k, const primary_ray* ray, nearest_hit* best)
 {
 #if RC_EXTENDED
     if (spheres_lo[k].extended) {
         if (!may_cross(&spheres[k], ray))
             return;
-        prepare_extended_ray(ray, cam, cam_lo);
-        intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, ray, best);
+        const extended_ray x = extended_ray_for(ray, cam, cam_lo);
+        intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &x, best);
         return;
     }
 #endif

@@ -30,6 +30,11 @@ constexpr double kClearanceErrorLimit = 0.05;
 // The extended path's inputs are hi + lo pairs of floats (48 bits); float-float's
 // operations keep about 46 of them. The fp64 path starts from the same pairs.
 constexpr double kExtendedUnitRoundoff = 0x1p-46;
+// Spheres beyond float that together cover at most this share of the pixel centres are
+// left in float (the clutter scene's tiny far spheres: 422 of its 1,001 are beyond float
+// by the model, and together cover well under one pixel).
+constexpr double kNegligibleShare = 5e-5;
+constexpr double kPi = 3.14159265358979323846;
 
 double angularPixelSize(const Camera& c, int width, int height)
 {
@@ -117,13 +122,45 @@ FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int 
     return assessConditioning(scene, width, height, first, kExtendedUnitRoundoff);
 }
 
+namespace {
+
+// About how many pixel centres sphere k covers: its disc's area in pixels (unbounded where
+// the eye is inside or on it).
+double coveredPixels(const Scene& scene, std::size_t k, double pixel_angle)
+{
+    const Sphere& s = scene.spheres[k];
+    const double distance = length(scene.camera.eye - s.center);
+    if (!(distance > s.radius))
+        return HUGE_VAL;
+    const double angular_radius = std::asin(s.radius / distance) / pixel_angle;
+    return kPi * angular_radius * angular_radius;
+}
+
+} // namespace
+
 std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
                                      FirstSphereExponent first)
 {
     const double pixel_angle = angularPixelSize(scene.camera, width, height);
     std::vector<bool> beyond(scene.spheres.size());
-    for (std::size_t k = 0; k < scene.spheres.size(); ++k)
+    std::vector<std::pair<double, std::size_t>> by_coverage;
+    for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
         beyond[k] = sphereErrors(scene, k, pixel_angle, first, kFloatEpsilon).ratio > 1;
+        if (beyond[k])
+            by_coverage.emplace_back(coveredPixels(scene, k, pixel_angle), k);
+    }
+    // The smallest on screen stay in float while together they cover no more than
+    // kNegligibleShare of the pixels: whatever float does to them is that many pixels at
+    // most, a tenth of what the hard cases allow.
+    std::sort(by_coverage.begin(), by_coverage.end());
+    const double negligible = kNegligibleShare * double(width) * double(height);
+    double covered = 0;
+    for (const auto& [pixels, k] : by_coverage) {
+        covered += pixels;
+        if (covered > negligible)
+            break;
+        beyond[k] = false;
+    }
     return beyond;
 }
 
@@ -154,6 +191,9 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
     const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
     if (!c.beyond_float)
         return {};
+    const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
+    if (beyond == 0) // only spheres too small on screen to matter
+        return {};
     const bool has_double = deviceSupportsDouble(device);
     std::ostringstream size;
     size << width << "x" << height;
@@ -169,7 +209,6 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
                 "warning: " + why + ", and this device has no fp64: expect visible error"};
     }
     const ExtendedPath path = preferredExtendedPath(device);
-    const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
     return {KernelArithmetic::Float, path, ExtendedSpheres::BeyondFloat,
             "note: " + std::to_string(beyond) + " of " + std::to_string(scene.spheres.size()) +
                 " sphere(s) beyond float at " + size.str() + " (worst spheres[" +

@@ -41,8 +41,10 @@ FloatConditioning assessFloatConditioning(const Scene& scene, int width, int hei
 FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
                                              FirstSphereExponent first);
 
-// Per sphere: whether it is beyond float, so that it takes the extended path. Cheap
-// (a few operations per sphere): the renderer asks again per camera and image size.
+// Per sphere: whether it is beyond float, so that it takes the extended path; except the
+// smallest on screen, which together cover a negligible share of the pixels. Cheap (a
+// few operations per sphere, and a sort of those beyond): the renderer asks again per
+// camera and image size.
 std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
                                      FirstSphereExponent first);
 

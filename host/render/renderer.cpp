@@ -121,12 +121,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
         uploadScene<double>();
     else
         uploadScene<float>();
-    frame_kernel_.setArg(kFrameCamera, camera_);
-    frame_kernel_.setArg(kFrameSpheres, spheres_);
-    frame_kernel_.setArg(kFrameLights, lights_);
-    setTiledArg(kTileCamera, camera_);
-    setTiledArg(kTileSpheres, spheres_);
-    setTiledArg(kTileLights, lights_);
+    setSceneArg(kFrameCamera, kTileCamera, camera_);
+    setSceneArg(kFrameSpheres, kTileSpheres, spheres_);
+    setSceneArg(kFrameLights, kTileLights, lights_);
     uploadRemainders();
     frame_kernel_.setArg(kFrameSphereCount, cl_uint(scene.spheres.size()));
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
@@ -182,12 +179,9 @@ void Renderer::uploadRemainders()
                              sizeof(rc_sphere_lo) * lo.spheres.size(),
                              const_cast<rc_sphere_lo*>(lo.spheres.data()));
     lights_lo_ = readOnlyBuffer(context_, lo.lights);
-    frame_kernel_.setArg(kFrameCameraLo, camera_lo_);
-    frame_kernel_.setArg(kFrameSpheresLo, spheres_lo_);
-    frame_kernel_.setArg(kFrameLightsLo, lights_lo_);
-    setTiledArg(kTileCameraLo, camera_lo_);
-    setTiledArg(kTileSpheresLo, spheres_lo_);
-    setTiledArg(kTileLightsLo, lights_lo_);
+    setSceneArg(kFrameCameraLo, kTileCameraLo, camera_lo_);
+    setSceneArg(kFrameSpheresLo, kTileSpheresLo, spheres_lo_);
+    setSceneArg(kFrameLightsLo, kTileLightsLo, lights_lo_);
 }
 
 // Which spheres take the extended path at this camera and size: those beyond float.
@@ -282,6 +276,13 @@ void Renderer::prepareTiles()
     setTiledArg(kTileTileHeight, cl_uint(grid.tile.height));
     setTiledArg(kTileTileColumns, cl_uint(grid.columns));
     noteChangedTiles(grid, lists.first_sphere_tiles);
+}
+
+// One of the scene's buffers, for all three kernels (its index differs between them).
+void Renderer::setSceneArg(cl_uint frame_index, cl_uint tiled_index, const cl::Buffer& buffer)
+{
+    frame_kernel_.setArg(frame_index, buffer);
+    setTiledArg(tiled_index, buffer);
 }
 
 template <class Value> void Renderer::setTiledArg(cl_uint index, const Value& value)

@@ -101,6 +101,7 @@ private:
     void readPaddedRect(Image& out, const PixelRect& rect);
     void noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles);
     template <class Value> void setTiledArg(cl_uint index, const Value& value);
+    void setSceneArg(cl_uint frame_index, cl_uint tiled_index, const cl::Buffer& buffer);
     template <class Real> void setFirstSphereArgs(Real ksm, Real ksp); // the kernels' real_t
     cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
     cl::NDRange subsetGroupShape() const;
