@@ -16,46 +16,54 @@ out=${3:-docs/speed_vs_error.png}
 data=$(mktemp -d)
 trap 'rm -rf "$data"' EXIT
 
-# One file per panel and implementation: "mode ms share", share floored at ZERO_LINE.
+# One file per panel, implementation and mode: "ms share", share floored at ZERO_LINE.
 /usr/bin/python3 - "$data" "$pocl" "$rusticl" <<'PY'
 import json, os, sys
 ZERO_LINE = 1e-6
 folder = sys.argv[1]
 for label, path in (("pocl", sys.argv[2]), ("rusticl", sys.argv[3])):
-    rows = {}
     for r in json.load(open(path))["benchmarks"]:
         if r.get("aggregate_name") != "median":
             continue
         _, scene, mode, size = r["run_name"].replace("/real_time", "").split("/")
         share = max(r["share_off_gt2"], ZERO_LINE)
-        rows.setdefault(f"{scene}_{size}", []).append(f"{mode} {r['real_time']:.4f} {share:.3g}")
-    for panel, lines in rows.items():
-        with open(os.path.join(folder, f"{panel}.{label}"), "w") as f:
-            f.write("\n".join(lines) + "\n")
+        with open(os.path.join(folder, f"{scene}_{size}.{label}.{mode}"), "w") as f:
+            f.write(f"{r['real_time']:.4f} {share:.3g}\n")
 PY
 
 panels="as4_960x540 far_sphere_1e5_oblique_960x540 huge_sphere_eye_grazing_960x540
 sphereflake_3_960x540 clutter_1000_960x540 clutter_1000_1920x1080"
+modes="precise precise_ff float fast float_float double"
+point_type() { # one shape per mode
+    case $1 in precise) echo 7 ;; precise_ff) echo 5 ;; float) echo 9 ;; fast) echo 11 ;;
+        float_float) echo 13 ;; double) echo 3 ;; esac
+}
+colour() { [ "$1" = pocl ] && echo '#1f5fbf' || echo '#c0392b'; }
 {
-    echo 'set terminal pngcairo size 1350,820 font ",9" noenhanced'
+    echo 'set terminal pngcairo size 1350,860 font ",9" noenhanced'
     echo "set output '$out'"
-    echo 'set multiplot layout 2,3 title "Speed against error per scene, 2-core CPU (medians): PoCL (filled), rusticl on llvmpipe (open); 1e-06 = no pixel more than 2/255 off"'
+    echo 'set multiplot layout 2,3 title "Speed against error per scene, 2-core CPU, medians. Blue: PoCL, red: rusticl on llvmpipe. 1e-06: no pixel more than 2/255 off"'
     echo 'set logscale xy'
+    echo 'set format y "%.0e"'
     echo 'set xlabel "ms per frame (kernel + read-back)"'
     echo 'set ylabel "share of pixels > 2/255 off"'
-    echo 'set yrange [5e-7:1]'
-    echo 'set key off'
+    echo 'set yrange [5e-7:2]'
     echo 'set grid'
+    readonly key_panel=far_sphere_1e5_oblique_960x540 # it has every mode
     for panel in $panels; do
         echo "set title '${panel}'"
+        first=0
+        [ "$panel" = "$key_panel" ] && first=1
+        if ((first)); then echo 'set key at graph 0.02,0.55 left maxrows 3 font ",8"'; else echo 'set key off'; fi
         plot="plot"
         for impl in pocl rusticl; do
-            f="$data/$panel.$impl"
-            [ -s "$f" ] || continue
-            pt=7
-            [ "$impl" = rusticl ] && pt=8
-            plot+=" '$f' using 2:3 with points pt $pt ps 1.4 lc rgb '$([ "$impl" = pocl ] && echo '#1f5fbf' || echo '#c0392b')',"
-            plot+=" '$f' using 2:3:1 with labels offset char 0,0.9 font ',8' tc rgb '#333333',"
+            for mode in $modes; do
+                f="$data/$panel.$impl.$mode"
+                [ -s "$f" ] || continue
+                title="notitle"
+                ((first)) && [ "$impl" = pocl ] && title="title '$mode'"
+                plot+=" '$f' using 1:2 with points pt $(point_type "$mode") ps 1.6 lc rgb '$(colour "$impl")' $title,"
+            done
         done
         echo "${plot%,}"
     done
