@@ -77,6 +77,7 @@ add_library(raycaster_host STATIC
   host/scene/scene_file.cpp
   host/scene/strict_json.cpp
   host/tiles/tile_binning.cpp
+  host/tiles/tile_list_split.cpp
   host/tiles/tile_cone_tree.cpp
   host/tiles/tile_grid.cpp
   ${KERNEL_EMBEDDED})

@@ -1,15 +1,14 @@
-/* Which path each sphere takes, and the extended one. In a build with RC_EXTENDED the
- * host marks the spheres that float cannot render (rc_sphere_lo.extended, from the
- * conditioning model, per camera and image size); those take the steps the model says
- * float gets wrong in xreal (kernels/extended_real.cl):
+/* The extended path. In a build with RC_EXTENDED the host marks the spheres that float
+ * cannot render (rc_sphere_lo.extended, from the conditioning model, per camera and image
+ * size) and lists them apart; those take the steps the model says float gets wrong in
+ * xreal (kernels/extended_real.cl):
  *   the ray's direction (formed again from the viewport, and normalised, in xreal),
  *   f = e - c from the full inputs (hi + lo), b = -f.d, the closest point l = f + b d,
  *   the discriminant r^2 - |l|^2, the clearance |f|^2 - r^2, the roots, and
  *   hit - centre = l -/+ sqrt(disc) d, the hit point itself (hi and lo, for the light
  *   vectors of point lights: kernels/shading.cl).
  * The result is rounded to float from there on: normals, t for the nearest-hit test
- * and shading are well-conditioned once those inputs are right. The same uniform branch
- * per sphere that skips a sphere no lane crosses keeps the code vector. */
+ * and shading are well-conditioned once those inputs are right. */
 
 #if RC_EXTENDED
 
@@ -111,20 +110,20 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
 
 #endif
 
-/* Sphere k for the work-item's rays, on the path the host chose for it. */
-void intersect_scene_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
-                            __global const rc_sphere_lo* spheres_lo,
-                            __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,
-                            RC_MASK k, const primary_ray* ray, nearest_hit* best)
+/* Sphere k, which the host flagged for the extended path, for the work-item's rays. The
+ * kernels call it from a loop over the flagged spheres alone (the all-spheres loop skips
+ * them, the tile lists hold them apart): llvmpipe, which runs 8 work-items in one SIMD
+ * register and both sides of a branch under a mask, made every sphere test of a build
+ * with the path about 4x slower while the two paths shared one loop. */
+void intersect_flagged_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
+                              __global const rc_sphere_lo* spheres_lo,
+                              __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,
+                              RC_MASK k, const primary_ray* ray, nearest_hit* best)
 {
 #if RC_EXTENDED
-    if (spheres_lo[k].extended) {
-        if (!may_cross(&spheres[k], ray))
-            return;
-        const extended_ray x = extended_ray_for(ray, cam, cam_lo);
-        intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &x, best);
+    if (!may_cross(&spheres[k], ray))
         return;
-    }
+    const extended_ray x = extended_ray_for(ray, cam, cam_lo);
+    intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &x, best);
 #endif
-    intersect_sphere(&spheres[k], k, ray->eye, ray->dir, best);
 }

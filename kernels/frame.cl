@@ -7,14 +7,17 @@
  * Output: RGBA8, row 0 at the bottom (spec-notes' j), row_pitch pixels per row.
  * Build-time constants: RC_SPHERE_COUNT for a small scene (the loop is then unrolled);
  * otherwise the count is the `sphere_count` argument, so build time never grows with the
- * scene. */
+ * scene. The spheres on the extended path are listed in `extended_spheres` (none in a
+ * build without it) and walked after the others. */
 
 __kernel void render_frame(__constant const rc_camera* cam,
                            RC_SPHERE_SPACE const rc_sphere* spheres,
                            RC_LIGHT_SPACE const rc_light* lights,
                            __constant const rc_camera_lo* cam_lo,
                            __global const rc_sphere_lo* spheres_lo,
-                           __global const rc_light_lo* lights_lo, uint sphere_count,
+                           __global const rc_light_lo* lights_lo,
+                           __global const uint* extended_spheres, uint extended_count,
+                           uint sphere_count,
                            real_t first_ksm, real_t first_ksp, uint width, uint height,
                            uint row_pitch, __global uint* pixels)
 {
@@ -32,8 +35,16 @@ __kernel void render_frame(__constant const rc_camera* cam,
     primary_ray ray = primary_ray_through(cam, column, row, width, height);
 
     nearest_hit hit = nearest_hit_none();
-    for (int k = 0; k < count; ++k)
-        intersect_scene_sphere(spheres, spheres_lo, cam, cam_lo, k, &ray, &hit);
+    for (int k = 0; k < count; ++k) {
+#if RC_EXTENDED
+        if (spheres_lo[k].extended) /* in the loop below */
+            continue;
+#endif
+        intersect_sphere(&spheres[k], k, ray.eye, ray.dir, &hit);
+    }
+    for (uint e = 0; e < extended_count; ++e)
+        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)extended_spheres[e],
+                                 &ray, &hit);
 
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  work_item_pixels(pixels, row_pitch, column0, row));

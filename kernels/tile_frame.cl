@@ -2,25 +2,40 @@
  * tiles/tile_binning.cpp), which holds every sphere whose silhouette can touch the tile,
  * front to back. Tiles are tile_width x tile_height pixels, numbered row-major from the
  * bottom left; tile_width is a multiple of RC_LANES, so a work-item's pixels share one
- * tile.
+ * tile. In a build with the extended path each tile's list comes in two parts
+ * (host/tiles/tile_list_split.h): the spheres in float, then those on the extended path,
+ * each walked front to back in a loop of its own.
  *   render_tiles: the whole frame; same launch shape, arguments and output as
- *     render_frame, plus the lists.
+ *     render_frame, with the lists in place of the extended spheres' index list.
  *   render_tile_subset: only the tiles named in `tiles` (a drag redraws the tiles where
  *     sphere 1 can be seen); global size (tile_width / RC_LANES, tile_height, tile count),
  *     the rest of the frame is left as it is. */
+
+/* A tile's list, in the two parts. */
+typedef struct {
+    __global const uint* offsets;
+    __global const rc_tile_entry* entries;
+    __global const uint* extended_offsets;
+    __global const rc_tile_entry* extended_entries;
+} tile_lists;
 
 /* The RC_LANES pixels from (column0, row) of tile `tile`. */
 void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                     RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
                     __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
-                    __global const uint* tile_offsets,
-                    __global const rc_tile_entry* tile_entries, real_t first_ksm,
-                    real_t first_ksp, uint width, uint height, uint tile, uint column0, uint row,
-                    __global uint* out)
+                    const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
+                    uint height, uint tile, uint column0, uint row, __global uint* out)
 {
-    const uint begin = tile_offsets[tile];
-    const uint end = tile_offsets[tile + 1];
-    if (begin == end) { /* nothing can be seen here: the background, and nothing else */
+    const uint begin = lists->offsets[tile];
+    const uint end = lists->offsets[tile + 1];
+#if RC_EXTENDED
+    const uint extended_begin = lists->extended_offsets[tile];
+    const uint extended_end = lists->extended_offsets[tile + 1];
+#else
+    const uint extended_begin = 0, extended_end = 0;
+#endif
+    if (begin == end && extended_begin == extended_end) {
+        /* nothing can be seen here: the background, and nothing else */
         store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
         return;
     }
@@ -30,16 +45,30 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 
     nearest_hit hit = nearest_hit_none();
     for (uint k = begin; k < end; ++k) {
-        const rc_tile_entry entry = tile_entries[k];
+        const rc_tile_entry entry = lists->entries[k];
         /* Every lane's hit lies before anything this entry or a later one can show. */
         if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
-        intersect_scene_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
-                               &hit);
+        intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray.eye, ray.dir, &hit);
+    }
+    for (uint k = extended_begin; k < extended_end; ++k) {
+        const rc_tile_entry entry = lists->extended_entries[k];
+        if (RC_ALL(hit.t < (real_t)entry.nearest_t))
+            break;
+        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
+                                 &hit);
     }
 
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  out);
+}
+
+tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* entries,
+                    __global const uint* extended_offsets,
+                    __global const rc_tile_entry* extended_entries)
+{
+    tile_lists l = {offsets, entries, extended_offsets, extended_entries};
+    return l;
 }
 
 __kernel void render_tiles(__constant const rc_camera* cam,
@@ -48,7 +77,9 @@ __kernel void render_tiles(__constant const rc_camera* cam,
                            __constant const rc_camera_lo* cam_lo,
                            __global const rc_sphere_lo* spheres_lo,
                            __global const rc_light_lo* lights_lo, __global const uint* tile_offsets,
-                           __global const rc_tile_entry* tile_entries, real_t first_ksm,
+                           __global const rc_tile_entry* tile_entries,
+                           __global const uint* extended_offsets,
+                           __global const rc_tile_entry* extended_entries, real_t first_ksm,
                            real_t first_ksp, uint width, uint height, uint row_pitch,
                            uint tile_width, uint tile_height, uint tile_columns,
                            __global uint* pixels)
@@ -58,8 +89,10 @@ __kernel void render_tiles(__constant const rc_camera* cam,
     if (row >= height || column0 >= width)
         return;
     const uint tile = (row / tile_height) * tile_columns + column0 / tile_width;
-    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, tile_offsets, tile_entries,
-                   first_ksm, first_ksp, width, height, tile, column0, row,
+    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
+                                      extended_entries);
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
+                   first_ksp, width, height, tile, column0, row,
                    work_item_pixels(pixels, row_pitch, column0, row));
 }
 
@@ -70,7 +103,9 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
                                  __global const rc_sphere_lo* spheres_lo,
                                  __global const rc_light_lo* lights_lo,
                                  __global const uint* tile_offsets,
-                                 __global const rc_tile_entry* tile_entries, real_t first_ksm,
+                                 __global const rc_tile_entry* tile_entries,
+                                 __global const uint* extended_offsets,
+                                 __global const rc_tile_entry* extended_entries, real_t first_ksm,
                                  real_t first_ksp, uint width, uint height, uint row_pitch,
                                  uint tile_width, uint tile_height, uint tile_columns,
                                  __global uint* pixels, __global const uint* tiles)
@@ -80,7 +115,9 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
     const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
     if (row >= height || column0 >= width)
         return;
-    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, tile_offsets, tile_entries,
-                   first_ksm, first_ksp, width, height, tile, column0, row,
+    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
+                                      extended_entries);
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
+                   first_ksp, width, height, tile, column0, row,
                    work_item_pixels(pixels, row_pitch, column0, row));
 }

@@ -6,6 +6,7 @@
 #include "host/errors.h"
 #include "host/reference/reference.h"
 #include "host/tiles/tile_binning.h"
+#include "host/tiles/tile_list_split.h"
 #include "random_scenes.h"
 
 #include <gtest/gtest.h>
@@ -323,6 +324,47 @@ TEST(TileBinning, TileSizesAreValidated)
     EXPECT_THROW(validateTileSize({24, 8}), UsageError);
     EXPECT_THROW(validateTileSize({16, 0}), UsageError);
     EXPECT_THROW(validateTileSize({2048, 16}), UsageError);
+}
+
+} // namespace
+} // namespace rc
+
+namespace rc {
+namespace {
+
+// The two parts hold each tile's entries once, the marked ones apart, each part in the
+// list's front-to-back order.
+TEST(TileListSplit, PartitionsEachTileKeepingItsOrder)
+{
+    test::RandomSceneShape shape;
+    shape.spheres = 150;
+    const Scene scene = test::randomManySphereScene(5, shape);
+    const TileLists lists = bin(scene, 61, 45);
+    std::vector<bool> marks(scene.spheres.size());
+    for (std::size_t k = 0; k < marks.size(); k += 3)
+        marks[k] = true;
+    const SplitTileLists split = splitByPath(lists, marks);
+    const std::size_t tiles = lists.offsets.size() - 1;
+    ASSERT_EQ(split.offsets.size(), tiles + 1);
+    ASSERT_EQ(split.extended_offsets.size(), tiles + 1);
+    std::size_t marked_entries = 0;
+    for (std::size_t t = 0; t < tiles; ++t) {
+        std::vector<std::uint32_t> plain, extended;
+        for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k)
+            (marks[lists.entries[k].sphere] ? extended : plain).push_back(lists.entries[k].sphere);
+        std::vector<std::uint32_t> got_plain, got_extended;
+        for (std::uint32_t k = split.offsets[t]; k < split.offsets[t + 1]; ++k)
+            got_plain.push_back(split.entries[k].sphere);
+        for (std::uint32_t k = split.extended_offsets[t]; k < split.extended_offsets[t + 1]; ++k)
+            got_extended.push_back(split.extended_entries[k].sphere);
+        EXPECT_EQ(got_plain, plain) << "tile " << t;
+        EXPECT_EQ(got_extended, extended) << "tile " << t;
+        marked_entries += extended.size();
+    }
+    EXPECT_GT(marked_entries, 0u);
+    EXPECT_EQ(split.entries.size() + split.extended_entries.size(), lists.entries.size());
+    // no marks: every entry stays in the float part
+    EXPECT_EQ(splitByPath(lists, {}).entries.size(), lists.entries.size());
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include "host/errors.h"
 #include "host/render/launch_cache.h"
 #include "host/render/scene_layout.h"
+#include "host/tiles/tile_list_split.h"
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,8 @@ enum FrameKernelArg : cl_uint {
     kFrameCameraLo,
     kFrameSpheresLo,
     kFrameLightsLo,
+    kFrameExtendedSpheres,
+    kFrameExtendedCount,
     kFrameSphereCount,
     kFrameFirstKsm,
     kFrameFirstKsp,
@@ -39,6 +42,8 @@ enum TileKernelArg : cl_uint {
     kTileLightsLo,
     kTileOffsets,
     kTileEntries,
+    kTileExtendedOffsets,
+    kTileExtendedEntries,
     kTileFirstKsm,
     kTileFirstKsp,
     kTileWidth,
@@ -164,14 +169,11 @@ template <class Real> void Renderer::uploadScene()
     lights_ = readOnlyBuffer(context_, laid_out.lights);
 }
 
-// The extended path's inputs, with every sphere marked where it takes them all; the marks
-// of the spheres beyond float follow per camera and size (markExtendedSpheres).
+// The extended path's inputs, no sphere marked yet: the marks follow per camera and size
+// (markExtendedSpheres).
 void Renderer::uploadRemainders()
 {
-    const bool every = config_.extended != ExtendedPath::None &&
-                       options_.extended_spheres == ExtendedSpheres::Every;
-    const SceneRemainders lo =
-        layOutRemainders(scene_, std::vector<bool>(every ? scene_.spheres.size() : 0, true));
+    const SceneRemainders lo = layOutRemainders(scene_, {});
     camera_lo_ =
         cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
                    const_cast<rc_camera_lo*>(&lo.camera));
@@ -182,28 +184,61 @@ void Renderer::uploadRemainders()
     setSceneArg(kFrameCameraLo, kTileCameraLo, camera_lo_);
     setSceneArg(kFrameSpheresLo, kTileSpheresLo, spheres_lo_);
     setSceneArg(kFrameLightsLo, kTileLightsLo, lights_lo_);
+    setExtendedList({});
 }
 
-// Which spheres take the extended path at this camera and size: those beyond float.
+// The all-spheres kernel's list of the spheres on the extended path.
+void Renderer::setExtendedList(const std::vector<std::uint32_t>& spheres)
+{
+    extended_spheres_ = readOnlyBuffer(context_, spheres);
+    frame_kernel_.setArg(kFrameExtendedSpheres, extended_spheres_);
+    frame_kernel_.setArg(kFrameExtendedCount, cl_uint(spheres.size()));
+    extended_sphere_count_ = spheres.size();
+}
+
+// Which spheres take the extended path at this camera and size: those beyond float, or
+// all of them.
 void Renderer::markExtendedSpheres()
 {
-    if (config_.extended == ExtendedPath::None ||
-        options_.extended_spheres != ExtendedSpheres::BeyondFloat)
+    if (config_.extended == ExtendedPath::None)
         return;
-    const std::vector<bool> beyond =
-        spheresBeyondFloat(scene_, width_, height_, options_.first_exponent);
-    const SceneRemainders lo = layOutRemainders(scene_, beyond);
+    extended_marks_ = options_.extended_spheres == ExtendedSpheres::Every
+                          ? std::vector<bool>(scene_.spheres.size(), true)
+                          : spheresBeyondFloat(scene_, width_, height_, options_.first_exponent);
+    const SceneRemainders lo = layOutRemainders(scene_, extended_marks_);
     queue_.enqueueWriteBuffer(spheres_lo_, CL_TRUE, 0, sizeof(rc_sphere_lo) * lo.spheres.size(),
                               lo.spheres.data());
-    extended_sphere_count_ = std::size_t(std::count(beyond.begin(), beyond.end(), true));
+    std::vector<std::uint32_t> marked;
+    for (std::size_t k = 0; k < extended_marks_.size(); ++k)
+        if (extended_marks_[k])
+            marked.push_back(std::uint32_t(k));
+    setExtendedList(marked);
+}
+
+// The lists, in two parts where the program has the extended path.
+void Renderer::uploadTileLists(const TileLists& lists)
+{
+    if (config_.extended == ExtendedPath::None) {
+        tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
+        tile_entries_ = readOnlyBuffer(context_, lists.entries);
+        extended_offsets_ = readOnlyBuffer(context_, std::vector<std::uint32_t>{});
+        extended_entries_ = readOnlyBuffer(context_, std::vector<rc_tile_entry>{});
+    } else {
+        const SplitTileLists split = splitByPath(lists, extended_marks_);
+        tile_offsets_ = readOnlyBuffer(context_, split.offsets);
+        tile_entries_ = readOnlyBuffer(context_, split.entries);
+        extended_offsets_ = readOnlyBuffer(context_, split.extended_offsets);
+        extended_entries_ = readOnlyBuffer(context_, split.extended_entries);
+    }
+    setTiledArg(kTileOffsets, tile_offsets_);
+    setTiledArg(kTileEntries, tile_entries_);
+    setTiledArg(kTileExtendedOffsets, extended_offsets_);
+    setTiledArg(kTileExtendedEntries, extended_entries_);
 }
 
 std::size_t Renderer::extendedSphereCount() const
 {
-    if (config_.extended == ExtendedPath::None)
-        return 0;
-    return options_.extended_spheres == ExtendedSpheres::Every ? scene_.spheres.size()
-                                                                : extended_sphere_count_;
+    return extended_sphere_count_;
 }
 
 void Renderer::uploadCamera()
@@ -268,10 +303,7 @@ void Renderer::prepareTiles()
         options_.tiles == TileMode::Always || double(lists.pixel_sphere_tests) <= winning_tests;
     if (!tiling_.tiled)
         return;
-    tile_offsets_ = readOnlyBuffer(context_, lists.offsets);
-    tile_entries_ = readOnlyBuffer(context_, lists.entries);
-    setTiledArg(kTileOffsets, tile_offsets_);
-    setTiledArg(kTileEntries, tile_entries_);
+    uploadTileLists(lists);
     setTiledArg(kTileTileWidth, cl_uint(grid.tile.width));
     setTiledArg(kTileTileHeight, cl_uint(grid.tile.height));
     setTiledArg(kTileTileColumns, cl_uint(grid.columns));
@@ -434,8 +466,8 @@ void Renderer::render(int width, int height, Image& out)
     if (width != width_ || height != height_)
         allocateFor(width, height);
     if (tiles_stale_) { // before the frame's memory, so lists that do not fit fail fast
+        markExtendedSpheres(); // the lists split by these marks
         prepareTiles();
-        markExtendedSpheres();
     }
     if (out.width != width || out.height != height)
         out = Image(width, height);

@@ -127,12 +127,17 @@ private:
     std::optional<cl::NDRange> frame_group_, tile_group_, subset_group_;
     template <class Real> void uploadScene();
     void uploadRemainders();
+    void setExtendedList(const std::vector<std::uint32_t>& spheres);
     void markExtendedSpheres();
+    void uploadTileLists(const TileLists& lists);
     void uploadCamera();
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
+    std::vector<bool> extended_marks_; // the spheres on the extended path, this camera and size
+    cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel
+    cl::Buffer extended_offsets_, extended_entries_; // the tile lists' extended part
     std::size_t extended_sphere_count_ = 0;
     cl::Buffer tile_offsets_, tile_entries_;
     cl::Buffer changed_tiles_; // the tiles that list sphere 1
