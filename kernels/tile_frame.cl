@@ -31,10 +31,11 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 #if RC_EXTENDED
     const uint extended_begin = lists->extended_offsets[tile];
     const uint extended_end = lists->extended_offsets[tile + 1];
+    const int nothing_listed = begin == end && extended_begin == extended_end;
 #else
-    const uint extended_begin = 0, extended_end = 0;
+    const int nothing_listed = begin == end;
 #endif
-    if (begin == end && extended_begin == extended_end) {
+    if (nothing_listed) {
         /* nothing can be seen here: the background, and nothing else */
         store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
         return;
@@ -51,6 +52,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
             break;
         intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray.eye, ray.dir, &hit);
     }
+#if RC_EXTENDED
     for (uint k = extended_begin; k < extended_end; ++k) {
         const rc_tile_entry entry = lists->extended_entries[k];
         if (RC_ALL(hit.t < (real_t)entry.nearest_t))
@@ -58,6 +60,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
         intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
                                  &hit);
     }
+#endif
 
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  out);
