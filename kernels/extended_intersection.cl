@@ -29,7 +29,7 @@ int may_cross(RC_SPHERE_SPACE const rc_sphere* s, const primary_ray* ray)
     const uvec3 f = uvec3_sub(ray->eye, center);
     const real_t radius = (real_t)s->radius;
     const vreal b = -lvec3_dot_uniform(ray->dir, f);
-    const lvec3 closest = {f.x + b * ray->dir.x, f.y + b * ray->dir.y, f.z + b * ray->dir.z};
+    const lvec3 closest = closest_to_center(f, b, ray->dir);
     const vreal excess = lvec3_dot(closest, closest) - radius * radius;
     const real_t scale = fabs(ray->eye.x) + fabs(ray->eye.y) + fabs(ray->eye.z) + fabs(center.x) +
                          fabs(center.y) + fabs(center.z);

@@ -50,6 +50,14 @@ void keep_nearer(nearest_hit* best, const nearest_hit* found, vmask crosses)
     best->sphere = select(best->sphere, found->sphere, nearer);
 }
 
+/* Each ray's closest point to the centre, relative to it: l = f + b d, with f = e - c and
+ * b = -f.d the point's ray parameter. */
+lvec3 closest_to_center(uvec3 f, vreal b, lvec3 dir)
+{
+    lvec3 l = {f.x + b * dir.x, f.y + b * dir.y, f.z + b * dir.z};
+    return l;
+}
+
 /* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. The nearest
  * hit wins, and of equal ones the lowest index: so the spheres may be visited in any
  * order (the tile lists go front to back) and give the pixels of the all-spheres loop in
@@ -78,7 +86,7 @@ void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 e
     const lvec3 f_lanes = {(vreal)(f.x), (vreal)(f.y), (vreal)(f.z)};
     const lvec3 from_center = lvec3_madd(f_lanes, t, dir);
 #else
-    const lvec3 closest = {f.x + b * dir.x, f.y + b * dir.y, f.z + b * dir.z};
+    const lvec3 closest = closest_to_center(f, b, dir);
     const vreal disc = r2 - lvec3_dot(closest, closest);
     const vmask crosses = disc >= (real_t)0;
     /* A sphere covers a small part of the image: where none of this work-item's rays

@@ -58,10 +58,6 @@ std::string estimateText(double estimate)
     return out.str();
 }
 
-} // namespace
-
-namespace {
-
 // One sphere's errors under a kernel whose rounding is `unit_roundoff`, and the worst of
 // their ratios to the limits (above 1: beyond that arithmetic).
 struct SphereErrors {
@@ -188,12 +184,11 @@ std::size_t countOf(const std::vector<bool>& marks)
 ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
                                FirstSphereExponent first, const cl::Device& device)
 {
-    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
-    if (!c.beyond_float)
-        return {};
+    // none beyond float, or only spheres too small on screen to matter
     const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
-    if (beyond == 0) // only spheres too small on screen to matter
+    if (beyond == 0)
         return {};
+    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
     const bool has_double = deviceSupportsDouble(device);
     std::ostringstream size;
     size << width << "x" << height;

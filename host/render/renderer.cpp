@@ -177,9 +177,7 @@ void Renderer::uploadRemainders()
     camera_lo_ =
         cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
                    const_cast<rc_camera_lo*>(&lo.camera));
-    spheres_lo_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                             sizeof(rc_sphere_lo) * lo.spheres.size(),
-                             const_cast<rc_sphere_lo*>(lo.spheres.data()));
+    spheres_lo_ = readOnlyBuffer(context_, lo.spheres);
     lights_lo_ = readOnlyBuffer(context_, lo.lights);
     setSceneArg(kFrameCameraLo, kTileCameraLo, camera_lo_);
     setSceneArg(kFrameSpheresLo, kTileSpheresLo, spheres_lo_);
@@ -193,7 +191,6 @@ void Renderer::setExtendedList(const std::vector<std::uint32_t>& spheres)
     extended_spheres_ = readOnlyBuffer(context_, spheres);
     frame_kernel_.setArg(kFrameExtendedSpheres, extended_spheres_);
     frame_kernel_.setArg(kFrameExtendedCount, cl_uint(spheres.size()));
-    extended_sphere_count_ = spheres.size();
 }
 
 // Which spheres take the extended path at this camera and size: those beyond float, or
@@ -238,7 +235,7 @@ void Renderer::uploadTileLists(const TileLists& lists)
 
 std::size_t Renderer::extendedSphereCount() const
 {
-    return extended_sphere_count_;
+    return std::size_t(std::count(extended_marks_.begin(), extended_marks_.end(), true));
 }
 
 void Renderer::uploadCamera()

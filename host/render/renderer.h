@@ -138,7 +138,6 @@ private:
     std::vector<bool> extended_marks_; // the spheres on the extended path, this camera and size
     cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel
     cl::Buffer extended_offsets_, extended_entries_; // the tile lists' extended part
-    std::size_t extended_sphere_count_ = 0;
     cl::Buffer tile_offsets_, tile_entries_;
     cl::Buffer changed_tiles_; // the tiles that list sphere 1
     cl_uint changed_tile_count_ = 0;
