@@ -6,6 +6,7 @@
 // Names: frame/<implementation>/<lanes: default|1|2|4|8|16>/<size>,
 //        tune/<implementation>/<size> (one tuning run each: builds from an empty program
 //        cache, the drivers' own caches as they are, then 6 frames per count).
+#include "bench/frame_size.h"
 #include "host/opencl/device.h"
 #include "host/opencl/pocl_cache.h"
 #include "host/render/lane_tuning.h"
@@ -23,12 +24,8 @@
 namespace rc::bench {
 namespace {
 
-struct Size {
-    int width, height;
-    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
-};
 
-const Size kSizes[] = {{512, 512}, {3840, 2160}};
+const FrameSize kSizes[] = {{512, 512}, {3840, 2160}};
 const unsigned kLaneCounts[] = {0, 1, 2, 4, 8, 16};
 
 // "pocl", "intel", "rusticl", or the platform's name.
@@ -43,7 +40,7 @@ std::string implementationName(const std::string& platform_name)
     return platform_name;
 }
 
-void frame(benchmark::State& state, const std::shared_ptr<Renderer>& renderer, Size size)
+void frame(benchmark::State& state, const std::shared_ptr<Renderer>& renderer, FrameSize size)
 {
     Image image;
     renderer->render(size.width, size.height, image); // warm-up: allocation, first launch
@@ -54,7 +51,7 @@ void frame(benchmark::State& state, const std::shared_ptr<Renderer>& renderer, S
     state.counters["lanes"] = renderer->config().lanes;
 }
 
-void tune(benchmark::State& state, const cl::Device& device, Size size)
+void tune(benchmark::State& state, const cl::Device& device, FrameSize size)
 {
     const auto folder = std::filesystem::temp_directory_path() /
                         ("raycaster-tune-bench-" + std::to_string(::getpid()));
@@ -79,14 +76,14 @@ void registerDevice(const cl::Device& device, const std::string& implementation)
         options.cache_folder.clear(); // the default is the guess, whatever was tuned here
         auto renderer = std::make_shared<Renderer>(device, as4Scene(), options);
         const std::string lane_name = lanes == 0 ? "default" : std::to_string(lanes);
-        for (const Size& s : kSizes)
+        for (const FrameSize& s : kSizes)
             benchmark::RegisterBenchmark(
                 ("frame/" + implementation + "/" + lane_name + "/" + s.name()).c_str(),
                 [renderer, s](benchmark::State& st) { frame(st, renderer, s); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
     }
-    const Size big = kSizes[1];
+    const FrameSize big = kSizes[1];
     benchmark::RegisterBenchmark(("tune/" + implementation + "/" + big.name()).c_str(),
                                  [device, big](benchmark::State& st) { tune(st, device, big); })
         ->Unit(benchmark::kMillisecond)

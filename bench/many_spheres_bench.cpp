@@ -13,6 +13,8 @@
 //
 //   build/bench/many_spheres_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > many_spheres.json
+#include "bench/frame_size.h"
+#include "bench/lazy_scene.h"
 #include "bench/scene_generators.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
@@ -38,12 +40,8 @@
 namespace rc::bench {
 namespace {
 
-struct Size {
-    int width, height;
-    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
-};
 
-const Size kSizes[] = {{1920, 1080}, {3840, 2160}};
+const FrameSize kSizes[] = {{1920, 1080}, {3840, 2160}};
 
 constexpr unsigned kClutterSeed = 7;
 constexpr int kProbeDivisor = 8;               // the probe frame is 1/8 of each side
@@ -51,21 +49,9 @@ constexpr double kDefaultMaxFrameSeconds = 30; // --max_frame_seconds
 
 // A scene of the benchmark, generated, and its renderers built, on first use only, so that
 // a filtered run pays for nothing else; shared by both sizes.
-class BenchScene {
+class BenchScene : public LazyScene {
 public:
-    BenchScene(std::string name, std::function<Scene()> make)
-        : name_(std::move(name)), make_(std::move(make))
-    {
-    }
-
-    const std::string& name() const { return name_; }
-
-    const Scene& scene()
-    {
-        if (!scene_)
-            scene_ = make_();
-        return *scene_;
-    }
+    using LazyScene::LazyScene;
 
     // The default renderer (tile lists where the cost rule takes them), or with `mode`.
     Renderer& ours(TileMode mode)
@@ -92,9 +78,6 @@ public:
 #endif
 
 private:
-    std::string name_;
-    std::function<Scene()> make_;
-    std::optional<Scene> scene_;
     std::unique_ptr<Renderer> ours_, all_spheres_, tiles_on_;
 #ifdef RAYCASTER_HAVE_EMBREE
     std::unique_ptr<EmbreeBaseline> embree_;
@@ -146,7 +129,7 @@ using RenderFrame = std::function<void(int width, int height, Image& out)>;
 
 // Renders a probe frame (which also warms up allocation and caches) and scales its time
 // by the pixel count to the full frame's.
-double estimatedFrameSeconds(const RenderFrame& render, Size size)
+double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
 {
     Image probe;
     const int w = std::max(1, size.width / kProbeDivisor);
@@ -158,7 +141,7 @@ double estimatedFrameSeconds(const RenderFrame& render, Size size)
     return seconds * (double(size.width) * size.height) / (double(w) * h);
 }
 
-void timeFrames(benchmark::State& state, const RenderFrame& render, Size size, std::size_t spheres,
+void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize size, std::size_t spheres,
                 double max_seconds)
 {
     const double estimate = estimatedFrameSeconds(render, size);
@@ -183,7 +166,7 @@ void timeFrames(benchmark::State& state, const RenderFrame& render, Size size, s
 
 // Counters beyond timeFrames': whether the frame walked tile lists, the binning's host
 // time (once per camera and size, not per frame), and the spheres a pixel tests on average.
-void oursFrame(benchmark::State& state, BenchScene& s, Size size, TileMode mode, double max_seconds)
+void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode mode, double max_seconds)
 {
     Renderer& renderer = s.ours(mode);
     timeFrames(
@@ -197,7 +180,7 @@ void oursFrame(benchmark::State& state, BenchScene& s, Size size, TileMode mode,
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
-void embreeFrame(benchmark::State& state, BenchScene& s, Size size, double max_seconds)
+void embreeFrame(benchmark::State& state, BenchScene& s, FrameSize size, double max_seconds)
 {
     const EmbreeBaseline& embree = s.embree();
     timeFrames(
@@ -210,7 +193,7 @@ void embreeFrame(benchmark::State& state, BenchScene& s, Size size, double max_s
 void registerAll(double max_seconds)
 {
     for (const auto& s : benchScenes())
-        for (const Size& size : kSizes) {
+        for (const FrameSize& size : kSizes) {
             const std::string suffix = "/" + s->name() + "/" + size.name();
             benchmark::RegisterBenchmark(
                 ("ours" + suffix).c_str(),

@@ -17,6 +17,8 @@
 //
 //   build/bench/precision_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > precision.json
+#include "bench/frame_size.h"
+#include "bench/lazy_scene.h"
 #include "bench/image_error.h"
 #include "bench/scene_generators.h"
 #include "host/opencl/device.h"
@@ -38,19 +40,14 @@
 namespace rc::bench {
 namespace {
 
-struct Size {
-    int width, height;
-    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
-};
 
-constexpr Size kPanelSize{960, 540};
-constexpr Size kTargetSize{1920, 1080};
+constexpr FrameSize kPanelSize{960, 540};
+constexpr FrameSize kTargetSize{1920, 1080};
 constexpr unsigned kClutterSeed = 7; // many_spheres_bench's clutter scene
 constexpr int kSphereflakeLevel = 3;
-constexpr std::uint8_t kOpaqueAlpha = 255;
 
 // The double reference, rendered on every core (it is the slow part of this benchmark).
-Image parallelReference(const Scene& scene, Size size)
+Image parallelReference(const Scene& scene, FrameSize size)
 {
     Image out(size.width, size.height);
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
@@ -58,37 +55,20 @@ Image parallelReference(const Scene& scene, Size size)
     for (unsigned t = 0; t < threads; ++t)
         workers.emplace_back([&, t] {
             for (int j = int(t); j < size.height; j += int(threads))
-                for (int i = 0; i < size.width; ++i) {
-                    const Rgb c = referenceColor(scene, size.width, size.height, i, j);
-                    std::uint8_t* p = out.rgba.data() +
-                                      (std::size_t(j) * size.width + i) * kBytesPerPixel;
-                    p[0] = referenceChannelByte(c.x);
-                    p[1] = referenceChannelByte(c.y);
-                    p[2] = referenceChannelByte(c.z);
-                    p[3] = kOpaqueAlpha;
-                }
+                for (int i = 0; i < size.width; ++i)
+                    writeReferencePixel(scene, i, j, out);
         });
     for (auto& w : workers)
         w.join();
     return out;
 }
 
-// A scene and its references, made on first use, so that a filtered run pays for nothing
-// else.
-class PanelScene {
+// A scene and its references, made on first use.
+class PanelScene : public LazyScene {
 public:
-    PanelScene(std::string name, std::function<Scene()> make)
-        : name_(std::move(name)), make_(std::move(make))
-    {
-    }
-    const std::string& name() const { return name_; }
-    const Scene& scene()
-    {
-        if (!scene_)
-            scene_ = make_();
-        return *scene_;
-    }
-    const Image& reference(Size size)
+    using LazyScene::LazyScene;
+
+    const Image& reference(FrameSize size)
     {
         auto it = references_.find(size.name());
         if (it == references_.end())
@@ -97,9 +77,6 @@ public:
     }
 
 private:
-    std::string name_;
-    std::function<Scene()> make_;
-    std::optional<Scene> scene_;
     std::map<std::string, Image> references_;
 };
 
@@ -110,10 +87,10 @@ Scene hardScene(const std::string& name)
 }
 
 // How each mode is built for a scene, size and device (nullopt: not on this device).
-using ModeOptions = std::function<std::optional<RendererOptions>(const Scene&, Size,
+using ModeOptions = std::function<std::optional<RendererOptions>(const Scene&, FrameSize,
                                                                   const cl::Device&)>;
 
-std::optional<RendererOptions> chosen(Precision p, const Scene& scene, Size size,
+std::optional<RendererOptions> chosen(Precision p, const Scene& scene, FrameSize size,
                                       const cl::Device& device)
 {
     try {
@@ -128,11 +105,11 @@ const std::vector<std::pair<std::string, ModeOptions>>& modes()
 {
     static const std::vector<std::pair<std::string, ModeOptions>> all{
         {"precise",
-         [](const Scene& s, Size z, const cl::Device& d) {
+         [](const Scene& s, FrameSize z, const cl::Device& d) {
              return chosen(Precision::Precise, s, z, d);
          }},
         {"precise_ff",
-         [](const Scene& s, Size z, const cl::Device& d) -> std::optional<RendererOptions> {
+         [](const Scene& s, FrameSize z, const cl::Device& d) -> std::optional<RendererOptions> {
              auto o = chosen(Precision::Precise, s, z, d);
              if (!o || o->extended != ExtendedPath::Fp64)
                  return std::nullopt; // the default is float-float already, or has no path
@@ -140,25 +117,25 @@ const std::vector<std::pair<std::string, ModeOptions>>& modes()
              return o;
          }},
         {"float",
-         [](const Scene&, Size, const cl::Device&) {
+         [](const Scene&, FrameSize, const cl::Device&) {
              return std::optional<RendererOptions>(RendererOptions{});
          }},
         {"fast",
-         [](const Scene& s, Size z, const cl::Device& d) {
+         [](const Scene& s, FrameSize z, const cl::Device& d) {
              return chosen(Precision::Fast, s, z, d);
          }},
         {"float_float",
-         [](const Scene& s, Size z, const cl::Device& d) {
+         [](const Scene& s, FrameSize z, const cl::Device& d) {
              return chosen(Precision::FloatFloat, s, z, d);
          }},
-        {"double", [](const Scene& s, Size z, const cl::Device& d) {
+        {"double", [](const Scene& s, FrameSize z, const cl::Device& d) {
              return chosen(Precision::Double, s, z, d);
          }}};
     return all;
 }
 
 void frame(benchmark::State& state, PanelScene& panel, const RendererOptions& options,
-           const cl::Device& device, Size size)
+           const cl::Device& device, FrameSize size)
 {
     Renderer renderer(device, panel.scene(), options);
     Image image;
@@ -185,10 +162,10 @@ void registerAll()
     panels.push_back(std::make_unique<PanelScene>(
         "sphereflake_3", [] { return scenes::sphereflake(kSphereflakeLevel); }));
     for (auto& panel : panels) {
-        std::vector<Size> sizes{kPanelSize};
+        std::vector<FrameSize> sizes{kPanelSize};
         if (panel->name() == "clutter_1000")
             sizes.push_back(kTargetSize);
-        for (const Size size : sizes)
+        for (const FrameSize size : sizes)
             for (const auto& [mode, options_for] : modes()) {
                 const auto options = options_for(panel->scene(), size, choice.device);
                 if (!options)

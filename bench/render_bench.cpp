@@ -5,6 +5,7 @@
 //
 //   build/bench/render_bench --benchmark_format=json --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
+#include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/openmp_baseline.h"
 #include "host/opencl/device.h"
@@ -21,15 +22,11 @@
 namespace rc::bench {
 namespace {
 
-struct Size {
-    int width, height;
-    std::string name() const { return std::to_string(width) + "x" + std::to_string(height); }
-};
 
-const Size kSizes[] = {{512, 512}, {1920, 1080}, {3840, 2160}};
+const FrameSize kSizes[] = {{512, 512}, {1920, 1080}, {3840, 2160}};
 
 // The double reference at each size, rendered once (it takes seconds at 4K).
-const Image& referenceFor(const Scene& scene, Size size)
+const Image& referenceFor(const Scene& scene, FrameSize size)
 {
     static std::map<std::pair<int, int>, Image> cache; // bench-local memo, not program state
     auto key = std::make_pair(size.width, size.height);
@@ -39,7 +36,7 @@ const Image& referenceFor(const Scene& scene, Size size)
     return it->second;
 }
 
-void reportFrame(benchmark::State& state, Size size, const Image& image, const Scene& scene)
+void reportFrame(benchmark::State& state, FrameSize size, const Image& image, const Scene& scene)
 {
     const double rays = double(size.width) * size.height;
     state.counters["Mrays_per_s"] =
@@ -50,7 +47,7 @@ void reportFrame(benchmark::State& state, Size size, const Image& image, const S
     state.counters["psnr_db"] = e.psnr_db;
 }
 
-void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Size size)
+void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
 {
     const Scene scene = as4Scene();
     Image image;
@@ -66,7 +63,7 @@ void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Si
 // values, as a drag does between events) and renders only what that changes
 // (Renderer::renderChanges). Kernel plus read-back; the viewer adds the texture upload of
 // the changed rectangle. Counter: the changed share of the frame.
-void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Size size)
+void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
 {
     constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
     Image image;
@@ -83,7 +80,7 @@ void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Size
         double(changed.width()) * changed.height() / (double(size.width) * size.height);
 }
 
-void openMpFrame(benchmark::State& state, Size size)
+void openMpFrame(benchmark::State& state, FrameSize size)
 {
     const Scene scene = as4Scene();
     const OpenMpBaseline baseline(scene);
@@ -96,7 +93,7 @@ void openMpFrame(benchmark::State& state, Size size)
     reportFrame(state, size, image, scene);
 }
 
-void referenceFrame(benchmark::State& state, Size size)
+void referenceFrame(benchmark::State& state, FrameSize size)
 {
     const Scene scene = as4Scene();
     Image image;
@@ -132,7 +129,7 @@ void registerKernels()
                 variants.push_back({"double", {KernelArithmetic::Double, 0}});
             for (const auto& v : variants) {
                 auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
-                for (const Size& s : kSizes)
+                for (const FrameSize& s : kSizes)
                     benchmark::RegisterBenchmark(
                         ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
                         [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); })
@@ -140,7 +137,7 @@ void registerKernels()
                         ->UseRealTime();
             }
             auto dragged = std::make_shared<Renderer>(devices[d], as4Scene());
-            for (const Size& s : kSizes)
+            for (const FrameSize& s : kSizes)
                 benchmark::RegisterBenchmark(
                     ("kernel/" + device_name + "/drag/" + s.name()).c_str(),
                     [dragged, s](benchmark::State& st) { dragFrame(st, dragged, s); })
@@ -152,12 +149,12 @@ void registerKernels()
 
 void registerBaselines()
 {
-    for (const Size& s : kSizes)
+    for (const FrameSize& s : kSizes)
         benchmark::RegisterBenchmark(("openmp_simd/" + s.name()).c_str(),
                                      [s](benchmark::State& st) { openMpFrame(st, s); })
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
-    const Size small{512, 512};
+    const FrameSize small{512, 512};
     benchmark::RegisterBenchmark(("reference_double/" + small.name()).c_str(),
                                  [small](benchmark::State& st) { referenceFrame(st, small); })
         ->Unit(benchmark::kMillisecond)

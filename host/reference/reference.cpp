@@ -82,19 +82,23 @@ std::uint8_t referenceChannelByte(double value)
     return std::uint8_t(std::lround(kChannelMax * std::clamp(value, 0.0, 1.0)));
 }
 
-Image renderReference(const Scene& scene, int width, int height)
+void writeReferencePixel(const Scene& scene, int i, int j, Image& image)
 {
     constexpr std::uint8_t kOpaque = 255;
+    const Rgb c = referenceColor(scene, image.width, image.height, i, j);
+    std::uint8_t* p = image.pixel(i, j);
+    p[0] = referenceChannelByte(c.x);
+    p[1] = referenceChannelByte(c.y);
+    p[2] = referenceChannelByte(c.z);
+    p[3] = kOpaque;
+}
+
+Image renderReference(const Scene& scene, int width, int height)
+{
     Image image(width, height);
     for (int j = 0; j < height; ++j)
-        for (int i = 0; i < width; ++i) {
-            const Rgb c = referenceColor(scene, width, height, i, j);
-            std::uint8_t* p = image.pixel(i, j);
-            p[0] = referenceChannelByte(c.x);
-            p[1] = referenceChannelByte(c.y);
-            p[2] = referenceChannelByte(c.z);
-            p[3] = kOpaque;
-        }
+        for (int i = 0; i < width; ++i)
+            writeReferencePixel(scene, i, j, image);
     return image;
 }
 

@@ -31,4 +31,7 @@ std::uint8_t referenceChannelByte(double value);
 // The whole image, bottom row first, alpha 255.
 Image renderReference(const Scene& scene, int width, int height);
 
+// Pixel (i, j) of renderReference's image into `image` (its size is the frame's).
+void writeReferencePixel(const Scene& scene, int i, int j, Image& image);
+
 } // namespace rc
