@@ -95,11 +95,16 @@ private:
     void renderFrame(Size size, bool resized)
     {
         const Clock::time_point start = Clock::now();
-        presenter_.upload(image_, renderer_.renderChanges(size, image_));
+        const PixelRect changed = renderer_.renderChanges(size, image_);
+        const Clock::time_point rendered = Clock::now();
+        presenter_.upload(image_, changed);
         const Clock::time_point end = Clock::now();
         last_frame_ms_ = millisecondsBetween(start, end);
-        if (drag_frame_due_ && !resized)
+        if (drag_frame_due_ && !resized) {
             drag_frames_.add(end - start);
+            drag_kernels_.add(rendered - start);
+            drag_uploads_.add(end - rendered);
+        }
         drag_frame_due_ = false;
         stale_ = false;
         ++frames_;
@@ -140,8 +145,9 @@ private:
             return;
         log_ << "raycaster: drag frames: " << drag_frames_.count() << ", median " << std::fixed
              << std::setprecision(2) << drag_frames_.medianMilliseconds() << " ms, 99th percentile "
-             << drag_frames_.percentileMilliseconds(kTailPercentile) << " ms (kernel plus upload)"
-             << std::endl;
+             << drag_frames_.percentileMilliseconds(kTailPercentile)
+             << " ms (kernel plus upload); medians: kernel " << drag_kernels_.medianMilliseconds()
+             << " ms, upload " << drag_uploads_.medianMilliseconds() << " ms" << std::endl;
     }
 
     void logDragLatency() const
@@ -171,6 +177,7 @@ private:
     FrameTimes drag_to_frame_;
     bool drag_frame_due_ = false; // the next frame shows a material change
     FrameTimes drag_frames_;
+    FrameTimes drag_kernels_, drag_uploads_; // the two parts of each drag frame
 };
 
 } // namespace
