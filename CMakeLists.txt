@@ -44,7 +44,8 @@ set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
   ${CMAKE_SOURCE_DIR}/kernels/frame.cl
-  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl)
+  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl
+  ${CMAKE_SOURCE_DIR}/kernels/drag_frame.cl)
 set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
 add_custom_command(
   OUTPUT ${KERNEL_EMBEDDED}
@@ -80,6 +81,7 @@ add_library(raycaster_host STATIC
   host/tiles/tile_list_split.cpp
   host/tiles/tile_cone_tree.cpp
   host/tiles/tile_grid.cpp
+  host/tiles/tile_subset.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads

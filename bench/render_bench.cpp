@@ -61,13 +61,16 @@ void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Fr
 
 // A drag's frames: each iteration changes sphere 1's material (alternating between two
 // values, as a drag does between events) and renders only what that changes
-// (Renderer::renderChanges). Kernel plus read-back; the viewer adds the texture upload of
-// the changed rectangle. Counter: the changed share of the frame.
+// (Renderer::renderChanges), after the drag's first frame. Kernel plus read-back; the
+// viewer adds the texture upload of the changed rectangle. Counter: the changed share of
+// the frame.
 void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
 {
-    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
+    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200, kKsmFirst = 0.5;
     Image image;
     renderer->render(size.width, size.height, image);
+    renderer->setFirstSphereMaterial(kKsmFirst, kKspA);
+    renderer->renderChanges(size.width, size.height, image); // the first: keeps the terms
     bool flip = false;
     PixelRect changed;
     for (auto _ : state) {
@@ -136,13 +139,18 @@ void registerKernels()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
             }
-            auto dragged = std::make_shared<Renderer>(devices[d], as4Scene());
-            for (const FrameSize& s : kSizes)
-                benchmark::RegisterBenchmark(
-                    ("kernel/" + device_name + "/drag/" + s.name()).c_str(),
-                    [dragged, s](benchmark::State& st) { dragFrame(st, dragged, s); })
-                    ->Unit(benchmark::kMillisecond)
-                    ->UseRealTime();
+            // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again
+            RendererOptions rendered;
+            rendered.reshade_drags = false;
+            for (const auto& v : {Variant{"drag", {}}, Variant{"drag_rendered", rendered}}) {
+                auto dragged = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
+                for (const FrameSize& s : kSizes)
+                    benchmark::RegisterBenchmark(
+                        ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
+                        [dragged, s](benchmark::State& st) { dragFrame(st, dragged, s); })
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+            }
         }
     }
 }

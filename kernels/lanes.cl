@@ -53,6 +53,7 @@ typedef RC_VTYPE(uint) vuint;
 #if RC_LANES == 1
 #define RC_LANE_INDEX ((vmask)(0))
 #define RC_STORE(value, ptr) (*(ptr) = (value))
+#define RC_LOAD(ptr) (*(ptr))
 #elif RC_LANES == 2
 #define RC_LANE_INDEX ((vmask)(0, 1))
 #elif RC_LANES == 4
@@ -66,6 +67,7 @@ typedef RC_VTYPE(uint) vuint;
 #endif
 #if RC_LANES > 1
 #define RC_STORE(value, ptr) RC_CAT(vstore, RC_LANES)((value), 0, (ptr))
+#define RC_LOAD(ptr) RC_CAT(vload, RC_LANES)(0, (ptr))
 #define RC_ANY(mask) lanes_any(mask)
 #else
 /* a scalar comparison gives 1, not -1, and any() reads the sign bit */

@@ -6,11 +6,25 @@ vuint channel_byte(vreal value)
     return to_vuint(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
 }
 
+vuint packed_pixels(lvec3 rho)
+{
+    return channel_byte(rho.x) | (channel_byte(rho.y) << 8) | (channel_byte(rho.z) << 16) |
+           (vuint)(RC_ALPHA_OPAQUE << 24);
+}
+
 void store_pixels(lvec3 rho, __global uint* out)
 {
-    const vuint rgba = channel_byte(rho.x) | (channel_byte(rho.y) << 8) |
-                       (channel_byte(rho.z) << 16) | (vuint)(RC_ALPHA_OPAQUE << 24);
-    RC_STORE(rgba, out);
+    RC_STORE(packed_pixels(rho), out);
+}
+
+/* 32-bit lane masks for selecting pixels (fp64 modes' masks are 64-bit). */
+#define to_pixel_mask RC_CAT(convert_, RC_VTYPE(int))
+
+/* Only the lanes `where`; the others keep what `out` holds. */
+void store_pixels_where(lvec3 rho, vmask where, __global uint* out)
+{
+    const vuint kept = RC_LOAD(out);
+    RC_STORE(select(kept, packed_pixels(rho), to_pixel_mask(where)), out);
 }
 
 /* The first pixel of work-item (column0, row): RC_LANES pixels from there on. */

@@ -95,8 +95,15 @@ vreal poly_exp2(vreal y)
 #define RC_POW_LOG2 log2
 #endif
 
-/* max(x, 0)^k with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
+/* 2^(k log2_x) with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
  * log2(0) = -inf gives 2^-inf = 0 for k > 0. */
+vreal power_from_log2(vreal log2_x, vreal k)
+{
+    const vmask k_zero = (vmask)(k == (vreal)(0));
+    return select(RC_POW_EXP2(k * log2_x), (vreal)(1), k_zero);
+}
+
+/* max(x, 0)^k, as power_from_log2. */
 vreal specular_power(vreal cos_angle, vreal k)
 {
     const vreal x = fmax(cos_angle, (vreal)(0));
@@ -106,5 +113,13 @@ vreal specular_power(vreal cos_angle, vreal k)
      * sphere's pixels need for at least one of the lights. */
     if (!RC_ANY((vmask)(x > (vreal)(0)) | k_zero))
         return (vreal)(0);
-    return select(RC_POW_EXP2(k * RC_POW_LOG2(x)), (vreal)(1), k_zero);
+    return power_from_log2(RC_POW_LOG2(x), k);
+}
+
+/* log2 max(x, 0), -inf where x <= 0: what a drag keeps of a highlight, since k changes.
+ * power_from_log2 of it is specular_power(x, k) in every lane: where x <= 0 that is
+ * 2^-inf = 0 for k > 0 and 1 for k = 0, what specular_power's uniform branch returns. */
+vreal highlight_log2(vreal cos_angle)
+{
+    return RC_POW_LOG2(fmax(cos_angle, (vreal)(0)));
 }

@@ -5,11 +5,21 @@
  * formula). Since r.v = 2 (l.n)(n.v) - l.v, r itself is never formed.
  * Summing the lights first, rho = C (ka A + kd sum I max(l.n,0)) + ks S sum I spec. */
 
+#define RC_LIGHT_COUNT (RC_DIRECTIONAL_COUNT + RC_POINT_COUNT)
+
 /* The material of the sphere each lane hit; lanes that missed keep zeros. */
 typedef struct {
     lvec3 color;
     vreal ka, kd, ks, ksp, ksm;
 } lane_material;
+
+lane_material no_material(void)
+{
+    lane_material m;
+    m.color.x = m.color.y = m.color.z = (vreal)(0);
+    m.ka = m.kd = m.ks = m.ksp = m.ksm = (vreal)(0);
+    return m;
+}
 
 /* Fills the lanes `here` with sphere `k`'s material (sphere 1's ksm/ksp come from the
  * kernel's arguments, so a drag needs no upload). */
@@ -34,9 +44,7 @@ void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK
 lane_material gather_material(RC_SPHERE_SPACE const rc_sphere* spheres, vmask sphere,
                               real_t first_ksm, real_t first_ksp)
 {
-    lane_material m;
-    m.color.x = m.color.y = m.color.z = (vreal)(0);
-    m.ka = m.kd = m.ks = m.ksp = m.ksm = (vreal)(0);
+    lane_material m = no_material();
     vmask pending = sphere >= (vmask)(0);
     while (RC_ANY(pending)) {
         const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
@@ -54,20 +62,97 @@ typedef struct {
     lvec3 specular;
 } light_sums;
 
-/* One light seen from the hit: unit vector `l` towards it, its colour `I`. */
-void add_light(light_sums* sums, lvec3 l, uvec3 intensity, lvec3 n, vreal n_dot_v, lvec3 v,
-               vreal ksp)
+light_sums light_sums_zero(void)
 {
-    const vreal l_dot_n = lvec3_dot(l, n);
-    const vreal r_dot_v = (real_t)2 * l_dot_n * n_dot_v - lvec3_dot(l, v);
-    const vreal lambert = fmax(l_dot_n, (vreal)(0));
-    const vreal spec = specular_power(r_dot_v, ksp);
+    /* each member set on its own: where `specular` was copied from `diffuse` and `diffuse`
+     * then replaced (kernels/drag_frame.cl with no lights), rusticl's `specular` came out
+     * NaN */
+    light_sums sums;
+    sums.diffuse.x = sums.diffuse.y = sums.diffuse.z = (vreal)(0);
+    sums.specular.x = sums.specular.y = sums.specular.z = (vreal)(0);
+    return sums;
+}
+
+/* What the hit surface shows every light: its normal n, v towards the eye, and n.v. */
+typedef struct {
+    lvec3 n, v;
+    vreal n_dot_v;
+} surface_view;
+
+surface_view surface_view_of(const nearest_hit* hit, lvec3 dir)
+{
+    surface_view s;
+    s.n = hit->normal;
+    s.v.x = -dir.x;
+    s.v.y = -dir.y;
+    s.v.z = -dir.z;
+    s.n_dot_v = lvec3_dot(s.n, s.v);
+    return s;
+}
+
+/* One light seen from the hit, before the material: max(l.n, 0) and r.v. Neither
+ * depends on ksm or ksp, so a drag can keep them (kernels/reshading.cl). */
+typedef struct {
+    vreal lambert;
+    vreal r_dot_v;
+} light_geometry;
+
+light_geometry light_geometry_of(lvec3 l, const surface_view* s)
+{
+    light_geometry g;
+    const vreal l_dot_n = lvec3_dot(l, s->n);
+    g.r_dot_v = (real_t)2 * l_dot_n * s->n_dot_v - lvec3_dot(l, s->v);
+    g.lambert = fmax(l_dot_n, (vreal)(0));
+    return g;
+}
+
+/* The unit vector from each lane's hit towards light k (the directional lights first). */
+lvec3 towards_light(RC_LIGHT_SPACE const rc_light* lights, __global const rc_light_lo* lights_lo,
+                    int k, const nearest_hit* hit)
+{
+    if (k < RC_DIRECTIONAL_COUNT)
+        return lvec3_uniform(light_vec3(lights[k].vec));
+    const uvec3 q = light_vec3(lights[k].vec);
+    lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+#if RC_EXTENDED
+    /* A light near a far sphere: the high parts cancel, the remainders are what is left. */
+    const uvec3 q_lo = remainder_vec3(lights_lo[k].vec);
+    to_light.x += q_lo.x - hit->point_lo.x;
+    to_light.y += q_lo.y - hit->point_lo.y;
+    to_light.z += q_lo.z - hit->point_lo.z;
+#endif
+    return lvec3_normalize(to_light);
+}
+
+void add_diffuse(light_sums* sums, vreal lambert, uvec3 intensity)
+{
     sums->diffuse.x += lambert * intensity.x;
     sums->diffuse.y += lambert * intensity.y;
     sums->diffuse.z += lambert * intensity.z;
+}
+
+/* One light's highlight, its power already taken. */
+void add_specular(light_sums* sums, vreal spec, uvec3 intensity)
+{
     sums->specular.x += spec * intensity.x;
     sums->specular.y += spec * intensity.y;
     sums->specular.z += spec * intensity.z;
+}
+
+/* The linear colour from the material and the summed light. */
+lvec3 combine_shading(__constant const rc_camera* cam, const lane_material* m,
+                      const light_sums* sums)
+{
+    const uvec3 ambient = uvec3_load(cam->ambient);
+    const vreal white_share = (real_t)1 - m->ksm;
+    lvec3 rho;
+    rho.x = m->color.x * (m->ka * ambient.x + m->kd * sums->diffuse.x) +
+            m->ks * (m->ksm * m->color.x + white_share) * sums->specular.x;
+    rho.y = m->color.y * (m->ka * ambient.y + m->kd * sums->diffuse.y) +
+            m->ks * (m->ksm * m->color.y + white_share) * sums->specular.y;
+    rho.z = m->color.z * (m->ka * ambient.z + m->kd * sums->diffuse.z) +
+            m->ks * (m->ksm * m->color.z + white_share) * sums->specular.z;
+    return rho;
 }
 
 /* Linear colour of each lane's hit, before clamping. */
@@ -75,42 +160,15 @@ lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* ligh
             __global const rc_light_lo* lights_lo, const nearest_hit* hit, const lane_material* m,
             lvec3 dir)
 {
-    const lvec3 n = hit->normal;
-    const lvec3 v = {-dir.x, -dir.y, -dir.z};
-    const vreal n_dot_v = lvec3_dot(n, v);
-
-    light_sums sums;
-    sums.diffuse.x = sums.diffuse.y = sums.diffuse.z = (vreal)(0);
-    sums.specular = sums.diffuse;
-
-    for (int k = 0; k < RC_DIRECTIONAL_COUNT; ++k) {
-        const lvec3 l = lvec3_uniform(light_vec3(lights[k].vec));
-        add_light(&sums, l, light_vec3(lights[k].color), n, n_dot_v, v, m->ksp);
+    const surface_view s = surface_view_of(hit, dir);
+    light_sums sums = light_sums_zero();
+    for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
+        const light_geometry g = light_geometry_of(towards_light(lights, lights_lo, k, hit), &s);
+        const uvec3 intensity = light_vec3(lights[k].color);
+        add_diffuse(&sums, g.lambert, intensity);
+        add_specular(&sums, specular_power(g.r_dot_v, m->ksp), intensity);
     }
-    for (int k = RC_DIRECTIONAL_COUNT; k < RC_DIRECTIONAL_COUNT + RC_POINT_COUNT; ++k) {
-        const uvec3 q = light_vec3(lights[k].vec);
-        lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
-#if RC_EXTENDED
-        /* A light near a far sphere: the high parts cancel, the remainders are what is left. */
-        const uvec3 q_lo = remainder_vec3(lights_lo[k].vec);
-        to_light.x += q_lo.x - hit->point_lo.x;
-        to_light.y += q_lo.y - hit->point_lo.y;
-        to_light.z += q_lo.z - hit->point_lo.z;
-#endif
-        add_light(&sums, lvec3_normalize(to_light), light_vec3(lights[k].color), n, n_dot_v, v,
-                  m->ksp);
-    }
-
-    const uvec3 ambient = uvec3_load(cam->ambient);
-    const vreal white_share = (real_t)1 - m->ksm;
-    lvec3 rho;
-    rho.x = m->color.x * (m->ka * ambient.x + m->kd * sums.diffuse.x) +
-            m->ks * (m->ksm * m->color.x + white_share) * sums.specular.x;
-    rho.y = m->color.y * (m->ka * ambient.y + m->kd * sums.diffuse.y) +
-            m->ks * (m->ksm * m->color.y + white_share) * sums.specular.y;
-    rho.z = m->color.z * (m->ka * ambient.z + m->kd * sums.diffuse.z) +
-            m->ks * (m->ksm * m->color.z + white_share) * sums.specular.z;
-    return rho;
+    return combine_shading(cam, m, &sums);
 }
 
 /* The colour of every lane: its hit shaded, or the background where it hit nothing. Runs

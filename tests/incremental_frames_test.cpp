@@ -12,18 +12,24 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace rc {
 namespace {
 
-Image fullFrame(const cl::Device& device, Scene scene, double ksm, double ksp, int w, int h)
+Image fullFrame(const cl::Device& device, Scene scene, double ksm, double ksp, int w, int h,
+                const RendererOptions& options)
 {
     scene.spheres.front().material.ksm = ksm;
     scene.spheres.front().material.ksp = ksp;
     Image image;
-    Renderer(device, scene).render(w, h, image);
+    Renderer(device, scene, options).render(w, h, image);
     return image;
 }
+
+constexpr int kEveryFewChanges = 7;
 
 // Pixels outside `rect` are the same in both.
 void expectUnchangedOutside(const Image& before, const Image& after, const PixelRect& rect)
@@ -38,10 +44,11 @@ void expectUnchangedOutside(const Image& before, const Image& after, const Pixel
         }
 }
 
-void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, int changes)
+void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, int changes,
+                    const RendererOptions& options = {})
 {
-    Renderer renderer(device, scene);
-    Renderer full(device, scene); // the same values, every frame rendered whole
+    Renderer renderer(device, scene, options);
+    Renderer full(device, scene, options); // the same values, every frame rendered whole
     Image frame, whole;
     EXPECT_EQ(renderer.renderChanges(w, h, frame), (PixelRect{0, 0, w, h})); // the first: all
     ASSERT_TRUE(renderer.tiling().tiled);
@@ -50,7 +57,7 @@ void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, 
     double ksm = 0, ksp = 1;
     for (int k = 0; k < changes; ++k) {
         ksm = unit(rng);
-        ksp = std::pow(1000.0, unit(rng));
+        ksp = k % kEveryFewChanges == 1 ? 0 : std::pow(1000.0, unit(rng)); // 0^0 = 1 too
         renderer.setFirstSphereMaterial(ksm, ksp);
         const Image before = frame;
         const PixelRect changed = renderer.renderChanges(w, h, frame);
@@ -63,7 +70,8 @@ void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, 
         ASSERT_TRUE(step.beyond.empty())
             << "change " << k << ": " << step.beyond.size() << " pixels differ from a full render";
     }
-    const auto cmp = test::compareImages(frame, fullFrame(device, scene, ksm, ksp, w, h), 0);
+    const auto cmp =
+        test::compareImages(frame, fullFrame(device, scene, ksm, ksp, w, h, options), 0);
     EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ from a full render";
     // nothing changed: nothing to do
     EXPECT_TRUE(renderer.renderChanges(w, h, frame).empty());
@@ -87,8 +95,12 @@ TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
     test::RandomSceneShape shape;
     shape.spheres = 200;
     Scene scene = test::randomManySphereScene(5, shape);
-    scene.spheres.front().center = scene.camera.eye + Vec3{0, 0, -6}; // sphere 1 in view
-    scene.spheres.front().radius = 1.5;
+    // sphere 1 in view, halfway to the viewport's centre, so that it is nearest somewhere
+    const Camera& c = scene.camera;
+    const Vec3 towards_centre =
+        0.25 * (c.lower_left + c.upper_left + c.lower_right + c.upper_right) - c.eye;
+    scene.spheres.front().center = c.eye + 0.5 * towards_centre;
+    scene.spheres.front().radius = 0.1 * length(towards_centre);
     dragAndCompare(device, scene, 160, 120, 10);
     Renderer renderer(device, scene);
     Image frame;
@@ -98,6 +110,55 @@ TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
     scene.spheres.front().material.ksm = 0.3;
     scene.spheres.front().material.ksp = 40;
     test::expectMatchesReference(frame, scene);
+}
+
+// The drag keeps per pixel either each light's lambert and highlight (one or two lights)
+// or the diffuse sums and each highlight (none, or three and more): both layouts.
+TEST(IncrementalFrames, EveryLightCountEqualsAFullRender)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene as4 = as4Scene();
+    for (const std::size_t lights : {1, 2, 3, 5}) { // ambient first, then as AS4's alternate
+        Scene scene = as4;
+        scene.lights.resize(1);
+        for (std::size_t k = 1; k < lights + 1; ++k)
+            scene.lights.push_back(as4.lights[1 + (k - 1) % 2]);
+        SCOPED_TRACE(std::to_string(lights) + " lights besides the ambient one");
+        dragAndCompare(device, scene, 128, 96, 8);
+    }
+    Scene dark = as4;
+    dark.lights.resize(1); // the ambient light alone
+    SCOPED_TRACE("the ambient light alone");
+    dragAndCompare(device, dark, 128, 96, 4);
+}
+
+// Every arithmetic and lane count, and sphere 1 on the extended path: the reshaded pixels
+// are the full render's bit for bit there too; and with reshading off, the tiles rendered.
+TEST(IncrementalFrames, EveryKernelVariantEqualsAFullRender)
+{
+    RC_REQUIRE_DEVICE(device);
+    std::vector<std::pair<std::string, RendererOptions>> variants;
+    for (const unsigned lanes : {1u, 4u, 16u})
+        for (const KernelArithmetic a : {KernelArithmetic::Float, KernelArithmetic::FastFloat,
+                                         KernelArithmetic::Double}) {
+            if (a == KernelArithmetic::Double && !deviceSupportsDouble(device))
+                continue;
+            RendererOptions o;
+            o.arithmetic = a;
+            o.lanes = lanes;
+            variants.emplace_back(arithmeticName(a) + ", " + std::to_string(lanes) + " lanes", o);
+        }
+    RendererOptions extended;
+    extended.extended = ExtendedPath::FloatFloat;
+    extended.extended_spheres = ExtendedSpheres::Every;
+    variants.emplace_back("every sphere on float-float", extended);
+    RendererOptions rendered;
+    rendered.reshade_drags = false;
+    variants.emplace_back("tiles rendered, not reshaded", rendered);
+    for (const auto& [name, options] : variants) {
+        SCOPED_TRACE(name);
+        dragAndCompare(device, as4Scene(), 160, 120, 6, options);
+    }
 }
 
 TEST(IncrementalFrames, OtherChangesRenderEverything)

@@ -53,7 +53,10 @@ enum TileKernelArg : cl_uint {
     kTileTileHeight,
     kTileTileColumns,
     kTilePixels,
-    kSubsetTiles, // render_tile_subset only: the tiles to render
+    kSubsetTiles, // render_tile_subset only: the tiles to render,
+    kSubsetTerms, // what a drag keeps of sphere 1's pixels (kernels/drag_frame.cl),
+    kSubsetSpans, // where those pixels are,
+    kSubsetPass,  // and which of RC_PASS_RENDER/RECORD/RESHADE to run
 };
 
 template <class T>
@@ -86,6 +89,12 @@ constexpr unsigned kScalarGroupHeight = 8;
 // whole tile, are at most this share of the all-spheres loop's pixels x spheres. See
 // docs/performance.md for the measurement behind it.
 constexpr double kTiledShareOfTests = 0.9;
+
+// The most memory a drag's recorded terms may take (kernels/drag_frame.cl): 256 MiB, which
+// a 3840x2160 frame's every tile with 61 lights fills. Beyond it (or the device's largest
+// allocation) a drag renders sphere 1's tiles again each frame instead.
+constexpr std::size_t kMaxDragTermBytes = std::size_t(256) << 20;
+constexpr std::size_t kSpanEntries = 2; // per work-item: its first and last lane on sphere 1
 
 } // namespace
 
@@ -320,20 +329,41 @@ template <class Value> void Renderer::setTiledArg(cl_uint index, const Value& va
     subset_kernel_.setArg(index, value);
 }
 
-// The tiles a drag redraws, and the one rectangle that holds them.
+// The tiles a drag redraws, the one rectangle that holds them, and room for what it keeps.
 void Renderer::noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles)
 {
-    changed_tile_count_ = cl_uint(tiles.size());
+    drag_tiles_ = {grid, tiles, config_.lanes};
     changed_tiles_ = readOnlyBuffer(context_, tiles);
     subset_kernel_.setArg(kSubsetTiles, changed_tiles_);
-    changed_rect_ = {};
-    for (const std::uint32_t t : tiles) {
-        const int tx = int(t % std::uint32_t(grid.columns)),
-                  ty = int(t / std::uint32_t(grid.columns));
-        const int x0 = tx * grid.tile.width, y0 = ty * grid.tile.height;
-        changed_rect_ =
-            changed_rect_.merged({x0, y0, x0 + grid.tileWidth(tx), y0 + grid.tileHeight(ty)});
-    }
+    changed_rect_ = drag_tiles_.rectangle();
+    allocateDragTerms();
+}
+
+// Room for what a drag keeps of every pixel of the changed tiles, where it fits.
+void Renderer::allocateDragTerms()
+{
+    const std::size_t real_bytes =
+        config_.arithmetic == KernelArithmetic::Double ? sizeof(double) : sizeof(float);
+    const std::size_t terms = RC_DRAG_TERM_COUNT(config_.directional_count + config_.point_count);
+    const std::size_t items = drag_tiles_.workItemCount();
+    const std::size_t bytes = items * config_.lanes * terms * real_bytes;
+    const std::size_t limit =
+        std::min<std::size_t>(kMaxDragTermBytes, device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
+    drag_terms_ready_ = false;
+    drag_terms_fit_ = options_.reshade_drags && bytes > 0 && bytes <= limit;
+    drag_terms_ = cl::Buffer(context_, CL_MEM_READ_WRITE, drag_terms_fit_ ? bytes : real_bytes);
+    drag_spans_ = cl::Buffer(context_, CL_MEM_READ_WRITE,
+                             sizeof(cl_int) * kSpanEntries * (drag_terms_fit_ ? items : 1));
+    subset_kernel_.setArg(kSubsetTerms, drag_terms_);
+    subset_kernel_.setArg(kSubsetSpans, drag_spans_);
+}
+
+// Once the record pass is done: the pixels where sphere 1 is nearest, as one rectangle.
+PixelRect Renderer::readFirstSphereRect()
+{
+    std::vector<std::int32_t> spans(kSpanEntries * drag_tiles_.workItemCount());
+    queue_.enqueueReadBuffer(drag_spans_, CL_TRUE, 0, sizeof(cl_int) * spans.size(), spans.data());
+    return drag_tiles_.rectangleOfSpans(spans);
 }
 
 void Renderer::setFrameArgs(int width, int height)
@@ -367,8 +397,9 @@ void Renderer::allocateFor(int width, int height)
     row_pitch_ = pitch;
     bound_frame_ = nullptr;
     // Rows padded to the lanes cannot be the frame's own: render into the device's memory.
+    // read and written: a drag's reshading keeps the pixels where sphere 1 is not nearest
     pixels_ =
-        pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_WRITE_ONLY, bytes);
+        pitch == unsigned(width) ? cl::Buffer() : cl::Buffer(context_, CL_MEM_READ_WRITE, bytes);
     setFrameArgs(width, height);
     if (pixels_())
         setPixelsArg();
@@ -382,7 +413,7 @@ void Renderer::bindFrame(Image& out)
 {
     if (bound_frame_ == out.rgba.data())
         return;
-    pixels_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, out.rgba.size(),
+    pixels_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR, out.rgba.size(),
                          out.rgba.data());
     setPixelsArg();
     bound_frame_ = out.rgba.data();
@@ -497,11 +528,12 @@ cl::NDRange Renderer::subsetGroupShape() const
 }
 
 // The subset kernel's launch: one slice of the global size per changed tile.
-void Renderer::enqueueChangedTiles()
+void Renderer::enqueueChangedTiles(cl_uint pass)
 {
+    subset_kernel_.setArg(kSubsetPass, pass);
     const TileSize tile = options_.tile_size;
     const cl::NDRange global(unsigned(tile.width) / config_.lanes, unsigned(tile.height),
-                             changed_tile_count_);
+                             cl::size_type(drag_tiles_.tiles.size()));
     if (!subset_group_)
         subset_group_ = subsetGroupShape();
     queue_.enqueueNDRangeKernel(subset_kernel_, cl::NullRange, global, *subset_group_);
@@ -519,16 +551,27 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
     if (!material_changed_)
         return {};
     material_changed_ = false;
-    if (changed_tile_count_ == 0)
-        return {};
+    if (drag_tiles_.tiles.empty() || (drag_terms_ready_ && first_sphere_rect_.empty()))
+        return {}; // sphere 1 is nowhere nearest
     last_frame_ = nullptr; // until the changed tiles are back
-    enqueueChangedTiles();
+    // the drag's first frame keeps what the later ones reshade from, where it fits
+    const cl_uint pass = drag_terms_ready_ ? RC_PASS_RESHADE
+                         : drag_terms_fit_ ? RC_PASS_RECORD
+                                           : RC_PASS_RENDER;
+    enqueueChangedTiles(pass);
+    if (pass == RC_PASS_RECORD)
+        first_sphere_rect_ = readFirstSphereRect();
+    // pixels other than sphere 1's come out as they were
+    const PixelRect changed = pass == RC_PASS_RENDER ? changed_rect_ : first_sphere_rect_;
     if (row_pitch_ == unsigned(width))
         readBound(out);
+    else if (!changed.empty())
+        readPaddedRect(out, changed);
     else
-        readPaddedRect(out, changed_rect_);
+        queue_.finish();
+    drag_terms_ready_ = drag_terms_fit_;
     last_frame_ = out.rgba.data();
-    return changed_rect_;
+    return changed;
 }
 
 } // namespace rc

@@ -13,6 +13,7 @@
 #include "host/tiles/tile_binning.h"
 #include "host/tiles/tile_grid.h"
 #include "host/tiles/tile_mode.h"
+#include "host/tiles/tile_subset.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -38,6 +39,9 @@ struct RendererOptions {
     ExtendedPath extended = ExtendedPath::None;
     ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
     FirstSphereExponent first_exponent = FirstSphereExponent::AsGiven; // judging sphere 1
+    // a drag's later frames reshade sphere 1's pixels from what its first frame kept
+    // (renderChanges); false: each renders sphere 1's tiles again (to measure the gain)
+    bool reshade_drags = true;
 };
 
 // The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.
@@ -79,7 +83,8 @@ public:
     // The same frame as render(), but where `out` still holds this renderer's last frame at
     // this size and only sphere 1's material has changed since, the kernel reruns over just
     // the tiles whose lists hold sphere 1, and every other pixel is left as it is (a drag in
-    // the viewer). Returns the pixels that may have changed: the whole frame where it
+    // the viewer). The first such frame also keeps what sphere 1's shading has that its
+    // material does not change, and later ones reshade only its pixels from that. Returns the pixels that may have changed: the whole frame where it
     // rendered everything, nothing where nothing changed.
     PixelRect renderChanges(int width, int height, Image& out);
 
@@ -97,7 +102,9 @@ private:
     void readBound(Image& out);
     void readPadded(Image& out);
     void enqueueFrame(unsigned height);
-    void enqueueChangedTiles();
+    void enqueueChangedTiles(cl_uint pass);
+    void allocateDragTerms();
+    PixelRect readFirstSphereRect();
     void readPaddedRect(Image& out, const PixelRect& rect);
     void noteChangedTiles(const TileGrid& grid, const std::vector<std::uint32_t>& tiles);
     template <class Value> void setTiledArg(cl_uint index, const Value& value);
@@ -139,9 +146,14 @@ private:
     cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel
     cl::Buffer extended_offsets_, extended_entries_; // the tile lists' extended part
     cl::Buffer tile_offsets_, tile_entries_;
-    cl::Buffer changed_tiles_; // the tiles that list sphere 1
-    cl_uint changed_tile_count_ = 0;
-    PixelRect changed_rect_;                   // the pixels of those tiles, as one rectangle
+    TileSubset drag_tiles_;    // the tiles that list sphere 1
+    cl::Buffer changed_tiles_; // the same, for the subset kernel
+    PixelRect changed_rect_;   // the pixels of those tiles, as one rectangle
+    cl::Buffer drag_terms_;    // what a drag keeps of their pixels (kernels/drag_frame.cl)
+    cl::Buffer drag_spans_;    // and where sphere 1 is nearest among them
+    PixelRect first_sphere_rect_; // those pixels, as one rectangle, once recorded
+    bool drag_terms_fit_ = false;   // within kMaxDragTermBytes, so a drag records them
+    bool drag_terms_ready_ = false; // recorded for this camera and size
     const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed
     bool material_changed_ = true;             // sphere 1's material changed since that frame
     bool tiles_stale_ = true; // the camera or size changed since the lists were made

@@ -1,0 +1,171 @@
+/* A drag's frames. A right-drag changes sphere 1's ksm and ksp and nothing else, so only
+ * the pixels where sphere 1 is the nearest hit change, and of their shading only the
+ * highlight's power and the specular colour S = ksm C + (1 - ksm)(1,1,1). The host runs
+ * render_tile_subset over the tiles whose lists hold sphere 1:
+ *   RC_PASS_RENDER: those tiles rendered as render_tiles renders them;
+ *   RC_PASS_RECORD: the same, and for each pixel where sphere 1 is nearest, what its
+ *     shading has that ksm and ksp do not change: the diffuse light and, for each light,
+ *     log2 max(r.v, 0) (the drag's first frame, once per camera and size);
+ *   RC_PASS_RESHADE: only the pixels where sphere 1 is nearest, shaded again from what was
+ *     recorded (every later frame of the drag): no ray, no intersection, no light vector.
+ * The reshaded pixels are bit-identical to a full render's, since they run the same
+ * functions (kernels/shading.cl) on the same values. Every other pixel of the frame is
+ * left as it is.
+ * Global size (tile_width / RC_LANES, tile_height, tile count). `terms` holds
+ * RC_DRAG_TERM_COUNT lanes-wide rows per work-item (raycaster_types.h), in the order of
+ * the global ids: with one or two lights, max(l.n, 0) and the highlight log of each light
+ * in turn; otherwise the diffuse sums' x, y and z, then each light's highlight log. The
+ * frame reads the fewer bytes, since a drag's frame is bound by memory traffic. Row 0 is
+ * RC_NOT_FIRST_SPHERE in the lanes where sphere 1 is not the nearest hit (what it holds
+ * otherwise is never negative). `spans` holds two ints per work-item (record_first_span),
+ * written by RC_PASS_RECORD. */
+
+#define RC_TERM_COUNT RC_DRAG_TERM_COUNT(RC_LIGHT_COUNT)
+#define RC_KEEPS_LAMBERTS RC_DRAG_KEEPS_LAMBERTS(RC_LIGHT_COUNT)
+#if RC_KEEPS_LAMBERTS
+#define RC_TERM_LAMBERT(k) (2 * (k))
+#define RC_TERM_HIGHLIGHT(k) (2 * (k) + 1)
+#else
+#define RC_TERM_DIFFUSE_Y 1
+#define RC_TERM_DIFFUSE_Z 2
+#define RC_TERM_HIGHLIGHT(k) (3 + (k))
+#endif
+#define RC_TERM_MARKED 0 /* the row that marks the lanes sphere 1 is not nearest in */
+#define RC_NOT_FIRST_SPHERE (-1)
+
+/* This work-item's place in `terms` and `spans`: its global ids, in order. */
+size_t drag_item(void)
+{
+    return (get_global_id(2) * get_global_size(1) + get_global_id(1)) * get_global_size(0) +
+           get_global_id(0);
+}
+
+/* Row `term` of this work-item's terms. */
+__global real_t* drag_term(__global real_t* terms, uint term)
+{
+    return terms + (drag_item() * RC_TERM_COUNT + term) * RC_LANES;
+}
+
+/* The first and the last of this work-item's lanes where sphere 1 is nearest (-1 and -1
+ * where none is), so that the host uploads only the pixels a drag changes. */
+void record_first_span(vmask first, __global int* spans)
+{
+    const RC_MASK last = lanes_max(select((vmask)(-1), RC_LANE_INDEX, first));
+    const RC_MASK last_from_end =
+        lanes_max(select((vmask)(-1), (vmask)(RC_LANES - 1) - RC_LANE_INDEX, first));
+    spans[2 * drag_item()] = last < 0 ? -1 : RC_LANES - 1 - (int)last_from_end;
+    spans[2 * drag_item() + 1] = (int)last;
+}
+
+/* Row RC_TERM_MARKED: `value` where sphere 1 is nearest, the mark elsewhere. */
+void store_marked_term(vreal value, vmask first, __global real_t* terms)
+{
+    RC_STORE(select((vreal)(RC_NOT_FIRST_SPHERE), value, first),
+             drag_term(terms, RC_TERM_MARKED));
+}
+
+/* What a drag keeps of each lane where sphere 1 is the nearest hit (`ray` is read only
+ * where there is one), and where those lanes are. */
+void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
+                         __global const rc_light_lo* lights_lo, const nearest_hit* hit,
+                         const primary_ray* ray, __global real_t* terms, __global int* spans)
+{
+    const vmask first = hit->sphere == (vmask)(0);
+    record_first_span(first, spans);
+    if (!RC_ANY(first)) {
+        RC_STORE((vreal)(RC_NOT_FIRST_SPHERE), drag_term(terms, RC_TERM_MARKED));
+        return;
+    }
+    const surface_view s = surface_view_of(hit, ray->dir);
+    light_sums sums = light_sums_zero();
+    for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
+        const light_geometry g = light_geometry_of(towards_light(lights, lights_lo, k, hit), &s);
+        add_diffuse(&sums, g.lambert, light_vec3(lights[k].color));
+        RC_STORE(highlight_log2(g.r_dot_v), drag_term(terms, RC_TERM_HIGHLIGHT(k)));
+#if RC_KEEPS_LAMBERTS
+        if (k == 0)
+            store_marked_term(g.lambert, first, terms);
+        else
+            RC_STORE(g.lambert, drag_term(terms, RC_TERM_LAMBERT(k)));
+#endif
+    }
+#if !RC_KEEPS_LAMBERTS
+    store_marked_term(sums.diffuse.x, first, terms);
+    RC_STORE(sums.diffuse.y, drag_term(terms, RC_TERM_DIFFUSE_Y));
+    RC_STORE(sums.diffuse.z, drag_term(terms, RC_TERM_DIFFUSE_Z));
+#endif
+}
+
+/* Sphere 1's material in every lane, the values gather_material gives its lanes. */
+lane_material first_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, real_t first_ksm,
+                                    real_t first_ksp)
+{
+    lane_material m = no_material();
+    take_material(&m, &spheres[0], 0, first_ksm, first_ksp, (vmask)(-1));
+    return m;
+}
+
+/* The pixels where sphere 1 is nearest, from the recorded terms; the others untouched. */
+void reshade_first_sphere(__constant const rc_camera* cam,
+                          RC_SPHERE_SPACE const rc_sphere* spheres,
+                          RC_LIGHT_SPACE const rc_light* lights, real_t first_ksm,
+                          real_t first_ksp, __global real_t* terms, __global uint* out)
+{
+    const vreal marked = RC_LOAD(drag_term(terms, RC_TERM_MARKED));
+    const vmask first = marked != (vreal)(RC_NOT_FIRST_SPHERE);
+    if (!RC_ANY(first))
+        return;
+    const lane_material m = first_sphere_material(spheres, first_ksm, first_ksp);
+    light_sums sums = light_sums_zero();
+#if !RC_KEEPS_LAMBERTS
+    sums.diffuse.x = marked;
+    sums.diffuse.y = RC_LOAD(drag_term(terms, RC_TERM_DIFFUSE_Y));
+    sums.diffuse.z = RC_LOAD(drag_term(terms, RC_TERM_DIFFUSE_Z));
+#endif
+    for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
+        const uvec3 intensity = light_vec3(lights[k].color);
+#if RC_KEEPS_LAMBERTS
+        add_diffuse(&sums, k == 0 ? marked : RC_LOAD(drag_term(terms, RC_TERM_LAMBERT(k))),
+                    intensity);
+#endif
+        add_specular(&sums, power_from_log2(RC_LOAD(drag_term(terms, RC_TERM_HIGHLIGHT(k))), m.ksp),
+                     intensity);
+    }
+    store_pixels_where(combine_shading(cam, &m, &sums), first, out);
+}
+
+__kernel void render_tile_subset(__constant const rc_camera* cam,
+                                 RC_SPHERE_SPACE const rc_sphere* spheres,
+                                 RC_LIGHT_SPACE const rc_light* lights,
+                                 __constant const rc_camera_lo* cam_lo,
+                                 __global const rc_sphere_lo* spheres_lo,
+                                 __global const rc_light_lo* lights_lo,
+                                 __global const uint* tile_offsets,
+                                 __global const rc_tile_entry* tile_entries,
+                                 __global const uint* extended_offsets,
+                                 __global const rc_tile_entry* extended_entries, real_t first_ksm,
+                                 real_t first_ksp, uint width, uint height, uint row_pitch,
+                                 uint tile_width, uint tile_height, uint tile_columns,
+                                 __global uint* pixels, __global const uint* tiles,
+                                 __global real_t* terms, __global int* spans, uint pass)
+{
+    const uint tile = tiles[get_global_id(2)];
+    const uint column0 = (tile % tile_columns) * tile_width + (uint)get_global_id(0) * RC_LANES;
+    const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
+    if (row >= height || column0 >= width)
+        return;
+    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
+    if (pass == RC_PASS_RESHADE) {
+        reshade_first_sphere(cam, spheres, lights, first_ksm, first_ksp, terms, out);
+        return;
+    }
+
+    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
+                                      extended_entries);
+    primary_ray ray;
+    nearest_hit hit;
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
+                   first_ksp, width, height, tile, column0, row, out, &ray, &hit);
+    if (pass == RC_PASS_RECORD)
+        record_first_sphere(lights, lights_lo, &hit, &ray, terms, spans);
+}
