@@ -44,8 +44,8 @@ set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
   ${CMAKE_SOURCE_DIR}/kernels/frame.cl
-  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl
-  ${CMAKE_SOURCE_DIR}/kernels/drag_frame.cl)
+  ${CMAKE_SOURCE_DIR}/kernels/drag_terms.cl
+  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl)
 set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
 add_custom_command(
   OUTPUT ${KERNEL_EMBEDDED}

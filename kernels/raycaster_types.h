@@ -91,12 +91,12 @@ typedef struct rc_tile_entry {
 #define RC_TILE_KERNEL_NAME "render_tiles"
 #define RC_TILE_SUBSET_KERNEL_NAME "render_tile_subset"
 
-/* render_tile_subset's passes (kernels/drag_frame.cl) */
+/* render_tile_subset's passes (kernels/tile_frame.cl, kernels/drag_terms.cl) */
 #define RC_PASS_RENDER 0u
 #define RC_PASS_RECORD 1u
 #define RC_PASS_RESHADE 2u
 
-/* What a drag keeps of each pixel, in reals (kernels/drag_frame.cl): with one or two
+/* What a drag keeps of each pixel, in reals (kernels/drag_terms.cl): with one or two
  * lights, each light's max(l.n, 0) and highlight log; otherwise the three diffuse sums and
  * each light's highlight log (the fewer of the two). */
 #define RC_DRAG_KEEPS_LAMBERTS(lights) ((lights) >= 1 && (lights) <= 2)

@@ -65,7 +65,7 @@ typedef struct {
 light_sums light_sums_zero(void)
 {
     /* each member set on its own: where `specular` was copied from `diffuse` and `diffuse`
-     * then replaced (kernels/drag_frame.cl with no lights), rusticl's `specular` came out
+     * then replaced (kernels/drag_terms.cl with no lights), rusticl's `specular` came out
      * NaN */
     light_sums sums;
     sums.diffuse.x = sums.diffuse.y = sums.diffuse.z = (vreal)(0);

@@ -7,7 +7,9 @@
  * each walked front to back in a loop of its own.
  *   render_tiles: the whole frame; same launch shape, arguments and output as
  *     render_frame, with the lists in place of the extended spheres' index list.
- * kernels/drag_frame.cl reruns them over the tiles where sphere 1 can be seen. */
+ *   render_tile_subset: only the tiles named in `tiles`, the ones whose lists hold sphere
+ *     1, for a drag (kernels/drag_terms.cl has its passes); global size (tile_width /
+ *     RC_LANES, tile_height, tile count); the rest of the frame is left as it is. */
 
 /* A tile's list, in the two parts. */
 typedef struct {
@@ -17,67 +19,58 @@ typedef struct {
     __global const rc_tile_entry* extended_entries;
 } tile_lists;
 
-/* The nearest hit of each of the RC_LANES pixels from (column0, row) of tile `tile`,
- * through the tile's list; 0 where the tile lists nothing (then `ray` and `hit` are
- * unset). */
-int tile_nearest_hit(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                     __constant const rc_camera_lo* cam_lo,
-                     __global const rc_sphere_lo* spheres_lo, const tile_lists* lists, uint width,
-                     uint height, uint tile, uint column0, uint row, primary_ray* ray,
-                     nearest_hit* hit)
+/* The RC_LANES pixels from (column0, row) of tile `tile`: shaded, or the background and
+ * nothing else where the tile lists nothing. Where `terms` is not null, also what a drag
+ * keeps of them, and where (kernels/drag_terms.cl). */
+void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
+                    RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
+                    __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
+                    const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
+                    uint height, uint tile, uint column0, uint row, __global uint* out,
+                    __global real_t* terms, __global int* spans)
 {
     const uint begin = lists->offsets[tile];
     const uint end = lists->offsets[tile + 1];
 #if RC_EXTENDED
     const uint extended_begin = lists->extended_offsets[tile];
     const uint extended_end = lists->extended_offsets[tile + 1];
-    if (begin == end && extended_begin == extended_end)
-        return 0;
+    const int nothing_listed = begin == end && extended_begin == extended_end;
 #else
-    if (begin == end)
-        return 0;
+    const int nothing_listed = begin == end;
 #endif
+    if (nothing_listed) {
+        /* nothing can be seen here: the background, and nothing else */
+        store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
+        if (terms)
+            record_no_first_sphere(terms, spans);
+        return;
+    }
 
     const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
-    *ray = primary_ray_through(cam, column, row, width, height);
+    primary_ray ray = primary_ray_through(cam, column, row, width, height);
 
-    *hit = nearest_hit_none();
+    nearest_hit hit = nearest_hit_none();
     for (uint k = begin; k < end; ++k) {
         const rc_tile_entry entry = lists->entries[k];
         /* Every lane's hit lies before anything this entry or a later one can show. */
-        if (RC_ALL(hit->t < (real_t)entry.nearest_t))
+        if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
-        intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray->eye, ray->dir, hit);
+        intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray.eye, ray.dir, &hit);
     }
 #if RC_EXTENDED
     for (uint k = extended_begin; k < extended_end; ++k) {
         const rc_tile_entry entry = lists->extended_entries[k];
-        if (RC_ALL(hit->t < (real_t)entry.nearest_t))
+        if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
-        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, ray,
-                                 hit);
+        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
+                                 &hit);
     }
 #endif
-    return 1;
-}
 
-/* The RC_LANES pixels from (column0, row) of tile `tile`: shaded, or the background and
- * nothing else where the tile lists nothing (then `hit` is no hit and `ray` unset). */
-void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                    RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
-                    __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
-                    const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
-                    uint height, uint tile, uint column0, uint row, __global uint* out,
-                    primary_ray* ray, nearest_hit* hit)
-{
-    if (!tile_nearest_hit(cam, spheres, cam_lo, spheres_lo, lists, width, height, tile, column0,
-                          row, ray, hit)) {
-        *hit = nearest_hit_none();
-        store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
-        return;
-    }
-    store_pixels(shade_hits(cam, spheres, lights, lights_lo, hit, ray->dir, first_ksm, first_ksp),
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  out);
+    if (terms)
+        record_first_sphere(lights, lights_lo, &hit, ray.dir, terms, spans);
 }
 
 tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* entries,
@@ -108,9 +101,41 @@ __kernel void render_tiles(__constant const rc_camera* cam,
     const uint tile = (row / tile_height) * tile_columns + column0 / tile_width;
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
-    primary_ray ray;
-    nearest_hit hit;
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
                    first_ksp, width, height, tile, column0, row,
-                   work_item_pixels(pixels, row_pitch, column0, row), &ray, &hit);
+                   work_item_pixels(pixels, row_pitch, column0, row), 0, 0);
+}
+
+__kernel void render_tile_subset(__constant const rc_camera* cam,
+                                 RC_SPHERE_SPACE const rc_sphere* spheres,
+                                 RC_LIGHT_SPACE const rc_light* lights,
+                                 __constant const rc_camera_lo* cam_lo,
+                                 __global const rc_sphere_lo* spheres_lo,
+                                 __global const rc_light_lo* lights_lo,
+                                 __global const uint* tile_offsets,
+                                 __global const rc_tile_entry* tile_entries,
+                                 __global const uint* extended_offsets,
+                                 __global const rc_tile_entry* extended_entries, real_t first_ksm,
+                                 real_t first_ksp, uint width, uint height, uint row_pitch,
+                                 uint tile_width, uint tile_height, uint tile_columns,
+                                 __global uint* pixels, __global const uint* tiles,
+                                 __global real_t* terms, __global int* spans, uint pass)
+{
+    const uint tile = tiles[get_global_id(2)];
+    const uint column0 = (tile % tile_columns) * tile_width + (uint)get_global_id(0) * RC_LANES;
+    const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
+    if (row >= height || column0 >= width)
+        return;
+    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
+    if (pass == RC_PASS_RESHADE) {
+        reshade_first_sphere(cam, spheres, lights, first_ksm, first_ksp, terms, out);
+        return;
+    }
+
+    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
+                                      extended_entries);
+    const int record = pass == RC_PASS_RECORD;
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
+                   first_ksp, width, height, tile, column0, row, out, record ? terms : 0,
+                   record ? spans : 0);
 }

@@ -1,5 +1,5 @@
 // The pixels of a drag's tiles, and of the lanes the record pass names in them
-// (kernels/drag_frame.cl's spans), as the rectangles the viewer uploads.
+// (kernels/drag_terms.cl's spans), as the rectangles the viewer uploads.
 #include "host/errors.h"
 #include "host/tiles/tile_subset.h"
 

@@ -54,7 +54,7 @@ enum TileKernelArg : cl_uint {
     kTileTileColumns,
     kTilePixels,
     kSubsetTiles, // render_tile_subset only: the tiles to render,
-    kSubsetTerms, // what a drag keeps of sphere 1's pixels (kernels/drag_frame.cl),
+    kSubsetTerms, // what a drag keeps of sphere 1's pixels (kernels/drag_terms.cl),
     kSubsetSpans, // where those pixels are,
     kSubsetPass,  // and which of RC_PASS_RENDER/RECORD/RESHADE to run
 };
@@ -90,7 +90,7 @@ constexpr unsigned kScalarGroupHeight = 8;
 // docs/performance.md for the measurement behind it.
 constexpr double kTiledShareOfTests = 0.9;
 
-// The most memory a drag's recorded terms may take (kernels/drag_frame.cl): 256 MiB, which
+// The most memory a drag's recorded terms may take (kernels/drag_terms.cl): 256 MiB, which
 // a 3840x2160 frame's every tile with 61 lights fills. Beyond it (or the device's largest
 // allocation) a drag renders sphere 1's tiles again each frame instead.
 constexpr std::size_t kMaxDragTermBytes = std::size_t(256) << 20;

@@ -149,7 +149,7 @@ private:
     TileSubset drag_tiles_;    // the tiles that list sphere 1
     cl::Buffer changed_tiles_; // the same, for the subset kernel
     PixelRect changed_rect_;   // the pixels of those tiles, as one rectangle
-    cl::Buffer drag_terms_;    // what a drag keeps of their pixels (kernels/drag_frame.cl)
+    cl::Buffer drag_terms_;    // what a drag keeps of their pixels (kernels/drag_terms.cl)
     cl::Buffer drag_spans_;    // and where sphere 1 is nearest among them
     PixelRect first_sphere_rect_; // those pixels, as one rectangle, once recorded
     bool drag_terms_fit_ = false;   // within kMaxDragTermBytes, so a drag records them

@@ -1,7 +1,7 @@
 /* A drag's frames. A right-drag changes sphere 1's ksm and ksp and nothing else, so only
  * the pixels where sphere 1 is the nearest hit change, and of their shading only the
  * highlight's power and the specular colour S = ksm C + (1 - ksm)(1,1,1). The host runs
- * render_tile_subset over the tiles whose lists hold sphere 1:
+ * render_tile_subset (kernels/tile_frame.cl) over the tiles whose lists hold sphere 1:
  *   RC_PASS_RENDER: those tiles rendered as render_tiles renders them;
  *   RC_PASS_RECORD: the same, and for each pixel where sphere 1 is nearest, what its
  *     shading has that ksm and ksp do not change: the diffuse light and, for each light,
@@ -64,19 +64,26 @@ void store_marked_term(vreal value, vmask first, __global real_t* terms)
              drag_term(terms, RC_TERM_MARKED));
 }
 
-/* What a drag keeps of each lane where sphere 1 is the nearest hit (`ray` is read only
- * where there is one), and where those lanes are. */
+/* A work-item where sphere 1 is nowhere nearest. */
+void record_no_first_sphere(__global real_t* terms, __global int* spans)
+{
+    record_first_span((vmask)(0), spans);
+    RC_STORE((vreal)(RC_NOT_FIRST_SPHERE), drag_term(terms, RC_TERM_MARKED));
+}
+
+/* What a drag keeps of each lane where sphere 1 is the nearest hit, and where those lanes
+ * are. */
 void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
-                         __global const rc_light_lo* lights_lo, const nearest_hit* hit,
-                         const primary_ray* ray, __global real_t* terms, __global int* spans)
+                         __global const rc_light_lo* lights_lo, const nearest_hit* hit, lvec3 dir,
+                         __global real_t* terms, __global int* spans)
 {
     const vmask first = hit->sphere == (vmask)(0);
-    record_first_span(first, spans);
     if (!RC_ANY(first)) {
-        RC_STORE((vreal)(RC_NOT_FIRST_SPHERE), drag_term(terms, RC_TERM_MARKED));
+        record_no_first_sphere(terms, spans);
         return;
     }
-    const surface_view s = surface_view_of(hit, ray->dir);
+    record_first_span(first, spans);
+    const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
         const light_geometry g = light_geometry_of(towards_light(lights, lights_lo, k, hit), &s);
@@ -132,40 +139,4 @@ void reshade_first_sphere(__constant const rc_camera* cam,
                      intensity);
     }
     store_pixels_where(combine_shading(cam, &m, &sums), first, out);
-}
-
-__kernel void render_tile_subset(__constant const rc_camera* cam,
-                                 RC_SPHERE_SPACE const rc_sphere* spheres,
-                                 RC_LIGHT_SPACE const rc_light* lights,
-                                 __constant const rc_camera_lo* cam_lo,
-                                 __global const rc_sphere_lo* spheres_lo,
-                                 __global const rc_light_lo* lights_lo,
-                                 __global const uint* tile_offsets,
-                                 __global const rc_tile_entry* tile_entries,
-                                 __global const uint* extended_offsets,
-                                 __global const rc_tile_entry* extended_entries, real_t first_ksm,
-                                 real_t first_ksp, uint width, uint height, uint row_pitch,
-                                 uint tile_width, uint tile_height, uint tile_columns,
-                                 __global uint* pixels, __global const uint* tiles,
-                                 __global real_t* terms, __global int* spans, uint pass)
-{
-    const uint tile = tiles[get_global_id(2)];
-    const uint column0 = (tile % tile_columns) * tile_width + (uint)get_global_id(0) * RC_LANES;
-    const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
-    if (row >= height || column0 >= width)
-        return;
-    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
-    if (pass == RC_PASS_RESHADE) {
-        reshade_first_sphere(cam, spheres, lights, first_ksm, first_ksp, terms, out);
-        return;
-    }
-
-    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
-                                      extended_entries);
-    primary_ray ray;
-    nearest_hit hit;
-    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
-                   first_ksp, width, height, tile, column0, row, out, &ray, &hit);
-    if (pass == RC_PASS_RECORD)
-        record_first_sphere(lights, lights_lo, &hit, &ray, terms, spans);
 }
