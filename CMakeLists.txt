@@ -64,6 +64,7 @@ add_library(raycaster_host STATIC
   host/opencl/cache_folder.cpp
   host/opencl/opencl_errors.cpp
   host/opencl/pocl_cache.cpp
+  host/opencl/pocl_threads.cpp
   host/opencl/program.cpp
   host/opencl/program_cache.cpp
   host/reference/reference.cpp

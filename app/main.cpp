@@ -6,6 +6,7 @@
 #include "host/image/signal_cleanup.h"
 #include "host/opencl/device.h"
 #include "host/opencl/opencl.h"
+#include "host/opencl/pocl_threads.h"
 #include "viewer/viewer.h"
 
 #include <iostream>
@@ -14,6 +15,7 @@
 int main(int argc, char** argv)
 {
     rc::installSignalCleanup(); // Ctrl-C during a write must not leave its temporary file
+    rc::pinPoclThreadsUnlessChosen(); // before any OpenCL call
     try {
         const rc::ParsedCommandLine parsed = rc::parseCommandLine(argc, argv, std::cout);
         if (parsed.exit_now)

@@ -1,12 +1,16 @@
 // PoCL's kernel cache folder as PoCL works it out, and the write check behind the hint
 // that names it when PoCL hides its devices or fails a build because of it.
 #include "host/opencl/pocl_cache.h"
+#include "host/opencl/pocl_threads.h"
 #include "environment_of.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <optional>
+#include <string>
 
 namespace fs = std::filesystem;
 
@@ -84,6 +88,44 @@ TEST(PoclCache, PlatformIsKnownByItsName)
     EXPECT_TRUE(isPoclPlatform("Portable Computing Language"));
     EXPECT_FALSE(isPoclPlatform("rusticl"));
     EXPECT_FALSE(isPoclPlatform("NVIDIA CUDA"));
+}
+
+// POCL_AFFINITY as this process had it, put back at the end of a test.
+class SavedAffinity {
+public:
+    SavedAffinity()
+    {
+        if (const char* v = std::getenv(kName))
+            saved_ = v;
+    }
+    ~SavedAffinity()
+    {
+        if (saved_)
+            setenv(kName, saved_->c_str(), 1);
+        else
+            unsetenv(kName);
+    }
+    static constexpr const char* kName = "POCL_AFFINITY";
+
+private:
+    std::optional<std::string> saved_;
+};
+
+TEST(PoclThreads, PinnedWhereTheUserChoseNothing)
+{
+    const SavedAffinity saved;
+    unsetenv(SavedAffinity::kName);
+    pinPoclThreadsUnlessChosen();
+    ASSERT_NE(std::getenv(SavedAffinity::kName), nullptr);
+    EXPECT_STREQ(std::getenv(SavedAffinity::kName), "1");
+}
+
+TEST(PoclThreads, TheUsersChoiceIsKept)
+{
+    const SavedAffinity saved;
+    setenv(SavedAffinity::kName, "0", 1);
+    pinPoclThreadsUnlessChosen();
+    EXPECT_STREQ(std::getenv(SavedAffinity::kName), "0");
 }
 
 } // namespace
