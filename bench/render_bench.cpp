@@ -15,9 +15,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace rc::bench {
 namespace {
@@ -63,8 +65,12 @@ void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Fr
 // values, as a drag does between events) and renders only what that changes
 // (Renderer::renderChanges), after the drag's first frame. Kernel plus read-back; the
 // viewer adds the texture upload of the changed rectangle. Counter: the changed share of
-// the frame.
-void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
+// the frame. With `idle`, that long passes between frames, as between a viewer's events.
+// About what passes between two of the drag test's pointer moves (tests/viewer).
+constexpr std::chrono::milliseconds kViewerIdle(25);
+
+void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size,
+               std::chrono::milliseconds idle = std::chrono::milliseconds(0))
 {
     constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200, kKsmFirst = 0.5;
     Image image;
@@ -78,6 +84,11 @@ void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Fram
         renderer->setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
         changed = renderer->renderChanges(size.width, size.height, image);
         benchmark::DoNotOptimize(image.rgba.data());
+        if (idle.count() > 0) { // as between a viewer's drag events; not timed
+            state.PauseTiming();
+            std::this_thread::sleep_for(idle);
+            state.ResumeTiming();
+        }
     }
     state.counters["changed_share"] =
         double(changed.width()) * changed.height() / (double(size.width) * size.height);
@@ -151,6 +162,14 @@ void registerKernels()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
             }
+            // "drag_after_idle": the re-shade with the viewer's pause between frames
+            auto idle = std::make_shared<Renderer>(devices[d], as4Scene());
+            for (const FrameSize& s : kSizes)
+                benchmark::RegisterBenchmark(
+                    ("kernel/" + device_name + "/drag_after_idle/" + s.name()).c_str(),
+                    [idle, s](benchmark::State& st) { dragFrame(st, idle, s, kViewerIdle); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
         }
     }
 }
