@@ -20,6 +20,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace rc::bench {
 namespace {
@@ -150,26 +151,24 @@ void registerKernels()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
             }
-            // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again
+            // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again;
+            // "drag_after_idle" reshades with the viewer's pause between frames
             RendererOptions rendered;
             rendered.reshade_drags = false;
-            for (const auto& v : {Variant{"drag", {}}, Variant{"drag_rendered", rendered}}) {
+            const std::chrono::milliseconds none(0);
+            for (const auto& [v, idle] : {std::pair{Variant{"drag", {}}, none},
+                                          std::pair{Variant{"drag_rendered", rendered}, none},
+                                          std::pair{Variant{"drag_after_idle", {}}, kViewerIdle}}) {
                 auto dragged = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
                 for (const FrameSize& s : kSizes)
                     benchmark::RegisterBenchmark(
                         ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
-                        [dragged, s](benchmark::State& st) { dragFrame(st, dragged, s); })
+                        [dragged, s, idle](benchmark::State& st) {
+                            dragFrame(st, dragged, s, idle);
+                        })
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
             }
-            // "drag_after_idle": the re-shade with the viewer's pause between frames
-            auto idle = std::make_shared<Renderer>(devices[d], as4Scene());
-            for (const FrameSize& s : kSizes)
-                benchmark::RegisterBenchmark(
-                    ("kernel/" + device_name + "/drag_after_idle/" + s.name()).c_str(),
-                    [idle, s](benchmark::State& st) { dragFrame(st, idle, s, kViewerIdle); })
-                    ->Unit(benchmark::kMillisecond)
-                    ->UseRealTime();
         }
     }
 }
