@@ -14,8 +14,8 @@
  * Global size (tile_width / RC_LANES, tile_height, tile count). `terms` holds
  * RC_DRAG_TERM_COUNT lanes-wide rows per work-item (raycaster_types.h), in the order of
  * the global ids: with one or two lights, max(l.n, 0) and the highlight log of each light
- * in turn; otherwise the diffuse sums' x, y and z, then each light's highlight log. The
- * frame reads the fewer bytes, since a drag's frame is bound by memory traffic. Row 0 is
+ * in turn; otherwise the diffuse sums' x, y and z, then each light's highlight log
+ * (whichever is fewer rows for a drag's frames to read). Row 0 is
  * RC_NOT_FIRST_SPHERE in the lanes where sphere 1 is not the nearest hit (what it holds
  * otherwise is never negative). `spans` holds two ints per work-item (record_first_span),
  * written by RC_PASS_RECORD. */
