@@ -3,9 +3,12 @@
 # uninitialised-value checks (and its memory check, which is always on), at tiny sizes:
 # every lane count, --tiles off and on (render_frame, render_tiles), every --precision
 # (float-float: the extended path, kernels/extended_*.cl),
-# the built-in scene at 17x13 and 1x1 and one hard-case scene file. Any line Oclgrind
-# prints fails the case; so does an image that differs from PoCL's for the same command.
-# Usage: ci/oclgrind.sh [RAYCASTER] (default build/raycaster). Needs oclgrind and
+# the built-in scene at 17x13 and 1x1 and one hard-case scene file; then a drag's record
+# and re-shade passes at lanes 1 to 8 (incremental_frames_test's TinyDragsUnderTheSimulator,
+# which checks each frame against a full render). Any line Oclgrind prints fails the case;
+# so does an image that differs from PoCL's for the same command.
+# Usage: ci/oclgrind.sh [RAYCASTER [INCREMENTAL_FRAMES_TEST]] (default build/raycaster and
+# build/tests/incremental_frames_test). Needs oclgrind and
 # oclgrind-kernel (Debian package oclgrind); OCLGRIND names another oclgrind binary.
 #
 # The kernels are built with -cl-opt-disable: at Oclgrind's default optimisation the
@@ -20,6 +23,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 binary=$(realpath "${1:-build/raycaster}")
+drag_test=$(realpath "${2:-build/tests/incremental_frames_test}") # a drag's three passes
 readonly OCLGRIND=${OCLGRIND:-oclgrind}
 readonly CHECKS=(--check-api --data-races --uninitialized)
 readonly BUILD_OPTIONS=-cl-opt-disable
@@ -36,6 +40,7 @@ command -v "$OCLGRIND" >/dev/null || fail "no $OCLGRIND (Debian: apt-get install
 oclgrind_kernel=$(dirname "$(command -v "$OCLGRIND")")/oclgrind-kernel
 [[ -x $oclgrind_kernel ]] || fail "no oclgrind-kernel beside $OCLGRIND"
 [[ -x $binary ]] || fail "no raycaster at $binary"
+[[ -x $drag_test ]] || fail "no incremental_frames_test at $drag_test"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/oclgrind.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -109,6 +114,23 @@ for lanes in 1 2 4 8 16; do
         done
     done
 done
+# A drag's frames (render_tile_subset's record and re-shade passes), which the headless
+# runs above never reach: the test's own lines go to stdout, so anything on stderr is
+# Oclgrind's.
+cases=$((cases + 1))
+drag_log="$work/drag.log"
+drag_status=0
+"$OCLGRIND" "${CHECKS[@]}" --build-options "$BUILD_OPTIONS" "$drag_test" \
+    --gtest_filter=IncrementalFrames.TinyDragsUnderTheSimulator >"$work/drag.out" 2>"$drag_log" ||
+    drag_status=$?
+if ((drag_status != 0)) || [[ -s $drag_log ]] || ! grep -q '^\[       OK \]' "$work/drag.out"; then
+    failed+=("drag passes")
+    echo "oclgrind: FAIL: drag passes (exit status $drag_status): oclgrind ${CHECKS[*]} $drag_test" >&2
+    head -n 40 "$drag_log" "$work/drag.out" | sed 's/^/    /' >&2
+else
+    echo "ok drag passes, lanes 1 to 8"
+fi
+
 if ((${#failed[@]})); then
     echo "oclgrind: ${#failed[@]} of $cases cases failed:" >&2
     printf '    %s\n' "${failed[@]}" >&2

@@ -73,8 +73,9 @@ endif()
 # do not depend on how the host was instrumented.
 find_program(OCLGRIND_EXECUTABLE oclgrind)
 if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  add_test(NAME oclgrind COMMAND bash ${CMAKE_SOURCE_DIR}/ci/oclgrind.sh $<TARGET_FILE:raycaster>)
-  set_tests_properties(oclgrind PROPERTIES TIMEOUT 300 ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
+  add_test(NAME oclgrind COMMAND bash ${CMAKE_SOURCE_DIR}/ci/oclgrind.sh $<TARGET_FILE:raycaster>
+                                 $<TARGET_FILE:incremental_frames_test>)
+  set_tests_properties(oclgrind PROPERTIES TIMEOUT 400 ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
 endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.

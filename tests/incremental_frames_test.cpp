@@ -161,6 +161,27 @@ TEST(IncrementalFrames, EveryKernelVariantEqualsAFullRender)
     }
 }
 
+// For ci/oclgrind.sh, which runs it under Oclgrind's checks: the three passes of a drag at
+// a size Oclgrind gets through, at every lane count it handles (16 lanes trip its own bug,
+// ci/oclgrind/README.md), with both layouts of what a drag keeps. Elsewhere the tests above
+// cover the same at larger sizes.
+TEST(IncrementalFrames, TinyDragsUnderTheSimulator)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (device.getInfo<CL_DEVICE_NAME>().find("Oclgrind") == std::string::npos)
+        GTEST_SKIP() << "for Oclgrind only (ci/oclgrind.sh)";
+    Scene ambient_only = as4Scene();
+    ambient_only.lights.resize(1);
+    for (const unsigned lanes : {1u, 2u, 4u, 8u})
+        for (const Scene& scene : {as4Scene(), ambient_only}) {
+            SCOPED_TRACE(std::to_string(lanes) + " lanes, " +
+                         std::to_string(scene.lights.size()) + " light(s)");
+            RendererOptions options;
+            options.lanes = lanes;
+            dragAndCompare(device, scene, 33, 20, 3, options);
+        }
+}
+
 TEST(IncrementalFrames, OtherChangesRenderEverything)
 {
     RC_REQUIRE_DEVICE(device);
