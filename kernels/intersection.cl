@@ -25,10 +25,12 @@ nearest_hit nearest_hit_none(void)
 {
     nearest_hit h;
     h.t = (vreal)(RC_NO_HIT);
+    /* each member set on its own: a copied 3-vector was moved in halves and read back
+     * whole, which stalled every work-item on the store (PoCL, AVX-512) */
     h.normal.x = h.normal.y = h.normal.z = (vreal)(0);
-    h.point = h.normal;
+    h.point.x = h.point.y = h.point.z = (vreal)(0);
 #if RC_EXTENDED
-    h.point_lo = h.normal;
+    h.point_lo.x = h.point_lo.y = h.point_lo.z = (vreal)(0);
 #endif
     h.sphere = (vmask)(-1);
     return h;
