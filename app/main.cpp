@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv)
 {
-    rc::installSignalCleanup(); // Ctrl-C during a write must not leave its temporary file
+    rc::installSignalCleanup();       // Ctrl-C during a write must not leave its temporary file
     rc::pinPoclThreadsUnlessChosen(); // before any OpenCL call
     try {
         const rc::ParsedCommandLine parsed = rc::parseCommandLine(argc, argv, std::cout);

@@ -139,8 +139,8 @@ TEST(IncrementalFrames, EveryKernelVariantEqualsAFullRender)
     RC_REQUIRE_DEVICE(device);
     std::vector<std::pair<std::string, RendererOptions>> variants;
     for (const unsigned lanes : {1u, 4u, 16u})
-        for (const KernelArithmetic a : {KernelArithmetic::Float, KernelArithmetic::FastFloat,
-                                         KernelArithmetic::Double}) {
+        for (const KernelArithmetic a :
+             {KernelArithmetic::Float, KernelArithmetic::FastFloat, KernelArithmetic::Double}) {
             if (a == KernelArithmetic::Double && !deviceSupportsDouble(device))
                 continue;
             RendererOptions o;
@@ -174,8 +174,8 @@ TEST(IncrementalFrames, TinyDragsUnderTheSimulator)
     ambient_only.lights.resize(1);
     for (const unsigned lanes : {1u, 2u, 4u, 8u})
         for (const Scene& scene : {as4Scene(), ambient_only}) {
-            SCOPED_TRACE(std::to_string(lanes) + " lanes, " +
-                         std::to_string(scene.lights.size()) + " light(s)");
+            SCOPED_TRACE(std::to_string(lanes) + " lanes, " + std::to_string(scene.lights.size()) +
+                         " light(s)");
             RendererOptions options;
             options.lanes = lanes;
             dragAndCompare(device, scene, 33, 20, 3, options);

@@ -29,7 +29,7 @@ void setSpan(std::vector<std::int32_t>& spans, const TileSubset& s, std::size_t 
 TEST(TileSubset, RectangleHoldsEveryTileWithTheSmallerEdgeTiles)
 {
     EXPECT_EQ(subsetOf({0}, 16).rectangle(), (PixelRect{0, 0, 16, 16}));
-    EXPECT_EQ(subsetOf({2}, 16).rectangle(), (PixelRect{32, 0, 40, 16}));  // 8 wide
+    EXPECT_EQ(subsetOf({2}, 16).rectangle(), (PixelRect{32, 0, 40, 16}));     // 8 wide
     EXPECT_EQ(subsetOf({4, 5}, 16).rectangle(), (PixelRect{16, 16, 40, 20})); // 4 high
     EXPECT_EQ(subsetOf({0, 5}, 4).rectangle(), (PixelRect{0, 0, 40, 20}));
     EXPECT_TRUE(subsetOf({}, 4).rectangle().empty());

@@ -84,8 +84,9 @@ public:
     // this size and only sphere 1's material has changed since, the kernel reruns over just
     // the tiles whose lists hold sphere 1, and every other pixel is left as it is (a drag in
     // the viewer). The first such frame also keeps what sphere 1's shading has that its
-    // material does not change, and later ones reshade only its pixels from that. Returns the pixels that may have changed: the whole frame where it
-    // rendered everything, nothing where nothing changed.
+    // material does not change, and later ones reshade only its pixels from that. Returns the
+    // pixels that may have changed: the whole frame where it rendered everything, nothing where
+    // nothing changed.
     PixelRect renderChanges(int width, int height, Image& out);
 
     const ProgramConfig& config() const { return config_; }
@@ -146,12 +147,12 @@ private:
     cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel
     cl::Buffer extended_offsets_, extended_entries_; // the tile lists' extended part
     cl::Buffer tile_offsets_, tile_entries_;
-    TileSubset drag_tiles_;    // the tiles that list sphere 1
-    cl::Buffer changed_tiles_; // the same, for the subset kernel
-    PixelRect changed_rect_;   // the pixels of those tiles, as one rectangle
-    cl::Buffer drag_terms_;    // what a drag keeps of their pixels (kernels/drag_terms.cl)
-    cl::Buffer drag_spans_;    // and where sphere 1 is nearest among them
-    PixelRect first_sphere_rect_; // those pixels, as one rectangle, once recorded
+    TileSubset drag_tiles_;         // the tiles that list sphere 1
+    cl::Buffer changed_tiles_;      // the same, for the subset kernel
+    PixelRect changed_rect_;        // the pixels of those tiles, as one rectangle
+    cl::Buffer drag_terms_;         // what a drag keeps of their pixels (kernels/drag_terms.cl)
+    cl::Buffer drag_spans_;         // and where sphere 1 is nearest among them
+    PixelRect first_sphere_rect_;   // those pixels, as one rectangle, once recorded
     bool drag_terms_fit_ = false;   // within kMaxDragTermBytes, so a drag records them
     bool drag_terms_ready_ = false; // recorded for this camera and size
     const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed

@@ -28,9 +28,8 @@ PixelRect TileSubset::rectangle() const
 PixelRect TileSubset::rectangleOfSpans(const std::vector<std::int32_t>& spans) const
 {
     if (spans.size() != kSpanEntries * workItemCount())
-        throw RuntimeFailure("internal: " + std::to_string(spans.size()) +
-                             " span entries for " + std::to_string(workItemCount()) +
-                             " work-items");
+        throw RuntimeFailure("internal: " + std::to_string(spans.size()) + " span entries for " +
+                             std::to_string(workItemCount()) + " work-items");
     const std::size_t across = std::size_t(grid.tile.width) / lanes;
     PixelRect taken;
     for (std::size_t item = 0; item < workItemCount(); ++item) {
