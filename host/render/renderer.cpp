@@ -90,9 +90,9 @@ constexpr unsigned kScalarGroupHeight = 8;
 // docs/performance.md for the measurement behind it.
 constexpr double kTiledShareOfTests = 0.9;
 
-// The most memory a drag's recorded terms may take (kernels/drag_terms.cl): 256 MiB, which
-// a 3840x2160 frame's every tile with 61 lights fills. Beyond it (or the device's largest
-// allocation) a drag renders sphere 1's tiles again each frame instead.
+// The most memory a drag's recorded terms may take (kernels/drag_terms.cl): 256 MiB, what
+// every pixel of a 3840x2160 frame needs with five lights (eight floats each). Beyond it (or
+// the device's largest allocation) a drag renders sphere 1's tiles again each frame instead.
 constexpr std::size_t kMaxDragTermBytes = std::size_t(256) << 20;
 constexpr std::size_t kSpanEntries = 2; // per work-item: its first and last lane on sphere 1
 
