@@ -22,8 +22,8 @@ void setSpan(std::vector<std::int32_t>& spans, const TileSubset& s, std::size_t 
 {
     const std::size_t across = std::size_t(s.grid.tile.width) / s.lanes;
     const std::size_t item = slot * s.workItemsPerTile() + std::size_t(y) * across + std::size_t(x);
-    spans[2 * item] = first;
-    spans[2 * item + 1] = last;
+    spans[TileSubset::kSpanEntries * item] = first;
+    spans[TileSubset::kSpanEntries * item + 1] = last;
 }
 
 TEST(TileSubset, RectangleHoldsEveryTileWithTheSmallerEdgeTiles)
@@ -38,7 +38,7 @@ TEST(TileSubset, RectangleHoldsEveryTileWithTheSmallerEdgeTiles)
 TEST(TileSubset, SpansGiveThePixelsTheyName)
 {
     const TileSubset s = subsetOf({1, 3}, 4); // tile 1 at (16, 0), tile 3 at (0, 16)
-    std::vector<std::int32_t> spans(2 * s.workItemCount(), kNone);
+    std::vector<std::int32_t> spans(TileSubset::kSpanEntries * s.workItemCount(), kNone);
     EXPECT_TRUE(s.rectangleOfSpans(spans).empty());
 
     setSpan(spans, s, 0, 1, 2, 1, 2); // tile 1, columns 16 + 4 + [1, 2], row 2
@@ -50,13 +50,13 @@ TEST(TileSubset, SpansGiveThePixelsTheyName)
 TEST(TileSubset, WorkItemsPastTheImageAreIgnoredAndLanesClipped)
 {
     const TileSubset s = subsetOf({2, 5}, 4); // the right column: 8 pixels wide
-    std::vector<std::int32_t> spans(2 * s.workItemCount(), kNone);
+    std::vector<std::int32_t> spans(TileSubset::kSpanEntries * s.workItemCount(), kNone);
     setSpan(spans, s, 0, 3, 0, 0, 3); // columns 44..47: past the image's 40, whatever it says
     setSpan(spans, s, 1, 0, 5, 0, 3); // row 21: past the image's 20
     EXPECT_TRUE(s.rectangleOfSpans(spans).empty());
 
     const TileSubset wide = subsetOf({2}, 16); // one work-item over columns 32..47
-    std::vector<std::int32_t> one(2 * wide.workItemCount(), kNone);
+    std::vector<std::int32_t> one(TileSubset::kSpanEntries * wide.workItemCount(), kNone);
     setSpan(one, wide, 0, 0, 0, 6, 11); // lanes 6..11: columns 38..43, clipped to 40
     EXPECT_EQ(wide.rectangleOfSpans(one), (PixelRect{38, 0, 40, 1}));
 }

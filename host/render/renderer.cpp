@@ -94,7 +94,6 @@ constexpr double kTiledShareOfTests = 0.9;
 // every pixel of a 3840x2160 frame needs with five lights (eight floats each). Beyond it (or
 // the device's largest allocation) a drag renders sphere 1's tiles again each frame instead.
 constexpr std::size_t kMaxDragTermBytes = std::size_t(256) << 20;
-constexpr std::size_t kSpanEntries = 2; // per work-item: its first and last lane on sphere 1
 
 } // namespace
 
@@ -352,8 +351,8 @@ void Renderer::allocateDragTerms()
     drag_terms_ready_ = false;
     drag_terms_fit_ = options_.reshade_drags && bytes > 0 && bytes <= limit;
     drag_terms_ = cl::Buffer(context_, CL_MEM_READ_WRITE, drag_terms_fit_ ? bytes : real_bytes);
-    drag_spans_ = cl::Buffer(context_, CL_MEM_READ_WRITE,
-                             sizeof(cl_int) * kSpanEntries * (drag_terms_fit_ ? items : 1));
+    const std::size_t span_bytes = sizeof(cl_int) * TileSubset::kSpanEntries;
+    drag_spans_ = cl::Buffer(context_, CL_MEM_READ_WRITE, span_bytes * (drag_terms_fit_ ? items : 1));
     subset_kernel_.setArg(kSubsetTerms, drag_terms_);
     subset_kernel_.setArg(kSubsetSpans, drag_spans_);
 }
@@ -361,7 +360,7 @@ void Renderer::allocateDragTerms()
 // Once the record pass is done: the pixels where sphere 1 is nearest, as one rectangle.
 PixelRect Renderer::readFirstSphereRect()
 {
-    std::vector<std::int32_t> spans(kSpanEntries * drag_tiles_.workItemCount());
+    std::vector<std::int32_t> spans(TileSubset::kSpanEntries * drag_tiles_.workItemCount());
     queue_.enqueueReadBuffer(drag_spans_, CL_TRUE, 0, sizeof(cl_int) * spans.size(), spans.data());
     return drag_tiles_.rectangleOfSpans(spans);
 }

@@ -8,7 +8,6 @@ namespace rc {
 
 namespace {
 
-constexpr std::size_t kSpanEntries = 2; // first lane, last lane
 constexpr std::int32_t kNoLane = -1;
 
 } // namespace

@@ -14,6 +14,9 @@
 namespace rc {
 
 struct TileSubset {
+    // entries per work-item in the spans the record pass writes: its first and last lane
+    static constexpr std::size_t kSpanEntries = 2;
+
     TileGrid grid;
     std::vector<std::uint32_t> tiles;
     unsigned lanes = 1; // pixels per work-item, dividing the tile width
