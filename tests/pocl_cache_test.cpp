@@ -1,8 +1,8 @@
 // PoCL's kernel cache folder as PoCL works it out, and the write check behind the hint
 // that names it when PoCL hides its devices or fails a build because of it.
+#include "environment_of.h"
 #include "host/opencl/pocl_cache.h"
 #include "host/opencl/pocl_threads.h"
-#include "environment_of.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,31 @@ namespace rc {
 namespace {
 
 using test::environmentOf;
+
+// A variable of this process's environment as it was, put back at the end of a test.
+class SavedVariable {
+public:
+    explicit SavedVariable(const char* name) : name_(name)
+    {
+        if (const char* v = std::getenv(name))
+            saved_ = v;
+    }
+    ~SavedVariable()
+    {
+        if (saved_)
+            ::setenv(name_, saved_->c_str(), 1);
+        else
+            ::unsetenv(name_);
+    }
+    SavedVariable(const SavedVariable&) = delete;
+    SavedVariable& operator=(const SavedVariable&) = delete;
+
+private:
+    const char* name_;
+    std::optional<std::string> saved_;
+};
+
+constexpr const char* kAffinity = "POCL_AFFINITY";
 
 TEST(PoclCache, FolderFollowsPoclsOrderOfVariables)
 {
@@ -68,18 +93,13 @@ TEST(PoclCache, ProblemNamesTheFolderAndTheFix)
     {
         std::ofstream(folder / "file") << "x";
     }
-    const char* before = std::getenv("POCL_CACHE_DIR");
-    const std::string saved = before ? before : "";
+    const SavedVariable saved("POCL_CACHE_DIR");
     ::setenv("POCL_CACHE_DIR", (folder / "file").c_str(), 1);
     EXPECT_EQ(poclCacheProblem(), "PoCL's kernel cache folder \"" + (folder / "file").string() +
                                       "\" is not writable (it is not a folder); set "
                                       "POCL_CACHE_DIR to a writable folder");
     ::setenv("POCL_CACHE_DIR", folder.c_str(), 1);
     EXPECT_EQ(poclCacheProblem(), std::nullopt);
-    if (before)
-        ::setenv("POCL_CACHE_DIR", saved.c_str(), 1);
-    else
-        ::unsetenv("POCL_CACHE_DIR");
     fs::remove_all(folder);
 }
 
@@ -90,42 +110,21 @@ TEST(PoclCache, PlatformIsKnownByItsName)
     EXPECT_FALSE(isPoclPlatform("NVIDIA CUDA"));
 }
 
-// POCL_AFFINITY as this process had it, put back at the end of a test.
-class SavedAffinity {
-public:
-    SavedAffinity()
-    {
-        if (const char* v = std::getenv(kName))
-            saved_ = v;
-    }
-    ~SavedAffinity()
-    {
-        if (saved_)
-            setenv(kName, saved_->c_str(), 1);
-        else
-            unsetenv(kName);
-    }
-    static constexpr const char* kName = "POCL_AFFINITY";
-
-private:
-    std::optional<std::string> saved_;
-};
-
 TEST(PoclThreads, PinnedWhereTheUserChoseNothing)
 {
-    const SavedAffinity saved;
-    unsetenv(SavedAffinity::kName);
+    const SavedVariable saved(kAffinity);
+    ::unsetenv(kAffinity);
     pinPoclThreadsUnlessChosen();
-    ASSERT_NE(std::getenv(SavedAffinity::kName), nullptr);
-    EXPECT_STREQ(std::getenv(SavedAffinity::kName), "1");
+    ASSERT_NE(std::getenv(kAffinity), nullptr);
+    EXPECT_STREQ(std::getenv(kAffinity), "1");
 }
 
 TEST(PoclThreads, TheUsersChoiceIsKept)
 {
-    const SavedAffinity saved;
-    setenv(SavedAffinity::kName, "0", 1);
+    const SavedVariable saved(kAffinity);
+    ::setenv(kAffinity, "0", 1);
     pinPoclThreadsUnlessChosen();
-    EXPECT_STREQ(std::getenv(SavedAffinity::kName), "0");
+    EXPECT_STREQ(std::getenv(kAffinity), "0");
 }
 
 } // namespace
