@@ -91,7 +91,7 @@ surface_view surface_view_of(const nearest_hit* hit, lvec3 dir)
 }
 
 /* One light seen from the hit, before the material: max(l.n, 0) and r.v. Neither
- * depends on ksm or ksp, so a drag can keep them (kernels/reshading.cl). */
+ * depends on ksm or ksp, so a drag can keep them (kernels/drag_terms.cl). */
 typedef struct {
     vreal lambert;
     vreal r_dot_v;
