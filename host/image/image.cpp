@@ -85,18 +85,25 @@ public:
     {
         for (int attempt = 0; fd_ < 0 && attempt < kTemporaryNameAttempts; ++attempt) {
             path_ = temporaryNameBeside(target);
+            // Registered before it exists: a signal between open() creating the file and a
+            // later registration left it behind. A name that turns out to be taken
+            // (EEXIST: one in 36^8) is someone else's, and is unregistered at once.
+            registerTemporaryFile(path_);
             // the umask applies to kNewFileMode, as for any file the user creates
             fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
-            if (fd_ < 0 && errno != EEXIST)
-                break;
+            if (fd_ < 0) {
+                const int error = errno;
+                unregisterTemporaryFile();
+                errno = error;
+                if (error != EEXIST)
+                    break;
+            }
         }
         if (fd_ < 0) {
             const int error = errno;
             throw RuntimeFailure("cannot write " + target.string() + folderNote(target) + ": " +
                                  std::strerror(error));
         }
-        // only once it is ours: an EEXIST name belongs to someone else
-        registerTemporaryFile(path_);
     }
     TemporaryFile(const TemporaryFile&) = delete;
     TemporaryFile& operator=(const TemporaryFile&) = delete;
