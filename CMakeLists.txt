@@ -71,7 +71,7 @@ add_library(raycaster_host STATIC
   host/render/conditioning.cpp
   host/render/float_range.cpp
   host/render/frame_timer.cpp
-  host/render/lane_tuning.cpp
+  host/render/launch_tuning.cpp
   host/render/launch_cache.cpp
   host/render/renderer.cpp
   host/render/scene_layout.cpp

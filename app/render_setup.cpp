@@ -2,7 +2,7 @@
 
 #include "host/opencl/cache_folder.h"
 #include "host/render/conditioning.h"
-#include "host/render/lane_tuning.h"
+#include "host/render/launch_tuning.h"
 #include "host/scene/scene_file.h"
 
 #include <iomanip>

@@ -9,7 +9,7 @@
 #include "bench/frame_size.h"
 #include "host/opencl/device.h"
 #include "host/opencl/pocl_cache.h"
-#include "host/render/lane_tuning.h"
+#include "host/render/launch_tuning.h"
 #include "host/render/renderer.h"
 #include "host/scene/scene.h"
 

@@ -44,7 +44,7 @@ build/raycaster --list-devices | tee "$out/devices.txt"
 
 status=0
 for t in kernel_vs_reference_test hard_cases_test tile_kernel_test tile_kernel_scenes_test \
-         incremental_frames_test program_cache_test lane_tuning_test; do
+         incremental_frames_test program_cache_test launch_tuning_test; do
   if [ -x "build/tests/$t" ]; then
     "build/tests/$t" --gtest_brief=1 >"$out/$t.txt" 2>&1 || status=1
     tail -n 3 "$out/$t.txt"

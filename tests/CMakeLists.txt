@@ -43,7 +43,7 @@ raycaster_gtest(scene_test scene_test.cpp)
 raycaster_gtest(device_messages_test device_messages_test.cpp)
 raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
 raycaster_gtest(program_cache_test program_cache_test.cpp)
-raycaster_gtest(lane_tuning_test lane_tuning_test.cpp)
+raycaster_gtest(launch_tuning_test launch_tuning_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)
 target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>"
                                                      RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -80,7 +80,7 @@ endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.
 foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test float_float_test
-                    incremental_frames_test program_cache_test lane_tuning_test)
+                    incremental_frames_test program_cache_test launch_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
 if(TARGET tile_kernel_scenes_test)

@@ -1,4 +1,4 @@
-#include "host/render/lane_tuning.h"
+#include "host/render/launch_tuning.h"
 
 #include "host/render/frame_timer.h"
 #include "host/render/launch_cache.h"

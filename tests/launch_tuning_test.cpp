@@ -1,7 +1,7 @@
 // Lane counts chosen by measurement: the launch cache's keys and contents, the starting
 // guess, and that a tuning run's choice is what later renderers launch with.
 #include "host/opencl/program.h"
-#include "host/render/lane_tuning.h"
+#include "host/render/launch_tuning.h"
 #include "host/render/launch_cache.h"
 #include "opencl_test_device.h"
 #include "test_folder.h"
