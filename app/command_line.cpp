@@ -114,11 +114,10 @@ template <class T> CLI::Validator oneOf(const std::map<std::string, T>& names)
 const std::map<std::string, DeviceKind> kDeviceKinds{
     {"cpu", DeviceKind::Cpu}, {"gpu", DeviceKind::Gpu}, {"all", DeviceKind::All}};
 
-const std::map<std::string, Precision> kPrecisions{
-    {"precise", Precision::Precise},
-    {"fast", Precision::Fast},
-    {"double", Precision::Double},
-    {"float-float", Precision::FloatFloat}};
+const std::map<std::string, Precision> kPrecisions{{"precise", Precision::Precise},
+                                                   {"fast", Precision::Fast},
+                                                   {"double", Precision::Double},
+                                                   {"float-float", Precision::FloatFloat}};
 
 const std::map<std::string, TileMode> kTileModes{
     {"auto", TileMode::Auto}, {"on", TileMode::Always}, {"off", TileMode::Never}};

@@ -74,7 +74,8 @@ void logTiling(const TilingStats& t, std::ostream& log)
         log << "every sphere at every pixel (no tile lists)\n";
 }
 
-// "lanes: 16 (measured by --tune)", so a run says how it was launched.
+// "lanes: 16, work-group 16x1 (measured by --tune)", so a run says how it was launched (the
+// work-group only where one was measured; else the renderer's default).
 void logLanes(const Renderer& renderer, std::ostream& log)
 {
     const char* source = "asked with --lanes";
@@ -82,7 +83,9 @@ void logLanes(const Renderer& renderer, std::ostream& log)
         source = "measured by --tune";
     else if (renderer.laneSource() == LaneSource::Guessed)
         source = "a guess; --tune measures";
-    log << "raycaster: lanes: " << renderer.config().lanes << " (" << source << ")\n";
+    log << "raycaster: lanes: " << renderer.config().lanes
+        << (renderer.groupShape() ? ", work-group " + describe(*renderer.groupShape()) : "") << " ("
+        << source << ")\n";
 }
 
 } // namespace

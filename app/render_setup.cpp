@@ -35,13 +35,27 @@ RenderSetup renderSetupFor(const CommandLine& options)
 
 namespace {
 
-void logTuning(const LaneTuning& tuning, unsigned asked_lanes, std::ostream& log)
+std::string describeGroup(const std::optional<GroupShape>& group)
 {
-    log << "raycaster: lane tuning:" << std::fixed << std::setprecision(2);
-    for (const LaneTiming& t : tuning.timings)
-        log << " " << t.lanes << " lanes " << t.median_ms << " ms;";
-    log << " chosen " << tuning.fastest << " (guess " << tuning.guess << "), in " << tuning.seconds
-        << " s" << (tuning.stored ? "" : " (not kept: no usable cache folder)")
+    return group ? describe(*group) : "default";
+}
+
+void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& log)
+{
+    log << "raycaster: launch tuning:" << std::fixed << std::setprecision(2);
+    for (const LaunchTiming& t : tuning.lane_timings)
+        log << " " << t.shape.lanes << " lanes " << t.median_ms << " ms;";
+    if (!tuning.group_timings.empty())
+        log << " groups at " << tuning.group_timings.front().shape.lanes << " lanes:";
+    for (const LaunchTiming& t : tuning.group_timings)
+        log << " " << describeGroup(t.shape.group) << " " << t.median_ms << " ms;";
+    if (!tuning.completed)
+        log << " given up: paused too often";
+    else
+        log << " chosen " << tuning.chosen.lanes << " lanes, group "
+            << describeGroup(tuning.chosen.group) << " (guess " << tuning.guess << " lanes)";
+    log << ", in " << tuning.seconds << " s"
+        << (tuning.completed && !tuning.stored ? " (not kept: no usable cache folder)" : "")
         << (asked_lanes ? "; --lanes " + std::to_string(asked_lanes) + " overrides it" : "")
         << std::endl;
 }
@@ -68,10 +82,10 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
         log << "raycaster: " << cache.note << std::endl;
     d.renderer.cache_folder = cache.folder;
     if (options.tune) {
-        const LaneTuning tuning =
-            tuneLanes(d.choice.device, setup.scene, setup.width, setup.height, d.renderer);
+        const LaunchTuning tuning =
+            tuneLaunch(d.choice.device, setup.scene, setup.width, setup.height, d.renderer);
         logTuning(tuning, options.lanes, log);
-        d.renderer.measured_lanes = tuning.fastest; // this run uses it, kept or not
+        d.renderer.measured_launch = tuning.chosen; // this run uses it, kept or not
     }
     return d;
 }

@@ -24,7 +24,6 @@
 namespace rc::bench {
 namespace {
 
-
 const FrameSize kSizes[] = {{512, 512}, {3840, 2160}};
 const unsigned kLaneCounts[] = {0, 1, 2, 4, 8, 16};
 
@@ -55,17 +54,18 @@ void tune(benchmark::State& state, const cl::Device& device, FrameSize size)
 {
     const auto folder = std::filesystem::temp_directory_path() /
                         ("raycaster-tune-bench-" + std::to_string(::getpid()));
-    unsigned chosen = 0;
+    LaunchShape chosen;
     for (auto _ : state) {
         state.PauseTiming();
         std::filesystem::remove_all(folder);
         RendererOptions options;
         options.cache_folder = folder;
         state.ResumeTiming();
-        chosen = tuneLanes(device, as4Scene(), size.width, size.height, options).fastest;
+        chosen = tuneLaunch(device, as4Scene(), size.width, size.height, options).chosen;
     }
     std::filesystem::remove_all(folder);
-    state.counters["lanes"] = chosen;
+    state.counters["lanes"] = chosen.lanes;
+    state.SetLabel("group " + (chosen.group ? describe(*chosen.group) : std::string("default")));
 }
 
 void registerDevice(const cl::Device& device, const std::string& implementation)

@@ -364,15 +364,16 @@ TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
                               "XDG_CACHE_HOME='" + below_a_file + "' POCL_CACHE_DIR='" +
                                   (folder_ / "pocl").string() + "'");
     EXPECT_EQ(noted.status, 0) << noted.err;
-    const std::string note = "note: cache folder \"" + below_a_file + "/raycaster\" is not writable";
+    const std::string note =
+        "note: cache folder \"" + below_a_file + "/raycaster\" is not writable";
     const auto at = noted.err.find(note);
     EXPECT_NE(at, std::string::npos) << noted.err;
     EXPECT_EQ(noted.err.find(note, at + 1), std::string::npos) << "noted more than once";
     EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / "b.bmp"));
 }
 
-// --tune times every lane count and keeps the choice; the next run says it launches
-// with it, and --lanes still overrides it.
+// --tune times every lane count, then work-group shapes, and keeps the choice; the next run
+// says it launches with it, and --lanes still overrides it.
 TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
 {
     const std::string env = "XDG_CACHE_HOME='" + (folder_ / "cache").string() + "'";
@@ -386,8 +387,13 @@ TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
         EXPECT_NE(tuned.err.find(lanes), std::string::npos) << lanes << "\n" << tuned.err;
     const auto chosen_at = tuned.err.find(" chosen ");
     ASSERT_NE(chosen_at, std::string::npos) << tuned.err;
-    const unsigned chosen = unsigned(std::stoul(tuned.err.substr(chosen_at + 8)));
-    const std::string measured = "lanes: " + std::to_string(chosen) + " (measured by --tune)";
+    std::istringstream choice(tuned.err.substr(chosen_at));
+    std::string chosen_word, lanes, lanes_word, group_word, group;
+    choice >> chosen_word >> lanes >> lanes_word >> group_word >> group;
+    ASSERT_EQ(lanes_word + group_word, "lanes,group") << tuned.err;
+    const std::string measured = "lanes: " + lanes +
+                                 (group == "default" ? "" : ", work-group " + group) +
+                                 " (measured by --tune)";
     EXPECT_NE(tuned.err.find(measured), std::string::npos) << tuned.err;
 
     const Outcome after = run("--headless --width 32 --height 24 --output c.bmp", env);
@@ -416,19 +422,19 @@ TEST_F(RaycasterProgram, DefaultCpuDeviceIsTheFastestPlatformsNotTheFirst)
         }
     if (names.size() < 2 || std::find(names.begin(), names.end(), "pocl") == names.end())
         GTEST_SKIP() << "needs PoCL and another implementation";
-    const std::string env =
-        "OCL_ICD_VENDORS='" + vendors.string() + "' RUSTICL_ENABLE=llvmpipe";
+    const std::string env = "OCL_ICD_VENDORS='" + vendors.string() + "' RUSTICL_ENABLE=llvmpipe";
     const Outcome listed = run("--list-devices", env);
     ASSERT_EQ(listed.status, 0) << listed.err;
     EXPECT_EQ(listed.out.find("platform 0: Portable Computing Language"), std::string::npos)
-        << "PoCL is listed first, so the test would not tell:\n" << listed.out;
+        << "PoCL is listed first, so the test would not tell:\n"
+        << listed.out;
     for (const char* kind : {"", "-t cpu"}) {
-        const Outcome o = run(std::string("--headless --width 4 --height 4 --output a.bmp ") +
-                                  kind,
-                              env);
+        const Outcome o =
+            run(std::string("--headless --width 4 --height 4 --output a.bmp ") + kind, env);
         ASSERT_EQ(o.status, 0) << kind << "\n" << o.err;
         EXPECT_NE(o.err.find("(Portable Computing Language), CPU, platform"), std::string::npos)
-            << kind << "\n" << o.err;
+            << kind << "\n"
+            << o.err;
     }
 }
 

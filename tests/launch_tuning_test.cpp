@@ -1,13 +1,15 @@
-// Lane counts chosen by measurement: the launch cache's keys and contents, the starting
-// guess, and that a tuning run's choice is what later renderers launch with.
+// Launch shapes chosen by measurement: the launch cache's keys and contents, the starting
+// guess, that a tuning run's choice is what later renderers launch with, that a paused
+// tuning times again, and that every work-group shape gives the same pixels.
 #include "host/opencl/program.h"
-#include "host/render/launch_tuning.h"
 #include "host/render/launch_cache.h"
+#include "host/render/launch_tuning.h"
 #include "opencl_test_device.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 namespace fs = std::filesystem;
@@ -27,26 +29,35 @@ TEST(LaunchCache, KeyIgnoresTheLanesButNotTheRestOfTheBuild)
     EXPECT_NE(LaunchCache::keyFor(device, base), LaunchCache::keyFor(device, fast));
 }
 
-TEST(LaunchCache, StoresLanesUnderExactlyItsKeyAndRejectsOthers)
+TEST(LaunchCache, StoresTheShapeUnderExactlyItsKeyAndRejectsOthers)
 {
     const fs::path folder = test::freshTestFolder("launch-cache");
     const LaunchCache cache(folder);
-    EXPECT_EQ(cache.lanes("key"), std::nullopt);
-    ASSERT_TRUE(cache.store("key", 8));
-    EXPECT_EQ(cache.lanes("key"), 8u);
-    EXPECT_EQ(cache.lanes("other"), std::nullopt);
-    ASSERT_TRUE(cache.store("key", 2));
-    EXPECT_EQ(cache.lanes("key"), 2u);
-    for (const char* bad : {"key\nlanes 3\n", "key\nlanes x\n", "key\nwidth 8\n", "key\n"}) {
-        const fs::path entry = fs::directory_iterator(folder / "launch")->path();
-        std::ofstream(entry, std::ios::trunc) << bad;
-        EXPECT_EQ(cache.lanes("key"), std::nullopt) << bad;
+    EXPECT_EQ(cache.shape("key"), std::nullopt);
+    const LaunchShape shapes[] = {{8, std::nullopt}, {2, GroupShape{4, 4}}, {16, kDriversGroup}};
+    for (const LaunchShape& shape : shapes) {
+        ASSERT_TRUE(cache.store("key", shape));
+        EXPECT_EQ(cache.shape("key"), shape);
     }
-    EXPECT_FALSE(LaunchCache().store("key", 8));
+    EXPECT_EQ(cache.shape("other"), std::nullopt);
+    const fs::path entry = fs::directory_iterator(folder / "launch")->path();
+    // An entry from before groups were tuned: the lanes, and the default shape.
+    std::ofstream(entry, std::ios::trunc) << "key\nlanes 4\n";
+    EXPECT_EQ(cache.shape("key"), (LaunchShape{4, std::nullopt}));
+    for (const char* bad :
+         {"key\nlanes 3\n", "key\nlanes x\n", "key\nwidth 8\n", "key\n",
+          "key\nlanes 4\ngroup 0 1\n", "key\nlanes 4\ngroup 8\n", "key\nlanes 4\ngroup x 1\n",
+          "key\nlanes 4\ngroup 8 1 2\n", "key\nlanes 4\ngroups 8 1\n",
+          "key\nlanes 4\ngroup 99999 1\n", "key\nlanes 4\ngroup -8 1\n",
+          "key\nlanes 4\ngroup driver 1\n", "key\nlanes 4\ngroup 8 1\nlanes 4\n"}) {
+        std::ofstream(entry, std::ios::trunc) << bad;
+        EXPECT_EQ(cache.shape("key"), std::nullopt) << bad;
+    }
+    EXPECT_FALSE(LaunchCache().store("key", {8, std::nullopt}));
     fs::remove_all(folder);
 }
 
-TEST(LaneTuning, CpuDevicesStartAtSixteenLanes)
+TEST(LaunchTuning, CpuDevicesStartAtSixteenLanes)
 {
     RC_REQUIRE_DEVICE(device);
     if (!(device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU))
@@ -59,35 +70,113 @@ TEST(LaneTuning, CpuDevicesStartAtSixteenLanes)
     EXPECT_EQ(guessed.laneSource(), LaneSource::Guessed);
 }
 
-// Every count is timed, the choice is among them, and renderers built afterwards with
-// lanes 0 launch with it; an explicit --lanes still wins.
-TEST(LaneTuning, ChoiceIsTimedStoredAndUsed)
+// Every count is timed, then the group candidates at the fastest, the choice is among them,
+// and renderers built afterwards with lanes 0 launch with it; an explicit --lanes still wins.
+TEST(LaunchTuning, ChoiceIsTimedStoredAndUsed)
 {
     RC_REQUIRE_DEVICE(device);
-    const fs::path folder = test::freshTestFolder("lane-tuning");
+    const fs::path folder = test::freshTestFolder("launch-tuning");
     RendererOptions options;
     options.cache_folder = folder;
-    const LaneTuning tuning = tuneLanes(device, as4Scene(), 64, 48, options);
-    ASSERT_EQ(tuning.timings.size(), 5u);
-    for (const LaneTiming& t : tuning.timings)
-        EXPECT_GT(t.median_ms, 0) << t.lanes;
-    EXPECT_TRUE(isSupportedLaneCount(tuning.fastest));
+    const LaunchTuning tuning = tuneLaunch(device, as4Scene(), 64, 48, options);
+    ASSERT_TRUE(tuning.completed);
+    ASSERT_EQ(tuning.lane_timings.size(), 5u);
+    for (const LaunchTiming& t : tuning.lane_timings)
+        EXPECT_GT(t.median_ms, 0) << t.shape.lanes;
+    // the default shape, and at least the driver's choice, which every kernel takes
+    ASSERT_GE(tuning.group_timings.size(), 2u);
+    EXPECT_EQ(tuning.group_timings.front().shape.group, std::nullopt);
+    const auto timed = [&](const LaunchShape& shape) {
+        return std::any_of(tuning.group_timings.begin(), tuning.group_timings.end(),
+                           [&](const LaunchTiming& t) { return t.shape == shape; });
+    };
+    EXPECT_TRUE(timed(tuning.chosen));
+    EXPECT_TRUE(isSupportedLaneCount(tuning.chosen.lanes));
     EXPECT_TRUE(tuning.stored);
+    EXPECT_EQ(tuning.retimed_frames, 0);
 
-    const Renderer measured(device, as4Scene(), options);
+    Renderer measured(device, as4Scene(), options);
     EXPECT_EQ(measured.laneSource(), LaneSource::Measured);
-    EXPECT_EQ(measured.config().lanes, tuning.fastest);
+    EXPECT_EQ(measured.config().lanes, tuning.chosen.lanes);
+    EXPECT_EQ(measured.groupShape(), tuning.chosen.group);
+    Image image;
+    measured.render(64, 48, image);
+    if (tuning.chosen.group) {
+        EXPECT_EQ(measured.launchedGroup(), *tuning.chosen.group);
+    }
 
-    // The cache, not a coincidence: another stored count is what the next renderer takes.
-    const unsigned other = tuning.fastest == 2 ? 4 : 2;
+    // The cache, not a coincidence: another stored shape is what the next renderer takes.
+    const LaunchShape other{tuning.chosen.lanes == 2 ? 4u : 2u, GroupShape{4, 2}};
     ASSERT_TRUE(LaunchCache(folder).store(LaunchCache::keyFor(device, measured.config()), other));
-    EXPECT_EQ(Renderer(device, as4Scene(), options).config().lanes, other);
+    Renderer next(device, as4Scene(), options);
+    EXPECT_EQ(next.config().lanes, other.lanes);
+    next.render(64, 48, image);
+    EXPECT_EQ(next.launchedGroup(), *other.group);
 
     options.lanes = 1;
     const Renderer asked(device, as4Scene(), options);
     EXPECT_EQ(asked.laneSource(), LaneSource::Asked);
     EXPECT_EQ(asked.config().lanes, 1u);
+    EXPECT_EQ(asked.groupShape(), std::nullopt);
     fs::remove_all(folder);
+}
+
+// A frame timed across a pause is timed again; one paused every time gives up, keeping nothing.
+TEST(LaunchTuning, FramesTimedAcrossAPauseAreTimedAgain)
+{
+    RC_REQUIRE_DEVICE(device);
+    const fs::path folder = test::freshTestFolder("launch-tuning-pauses");
+    RendererOptions options;
+    options.cache_folder = folder;
+    unsigned calls = 0;
+    constexpr unsigned kPausedCalls = 6; // three frames timed across a pause
+    const TuningPauses few = [&] { return std::min(++calls, kPausedCalls); };
+    const LaunchTuning paused = tuneLaunch(device, as4Scene(), 16, 16, options, few);
+    EXPECT_TRUE(paused.completed);
+    EXPECT_EQ(paused.retimed_frames, int(kPausedCalls / 2));
+    EXPECT_TRUE(paused.stored);
+
+    fs::remove_all(folder);
+    const TuningPauses always = [&] { return ++calls; };
+    const LaunchTuning given_up = tuneLaunch(device, as4Scene(), 16, 16, options, always);
+    EXPECT_FALSE(given_up.completed);
+    EXPECT_FALSE(given_up.stored);
+    EXPECT_EQ(given_up.retimed_frames, kMaxRetimedFrames + 1);
+    EXPECT_FALSE(fs::exists(folder / "launch"));
+    fs::remove_all(folder);
+}
+
+// The work-group shape is a speed choice only: every candidate gives the default's pixels,
+// in both kernels, at sizes no shape divides. One the kernel cannot take gets the default.
+TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = as4Scene();
+    const std::size_t most = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+    const GroupShape too_large{unsigned(2 * most), 1}; // beyond the device
+    for (const unsigned lanes : {1u, 16u})
+        for (const TileMode tiles : {TileMode::Never, TileMode::Always})
+            for (const auto& [w, h] : {std::pair{37, 11}, std::pair{333, 77}}) {
+                RendererOptions options{KernelArithmetic::Float, lanes, tiles};
+                options.cache_folder.clear();
+                Image expected;
+                Renderer(device, scene, options).render(w, h, expected);
+                std::vector<GroupShape> shapes = groupCandidates(lanes);
+                shapes.push_back(too_large);
+                for (const GroupShape group : shapes) {
+                    SCOPED_TRACE("lanes " + std::to_string(lanes) + " group " + describe(group) +
+                                 " " + std::to_string(w) + "x" + std::to_string(h));
+                    options.group = group;
+                    Renderer renderer(device, scene, options);
+                    Image image;
+                    renderer.render(w, h, image);
+                    EXPECT_EQ(image.rgba, expected.rgba);
+                    if (group == too_large)
+                        EXPECT_NE(renderer.launchedGroup(), group);
+                    else
+                        EXPECT_TRUE(renderer.launchedGroup() == group || group.workItems() > most);
+                }
+            }
 }
 
 } // namespace

@@ -181,8 +181,8 @@ std::size_t countOf(const std::vector<bool>& marks)
 }
 
 // The precise mode for a scene within float's range.
-ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
-                               FirstSphereExponent first, const cl::Device& device)
+ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstSphereExponent first,
+                               const cl::Device& device)
 {
     // none beyond float, or only spheres too small on screen to matter
     const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
@@ -207,8 +207,8 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
     return {KernelArithmetic::Float, path, ExtendedSpheres::BeyondFloat,
             "note: " + std::to_string(beyond) + " of " + std::to_string(scene.spheres.size()) +
                 " sphere(s) beyond float at " + size.str() + " (worst spheres[" +
-                std::to_string(c.worst_sphere) + "]: " + conditioningText(c) +
-                "); they take the " + extendedPathName(path) + " path"};
+                std::to_string(c.worst_sphere) + "]: " + conditioningText(c) + "); they take the " +
+                extendedPathName(path) + " path"};
 }
 
 } // namespace

@@ -1,11 +1,15 @@
-// Measured lane counts kept on disk, one file per device, driver and kernel build (the
+// Measured launch shapes kept on disk, one file per device, driver and kernel build (the
 // build options without RC_LANES), beside the built programs: <cache folder>/launch.
 // Each file holds its key, so a hash collision is a miss. Written to a temporary name and
-// renamed, like the program cache.
+// renamed, like the program cache. An entry is
+//     KEY
+//     lanes 16
+//     group 8 1        (or "group driver"; no group line: the renderer's default shape)
 #pragma once
 
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
+#include "host/render/launch_shape.h"
 
 #include <filesystem>
 #include <optional>
@@ -21,8 +25,8 @@ public:
     // The key of `config` on `device`, whatever its lanes.
     static std::string keyFor(const cl::Device& device, const ProgramConfig& config);
 
-    std::optional<unsigned> lanes(const std::string& key) const;
-    bool store(const std::string& key, unsigned lanes) const;
+    std::optional<LaunchShape> shape(const std::string& key) const;
+    bool store(const std::string& key, const LaunchShape& shape) const;
 
 private:
     std::filesystem::path entryPath(const std::string& key) const;

@@ -6,12 +6,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 namespace rc {
 
 namespace {
 
-constexpr unsigned kCandidates[] = {1, 2, 4, 8, 16};
+using Clock = std::chrono::steady_clock;
+
+constexpr unsigned kLaneCandidates[] = {1, 2, 4, 8, 16};
 
 // `width` x `height` scaled by one factor so that it holds at most kMaxTuningPixels.
 std::pair<int, int> tuningSize(int width, int height)
@@ -23,53 +27,134 @@ std::pair<int, int> tuningSize(int width, int height)
     return {std::max(1, int(width * scale)), std::max(1, int(height * scale))};
 }
 
-double medianFrameMs(Renderer& renderer, int width, int height)
-{
-    Image image;
-    renderer.render(width, height, image); // the first launch compiles on some drivers
+// One candidate: its renderer, and the frames timed so far.
+struct Candidate {
+    LaunchShape shape;
+    std::unique_ptr<Renderer> renderer;
     FrameTimes times;
-    for (int i = 0; i < kTuningFrames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        renderer.render(width, height, image);
-        times.add(std::chrono::steady_clock::now() - start);
-    }
-    return times.medianMilliseconds();
-}
+};
 
-// The fastest count, or `guess` where it is within kTuningMargin of the fastest.
-unsigned chooseLanes(const std::vector<LaneTiming>& timings, unsigned guess)
+// One tuning run: every candidate of a stage is built and run once, then timed one frame
+// each in turn, kTuningFrames rounds, so that a shared machine's drift from one second to
+// the next falls on all of them alike. A frame timed across a pause is timed again; past
+// kMaxRetimedFrames for one candidate the run gives up.
+class Tuner {
+public:
+    Tuner(const cl::Device& device, const Scene& scene, int width, int height,
+          const RendererOptions& options, const TuningPauses& pauses, LaunchTuning& result)
+        : device_(device), scene_(scene), size_(tuningSize(width, height)), options_(options),
+          pauses_(pauses), result_(result)
+    {
+    }
+
+    // The timings of those of `shapes` the kernel takes (a renderer that launched another
+    // group than asked is left out), in their order; false where it gave up.
+    bool time(const std::vector<LaunchShape>& shapes, std::vector<LaunchTiming>& timings)
+    {
+        std::vector<Candidate> candidates;
+        for (const LaunchShape& shape : shapes)
+            if (auto renderer = startedRenderer(shape))
+                candidates.push_back({shape, std::move(renderer), {}});
+        for (int round = 0; round < kTuningFrames; ++round)
+            for (Candidate& c : candidates)
+                if (!timeFrame(c))
+                    return false;
+        for (const Candidate& c : candidates)
+            timings.push_back({c.shape, c.times.medianMilliseconds()});
+        return true;
+    }
+
+    const ProgramConfig& config() const { return config_; }
+
+private:
+    std::unique_ptr<Renderer> startedRenderer(const LaunchShape& shape)
+    {
+        RendererOptions options = options_;
+        options.lanes = shape.lanes;
+        options.group = shape.group;
+        auto renderer = std::make_unique<Renderer>(device_, scene_, options);
+        config_ = renderer->config();
+        renderer->render(size_.first, size_.second,
+                         image_); // the first launch compiles on some drivers
+        if (shape.group && renderer->launchedGroup() != *shape.group)
+            return nullptr;
+        return renderer;
+    }
+
+    bool timeFrame(Candidate& c)
+    {
+        for (int retimed = 0; retimed <= kMaxRetimedFrames; ++retimed) {
+            const unsigned before = pausesSoFar();
+            const Clock::time_point start = Clock::now();
+            c.renderer->render(size_.first, size_.second, image_);
+            const Clock::duration took = Clock::now() - start;
+            if (pausesSoFar() == before) {
+                c.times.add(took);
+                return true;
+            }
+            ++result_.retimed_frames;
+        }
+        return false;
+    }
+
+    unsigned pausesSoFar() const { return pauses_ ? pauses_() : 0; }
+
+    cl::Device device_;
+    const Scene& scene_;
+    std::pair<int, int> size_;
+    const RendererOptions& options_;
+    const TuningPauses& pauses_;
+    LaunchTuning& result_;
+    ProgramConfig config_;
+    Image image_;
+};
+
+// The fastest timing, or `preferred` where it is within kTuningMargin of it.
+const LaunchTiming& choose(const std::vector<LaunchTiming>& timings, const LaunchShape& preferred)
 {
     const auto fastest = std::min_element(
         timings.begin(), timings.end(),
-        [](const LaneTiming& a, const LaneTiming& b) { return a.median_ms < b.median_ms; });
-    for (const LaneTiming& t : timings)
-        if (t.lanes == guess && t.median_ms <= fastest->median_ms * (1 + kTuningMargin))
-            return guess;
-    return fastest->lanes;
+        [](const LaunchTiming& a, const LaunchTiming& b) { return a.median_ms < b.median_ms; });
+    for (const LaunchTiming& t : timings)
+        if (t.shape == preferred && t.median_ms <= fastest->median_ms * (1 + kTuningMargin))
+            return t;
+    return *fastest;
 }
 
 } // namespace
 
-LaneTuning tuneLanes(const cl::Device& device, const Scene& scene, int width, int height,
-                     const RendererOptions& options)
+std::vector<GroupShape> groupCandidates(unsigned lanes)
 {
-    const auto start = std::chrono::steady_clock::now();
-    const auto [w, h] = tuningSize(width, height);
-    LaneTuning tuning;
-    ProgramConfig config;
-    for (const unsigned lanes : kCandidates) {
-        RendererOptions candidate = options;
-        candidate.lanes = lanes;
-        Renderer renderer(device, scene, candidate);
-        config = renderer.config();
-        tuning.timings.push_back({lanes, medianFrameMs(renderer, w, h)});
+    if (lanes > 1) // work-items of `lanes` pixels in a row: wider rows, two rows, squarer
+        return {{16, 1}, {32, 1}, {8, 2}, {4, 4}, kDriversGroup};
+    return {{8, 8}, {16, 16}, {32, 4}, {32, 8}, {64, 4}, kDriversGroup};
+}
+
+LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width, int height,
+                        const RendererOptions& options, const TuningPauses& pauses)
+{
+    const Clock::time_point start = Clock::now();
+    LaunchTuning tuning;
+    Tuner tuner(device, scene, width, height, options, pauses, tuning);
+    std::vector<LaunchShape> lane_shapes;
+    for (const unsigned lanes : kLaneCandidates)
+        lane_shapes.push_back({lanes, std::nullopt});
+    tuning.completed = tuner.time(lane_shapes, tuning.lane_timings);
+    if (tuning.completed) {
+        tuning.guess = startingLaneGuess(device, tuner.config().arithmetic);
+        const LaunchShape lanes = choose(tuning.lane_timings, {tuning.guess, std::nullopt}).shape;
+        std::vector<LaunchShape> group_shapes{
+            lanes}; // the default shape, timed again beside the rest
+        for (const GroupShape group : groupCandidates(lanes.lanes))
+            group_shapes.push_back({lanes.lanes, group});
+        tuning.completed = tuner.time(group_shapes, tuning.group_timings);
+        if (tuning.completed) {
+            tuning.chosen = choose(tuning.group_timings, lanes).shape;
+            tuning.stored = LaunchCache(options.cache_folder)
+                                .store(LaunchCache::keyFor(device, tuner.config()), tuning.chosen);
+        }
     }
-    tuning.guess = startingLaneGuess(device, config.arithmetic);
-    tuning.fastest = chooseLanes(tuning.timings, tuning.guess);
-    tuning.stored = LaunchCache(options.cache_folder)
-                        .store(LaunchCache::keyFor(device, config), tuning.fastest);
-    tuning.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    tuning.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return tuning;
 }
 

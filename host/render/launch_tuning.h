@@ -1,12 +1,15 @@
-// Choosing the lane count by measurement: every supported count is timed on the real
-// kernel, with the scene and (at most kMaxTuningPixels of) the image size it will render,
-// and the fastest is kept in the launch cache, where every later Renderer with lanes 0
-// finds it. The widths a device reports are only the starting guess: Intel's CPU runtime
-// and rusticl report 1 and are 4-7x slower there than at 16.
+// Choosing the launch shape by measurement: every supported lane count is timed on the real
+// kernel, with the scene and (at most kMaxTuningPixels of) the image size it will render, then
+// a few work-group shapes at the fastest count, and the choice is kept in the launch cache,
+// where every later Renderer with lanes 0 finds it. The widths a device reports are only the
+// starting guess: Intel's CPU runtime and rusticl report 1 and are 4-7x slower there than
+// at 16, and rusticl's own work-group choice beats the fixed 8x1 by about 15% (4K, AS4).
 #pragma once
 
+#include "host/render/launch_shape.h"
 #include "host/render/renderer.h"
 
+#include <functional>
 #include <vector>
 
 namespace rc {
@@ -14,26 +17,40 @@ namespace rc {
 // The real size up to 4K: which count wins depends on it (PoCL: 8 lanes at 1 MP, 16 at 4K).
 inline constexpr long kMaxTuningPixels = 3840L * 2160L;
 inline constexpr int kTuningFrames = 5; // timed, after one untimed frame per candidate
-// The guess is kept unless another count is faster by more than this share: a shared
+// The default is kept unless another candidate is faster by more than this share: a shared
 // machine's noise alone must not move the choice.
 inline constexpr double kTuningMargin = 0.05;
+// A frame timed across a pause (TuningPauses) is timed again, up to this many times per
+// candidate; past that the tuning gives up and keeps nothing.
+inline constexpr int kMaxRetimedFrames = 200;
 
-struct LaneTiming {
-    unsigned lanes = 0;
+// How many times the tuning has been paused so far (the viewer stops a background tuning
+// while it renders its own frames). Empty: never paused.
+using TuningPauses = std::function<unsigned()>;
+
+struct LaunchTiming {
+    LaunchShape shape; // shape.group: none for the renderer's default
     double median_ms = 0;
 };
 
-struct LaneTuning {
-    std::vector<LaneTiming> timings; // every candidate, fewest lanes first
-    unsigned guess = 0;              // startingLaneGuess()
-    unsigned fastest = 0;            // the chosen count: the guess unless beaten by kTuningMargin
-    bool stored = false;             // kept in the launch cache
-    double seconds = 0;              // the whole tuning: builds (or cache loads) and frames
+struct LaunchTuning {
+    std::vector<LaunchTiming> lane_timings;  // default shape, fewest lanes first
+    std::vector<LaunchTiming> group_timings; // at the chosen lanes, the default shape first
+    unsigned guess = 0;                      // startingLaneGuess()
+    LaunchShape chosen;                      // the defaults unless beaten by kTuningMargin
+    bool completed = false; // false: gave up after kMaxRetimedFrames (chosen, stored unset)
+    bool stored = false;    // kept in the launch cache
+    int retimed_frames = 0; // frames timed again after a pause
+    double seconds = 0;     // the whole tuning: builds (or cache loads) and frames
 };
 
+// The shapes tried at `lanes` besides the default, before the device's limits.
+std::vector<GroupShape> groupCandidates(unsigned lanes);
+
 // Times each lane count for `scene` at `width` x `height` (scaled down, keeping its shape,
-// to at most kMaxTuningPixels) with `options` (its lanes ignored) and stores the fastest.
-LaneTuning tuneLanes(const cl::Device& device, const Scene& scene, int width, int height,
-                     const RendererOptions& options);
+// to at most kMaxTuningPixels) with `options` (its lanes and group ignored), then the group
+// candidates at the fastest count, and stores the choice.
+LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width, int height,
+                        const RendererOptions& options, const TuningPauses& pauses = {});
 
 } // namespace rc

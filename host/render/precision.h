@@ -8,9 +8,9 @@ namespace rc {
 
 // --precision
 enum class Precision {
-    Precise, // float with the well-conditioned forms; fp64 where the scene is beyond float
-    Fast,    // textbook roots, fewer Newton steps
-    Double,  // fp64 throughout, where the device has it
+    Precise,    // float with the well-conditioned forms; fp64 where the scene is beyond float
+    Fast,       // textbook roots, fewer Newton steps
+    Double,     // fp64 throughout, where the device has it
     FloatFloat, // float, with every sphere on the float-float path (to measure it)
 };
 

@@ -111,17 +111,22 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     : device_(device), context_(device), queue_(context_, device), options_(options), scene_(scene)
 {
     validateTileSize(options.tile_size);
-    config_ = configureProgram(scene, device,
-                               {options.arithmetic, options.lanes, options.constant_memory_limit,
-                                options.extended});
+    config_ = configureProgram(
+        scene, device,
+        {options.arithmetic, options.lanes, options.constant_memory_limit, options.extended});
     if (options.lanes == 0) {
         const auto measured =
-            options.measured_lanes
-                ? options.measured_lanes
-                : LaunchCache(options.cache_folder).lanes(LaunchCache::keyFor(device, config_));
+            options.measured_launch
+                ? options.measured_launch
+                : LaunchCache(options.cache_folder).shape(LaunchCache::keyFor(device, config_));
         lane_source_ = measured ? LaneSource::Measured : LaneSource::Guessed;
-        config_.lanes = measured.value_or(config_.lanes);
+        if (measured) {
+            config_.lanes = measured->lanes;
+            group_ = measured->group;
+        }
     }
+    if (options.group)
+        group_ = options.group;
     BuiltProgram built =
         buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
     program_ = std::move(built.program);
@@ -182,9 +187,8 @@ template <class Real> void Renderer::uploadScene()
 void Renderer::uploadRemainders()
 {
     const SceneRemainders lo = layOutRemainders(scene_, {});
-    camera_lo_ =
-        cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
-                   const_cast<rc_camera_lo*>(&lo.camera));
+    camera_lo_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
+                            const_cast<rc_camera_lo*>(&lo.camera));
     spheres_lo_ = readOnlyBuffer(context_, lo.spheres);
     lights_lo_ = readOnlyBuffer(context_, lo.lights);
     setSceneArg(kFrameCameraLo, kTileCameraLo, camera_lo_);
@@ -352,7 +356,8 @@ void Renderer::allocateDragTerms()
     drag_terms_fit_ = options_.reshade_drags && bytes > 0 && bytes <= limit;
     drag_terms_ = cl::Buffer(context_, CL_MEM_READ_WRITE, drag_terms_fit_ ? bytes : real_bytes);
     const std::size_t span_bytes = sizeof(cl_int) * TileSubset::kSpanEntries;
-    drag_spans_ = cl::Buffer(context_, CL_MEM_READ_WRITE, span_bytes * (drag_terms_fit_ ? items : 1));
+    drag_spans_ =
+        cl::Buffer(context_, CL_MEM_READ_WRITE, span_bytes * (drag_terms_fit_ ? items : 1));
     subset_kernel_.setArg(kSubsetTerms, drag_terms_);
     subset_kernel_.setArg(kSubsetSpans, drag_spans_);
 }
@@ -446,17 +451,22 @@ void Renderer::readPaddedRect(Image& out, const PixelRect& rect)
                                  out.rgba.data());
 }
 
-// The launch shape. On a CPU device (lanes > 1) the work-group is fixed, so that PoCL
-// compiles one work-group function for every image size (about 150 ms each time it
-// meets a new local size; a resizing window would pay it per size) and the global size
-// is padded to it; the kernel skips work-items past the image. Measured at 512x512 and
-// 3840x2160, 8x1 is as fast as PoCL's own choice. Scalar work-items (GPUs) get 16x8
-// groups, which lie inside one tile of the default 16x16, so a group walks one list;
+// The launch shape: the one asked for or measured (RendererOptions::group) where the kernel
+// can take it, else the default. On a CPU device (lanes > 1) the default work-group is
+// fixed, so that PoCL compiles one work-group function for every image size (about 150 ms
+// each time it meets a new local size; a resizing window would pay it per size) and the
+// global size is padded to it; the kernel skips work-items past the image. Measured at
+// 512x512 and 3840x2160, 8x1 is as fast as PoCL's own choice. Scalar work-items (GPUs) get
+// 16x8 groups, which lie inside one tile of the default 16x16, so a group walks one list;
 // either shape only where the kernel's CL_KERNEL_WORK_GROUP_SIZE allows it, else the
 // driver's choice.
 cl::NDRange Renderer::workGroupShape(const cl::Kernel& kernel) const
 {
     const std::size_t most = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);
+    if (group_ && group_->byDriver())
+        return cl::NullRange;
+    if (group_ && groupFits(*group_, most))
+        return cl::NDRange(group_->width, group_->height);
     if (config_.lanes > 1)
         return most >= kCpuGroupWidth * kCpuGroupHeight
                    ? cl::NDRange(kCpuGroupWidth, kCpuGroupHeight)
@@ -469,6 +479,14 @@ cl::NDRange Renderer::workGroupShape(const cl::Kernel& kernel) const
                : cl::NullRange;
 }
 
+// Within the kernel's `most` work-items and the device's largest size in each dimension.
+bool Renderer::groupFits(GroupShape shape, std::size_t most) const
+{
+    const auto sides = device_.getInfo<CL_DEVICE_MAX_WORK_ITEM_SIZES>();
+    return shape.workItems() <= most && sides.size() >= 2 && shape.width <= sides[0] &&
+           shape.height <= sides[1];
+}
+
 void Renderer::enqueueFrame(unsigned height)
 {
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
@@ -477,6 +495,8 @@ void Renderer::enqueueFrame(unsigned height)
     if (!group) // asked of the driver once, on the kernel's first launch
         group = workGroupShape(kernel);
     const cl::NDRange& local = *group;
+    launched_group_ = local.dimensions() == 0 ? kDriversGroup
+                                              : GroupShape{unsigned(local[0]), unsigned(local[1])};
     if (local.dimensions() == 0) {
         queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(columns, height),
                                     cl::NullRange);
@@ -492,7 +512,7 @@ void Renderer::render(int width, int height, Image& out)
     last_frame_ = nullptr; // until this frame is complete
     if (width != width_ || height != height_)
         allocateFor(width, height);
-    if (tiles_stale_) { // before the frame's memory, so lists that do not fit fail fast
+    if (tiles_stale_) {        // before the frame's memory, so lists that do not fit fail fast
         markExtendedSpheres(); // the lists split by these marks
         prepareTiles();
     }
@@ -517,8 +537,9 @@ cl::NDRange Renderer::subsetGroupShape() const
 {
     const TileSize tile = options_.tile_size;
     const unsigned across = unsigned(tile.width) / config_.lanes; // work-items per tile row
-    const unsigned wanted = config_.lanes > 1 ? kCpuGroupWidth * kCpuGroupHeight
-                                              : kScalarGroupWidth * kScalarGroupHeight;
+    const unsigned wanted = group_ && !group_->byDriver() ? group_->workItems()
+                            : config_.lanes > 1           ? kCpuGroupWidth * kCpuGroupHeight
+                                                          : kScalarGroupWidth * kScalarGroupHeight;
     unsigned rows = std::max(1u, std::min(unsigned(tile.height), wanted / across));
     while (unsigned(tile.height) % rows != 0)
         --rows;
@@ -551,7 +572,7 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
         return {};
     material_changed_ = false;
     if (drag_tiles_.tiles.empty() || (drag_terms_ready_ && first_sphere_rect_.empty()))
-        return {}; // sphere 1 is nowhere nearest
+        return {};         // sphere 1 is nowhere nearest
     last_frame_ = nullptr; // until the changed tiles are back
     // the drag's first frame keeps what the later ones reshade from, where it fits
     const cl_uint pass = drag_terms_ready_ ? RC_PASS_RESHADE

@@ -8,6 +8,7 @@
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
 #include "host/render/conditioning.h"
+#include "host/render/launch_shape.h"
 #include "host/render/pixel_rect.h"
 #include "host/scene/scene.h"
 #include "host/tiles/tile_binning.h"
@@ -33,8 +34,11 @@ struct RendererOptions {
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
     // where built programs are kept (the user's cache folder by default); empty: nowhere
     std::filesystem::path cache_folder = processCacheFolder();
-    // with lanes 0: a count just measured (--tune), used whether or not it could be kept
-    std::optional<unsigned> measured_lanes{};
+    // with lanes 0: a launch shape just measured (--tune), used whether or not it could be kept
+    std::optional<LaunchShape> measured_launch{};
+    // the work-group shape asked for (launch tuning's candidates); none: as measured with the
+    // lanes, else the default (workGroupShape). One the kernel cannot take gets the default.
+    std::optional<GroupShape> group{};
     // the precise float kernel's extended path (chooseArithmetic), and which spheres take it
     ExtendedPath extended = ExtendedPath::None;
     ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
@@ -91,6 +95,10 @@ public:
 
     const ProgramConfig& config() const { return config_; }
     LaneSource laneSource() const { return lane_source_; }
+    // the work-group shape asked for or measured (none: the default), and the one the last
+    // frame launched with (kDriversGroup where the driver chose)
+    const std::optional<GroupShape>& groupShape() const { return group_; }
+    GroupShape launchedGroup() const { return launched_group_; }
     bool programFromCache() const { return program_from_cache_; } // not compiled this time
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
@@ -112,6 +120,7 @@ private:
     void setSceneArg(cl_uint frame_index, cl_uint tiled_index, const cl::Buffer& buffer);
     template <class Real> void setFirstSphereArgs(Real ksm, Real ksp); // the kernels' real_t
     cl::NDRange workGroupShape(const cl::Kernel& kernel) const;
+    bool groupFits(GroupShape shape, std::size_t most) const;
     cl::NDRange subsetGroupShape() const;
     void setFrameArgs(int width, int height);
     void setPixelsArg();
@@ -124,6 +133,8 @@ private:
     RendererOptions options_;
     ProgramConfig config_;
     LaneSource lane_source_ = LaneSource::Asked;
+    std::optional<GroupShape> group_;
+    GroupShape launched_group_;
     bool program_from_cache_ = false;
     cl::Program program_;
     cl::Kernel frame_kernel_;  // every sphere
