@@ -92,12 +92,13 @@ target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads:
 set_source_files_properties(host/image/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
 
 # ---- the command line (app/): parsing, what to render, the headless run -----------------
-add_library(raycaster_app STATIC app/command_line.cpp app/headless_run.cpp app/render_setup.cpp)
+add_library(raycaster_app STATIC app/background_process.cpp app/command_line.cpp
+            app/headless_run.cpp app/render_setup.cpp app/resume_count.cpp app/tuning_run.cpp)
 target_link_libraries(raycaster_app PUBLIC raycaster_host)
 
 # ---- the program --------------------------------------------------------------------
 if(RAYCASTER_BUILD_VIEWER)
-  add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/window_title.cpp)
+  add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/background_tuning.cpp viewer/window_title.cpp)
   target_link_libraries(raycaster_viewer PUBLIC raycaster_app glfw OpenGL::GL PkgConfig::EPOXY)
   set(VIEWER_LIB raycaster_viewer)
 else()

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -174,6 +175,13 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
                  "first time every lane count on the device at this size, and keep the fastest "
                  "for later runs of this device and kernel build (in "
                  "$XDG_CACHE_HOME/raycaster)");
+    app.add_flag("--tune-only", o.tune_only,
+                 "tune as --tune for the device, scene and size the other flags name, keep the "
+                 "choice, and render nothing (the window does this in the background on first "
+                 "use)");
+    app.add_flag("--no-tune", o.no_tune,
+                 "in the window, tune nothing in the background (it otherwise does, once per "
+                 "device and kernel build, while the window is idle)");
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-d,--device", raw.device,
@@ -214,8 +222,14 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
     o.tiles = kTileModes.at(raw.tiles);
     if (o.output && !o.headless)
         throw UsageError("--output needs --headless (in the window, press s to save)");
+    if (o.tune_only && (o.output || o.frames != 1))
+        throw UsageError("--tune-only renders nothing: drop --output and --frames");
     if (o.frames != 1 && !o.headless)
         throw UsageError("--frames needs --headless");
+    if (o.no_tune && (o.tune || o.tune_only))
+        throw UsageError("--no-tune contradicts --tune and --tune-only: give one of them");
+    o.tune = o.tune || o.tune_only;
+    o.words.assign(argv + std::min(argc, 1), argv + argc);
     return parsed;
 }
 

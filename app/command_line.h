@@ -10,6 +10,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rc {
 
@@ -26,11 +27,14 @@ struct CommandLine {
     std::optional<double> ksp;
     int frames = 1;
     Precision precision = Precision::Precise;
-    unsigned lanes = 0; // 0: as measured by --tune (kept in the cache folder), else a guess
-    bool tune = false;  // time every lane count first and keep the fastest
+    unsigned lanes = 0;     // 0: as measured by --tune (kept in the cache folder), else a guess
+    bool tune = false;      // time every lane count first and keep the fastest
+    bool tune_only = false; // tune (as --tune), keep the choice and render nothing
+    bool no_tune = false;   // the window tunes nothing in the background
     TileMode tiles = TileMode::Auto;
     DeviceRequest device;
     bool list_devices = false;
+    std::vector<std::string> words; // argv[1..] as given: what a background tuning repeats
 };
 
 struct ParsedCommandLine {

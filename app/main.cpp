@@ -2,6 +2,7 @@
 // every failure into one message and an exit status. The only catch site.
 #include "app/command_line.h"
 #include "app/headless_run.h"
+#include "app/tuning_run.h"
 #include "host/errors.h"
 #include "host/image/signal_cleanup.h"
 #include "host/opencl/device.h"
@@ -25,7 +26,9 @@ int main(int argc, char** argv)
             std::cout << rc::listDevices();
             return rc::kExitOk;
         }
-        if (options.headless)
+        if (options.tune_only)
+            rc::runTuneOnly(options, std::cerr);
+        else if (options.headless)
             rc::runHeadless(options, std::cout, std::cerr);
         else
             rc::runViewer(options, std::cout, std::cerr);

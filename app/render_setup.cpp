@@ -2,7 +2,6 @@
 
 #include "host/opencl/cache_folder.h"
 #include "host/render/conditioning.h"
-#include "host/render/launch_tuning.h"
 #include "host/scene/scene_file.h"
 
 #include <iomanip>
@@ -49,6 +48,8 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
         log << " groups at " << tuning.group_timings.front().shape.lanes << " lanes:";
     for (const LaunchTiming& t : tuning.group_timings)
         log << " " << describeGroup(t.shape.group) << " " << t.median_ms << " ms;";
+    if (tuning.retimed_frames > 0)
+        log << " " << tuning.retimed_frames << " frame(s) timed again after a pause;";
     if (!tuning.completed)
         log << " given up: paused too often";
     else
@@ -63,9 +64,9 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
 } // namespace
 
 RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setup,
-                             std::ostream& log)
+                             std::ostream& log, const TuningPauses& pauses)
 {
-    RenderDevice d{selectDevice(options.device), {}};
+    RenderDevice d{selectDevice(options.device), {}, std::nullopt};
     log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
     // A headless frame renders sphere 1's exponent as given; the viewer's drags can raise it.
     const FirstSphereExponent first =
@@ -82,10 +83,11 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
         log << "raycaster: " << cache.note << std::endl;
     d.renderer.cache_folder = cache.folder;
     if (options.tune) {
-        const LaunchTuning tuning =
-            tuneLaunch(d.choice.device, setup.scene, setup.width, setup.height, d.renderer);
-        logTuning(tuning, options.lanes, log);
-        d.renderer.measured_launch = tuning.chosen; // this run uses it, kept or not
+        d.tuning =
+            tuneLaunch(d.choice.device, setup.scene, setup.width, setup.height, d.renderer, pauses);
+        logTuning(*d.tuning, options.lanes, log);
+        if (d.tuning->completed)
+            d.renderer.measured_launch = d.tuning->chosen; // this run uses it, kept or not
     }
     return d;
 }

@@ -44,6 +44,7 @@ raycaster_gtest(device_messages_test device_messages_test.cpp)
 raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
 raycaster_gtest(program_cache_test program_cache_test.cpp)
 raycaster_gtest(launch_tuning_test launch_tuning_test.cpp)
+raycaster_gtest(background_process_test background_process_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)
 target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FILE:raycaster>"
                                                      RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -168,6 +168,36 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
     expectUsageError("--headless --output a.bmp --precision half", {"--precision", "half"});
     expectUsageError("--output a.bmp", {"--output", "--headless"});
     expectUsageError("--headless --output a.bmp extra", {"extra"});
+    expectUsageError("--headless --tune-only --output a.bmp", {"--tune-only", "--output"});
+    expectUsageError("--headless --tune-only --frames 3", {"--tune-only", "--frames"});
+    expectUsageError("--no-tune --tune", {"--no-tune", "--tune"});
+    expectUsageError("--no-tune --tune-only", {"--no-tune", "--tune-only"});
+}
+
+// --tune-only measures and keeps the launch shape, renders and writes nothing else, and a
+// later run launches with it. Where the choice cannot be kept it fails, saying why.
+TEST_F(RaycasterProgram, TuneOnlyKeepsTheShapeAndWritesNoImage)
+{
+    const fs::path cache = folder_ / "cache";
+    const std::string env = "XDG_CACHE_HOME='" + cache.string() + "'";
+    const Outcome tuned = run("--tune-only --headless --width 32 --height 24", env);
+    ASSERT_EQ(tuned.status, 0) << tuned.err;
+    EXPECT_NE(tuned.err.find("launch tuning:"), std::string::npos) << tuned.err;
+    EXPECT_EQ(tuned.out, "");
+    EXPECT_TRUE(fs::is_empty(folder_ / "work")) << "an image was written";
+    ASSERT_TRUE(fs::is_directory(cache / "raycaster" / "launch"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(cache / "raycaster" / "launch"), {}), 1);
+    const Outcome after = run("--headless --width 32 --height 24 --output a.bmp", env);
+    EXPECT_NE(after.err.find("(measured by --tune)"), std::string::npos) << after.err;
+
+    {
+        std::ofstream(folder_ / "file") << "x";
+    }
+    const Outcome unkept = run("--tune-only --headless --width 32 --height 24",
+                               "XDG_CACHE_HOME='" + (folder_ / "file").string() +
+                                   "' POCL_CACHE_DIR='" + (folder_ / "pocl").string() + "'");
+    EXPECT_EQ(unkept.status, 1) << unkept.err;
+    EXPECT_NE(unkept.err.find("could not be kept"), std::string::npos) << unkept.err;
 }
 
 // Regression: CLI11 read 0512 as octal (330 pixels), 010 frames as 8, and refused 09.

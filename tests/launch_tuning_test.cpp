@@ -4,7 +4,9 @@
 #include "host/opencl/program.h"
 #include "host/render/launch_cache.h"
 #include "host/render/launch_tuning.h"
+#include "image_compare.h"
 #include "opencl_test_device.h"
+#include "reference_agreement.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
@@ -146,23 +148,39 @@ TEST(LaunchTuning, FramesTimedAcrossAPauseAreTimedAgain)
     fs::remove_all(folder);
 }
 
+// Explicit vector lanes give the default's pixels exactly. Scalar work-items (lanes 1) are
+// vectorised across the group by Intel's runtime and rusticl, differently for each shape,
+// and their rounding differs with it (up to 1/255 at a few pixels, as between lane counts):
+// within the reference tolerance there. PoCL gives the same pixels either way.
+void expectSamePixels(const Image& image, const Image& expected, unsigned lanes)
+{
+    if (lanes > 1) {
+        EXPECT_EQ(image.rgba, expected.rgba);
+        return;
+    }
+    const auto cmp = test::compareImages(image, expected, test::kReferenceTolerance);
+    EXPECT_LE(cmp.max_delta, test::kReferenceTolerance);
+    EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels beyond the tolerance";
+}
+
 // The work-group shape is a speed choice only: every candidate gives the default's pixels,
 // in both kernels, at sizes no shape divides. One the kernel cannot take gets the default.
 TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
 {
     RC_REQUIRE_DEVICE(device);
     const Scene scene = as4Scene();
-    const std::size_t most = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
-    const GroupShape too_large{unsigned(2 * most), 1}; // beyond the device
+    const GroupShape too_large{unsigned(2 * device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>()), 1};
     for (const unsigned lanes : {1u, 16u})
         for (const TileMode tiles : {TileMode::Never, TileMode::Always})
             for (const auto& [w, h] : {std::pair{37, 11}, std::pair{333, 77}}) {
                 RendererOptions options{KernelArithmetic::Float, lanes, tiles};
                 options.cache_folder.clear();
                 Image expected;
-                Renderer(device, scene, options).render(w, h, expected);
+                Renderer by_default(device, scene, options);
+                by_default.render(w, h, expected);
                 std::vector<GroupShape> shapes = groupCandidates(lanes);
                 shapes.push_back(too_large);
+                int launched_as_asked = 0;
                 for (const GroupShape group : shapes) {
                     SCOPED_TRACE("lanes " + std::to_string(lanes) + " group " + describe(group) +
                                  " " + std::to_string(w) + "x" + std::to_string(h));
@@ -170,12 +188,17 @@ TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
                     Renderer renderer(device, scene, options);
                     Image image;
                     renderer.render(w, h, image);
-                    EXPECT_EQ(image.rgba, expected.rgba);
-                    if (group == too_large)
-                        EXPECT_NE(renderer.launchedGroup(), group);
-                    else
-                        EXPECT_TRUE(renderer.launchedGroup() == group || group.workItems() > most);
+                    expectSamePixels(image, expected, lanes);
+                    // as asked, or where the kernel cannot take it (CL_KERNEL_WORK_GROUP_SIZE)
+                    // as by default
+                    const GroupShape launched = renderer.launchedGroup();
+                    EXPECT_TRUE(launched == group || launched == by_default.launchedGroup());
+                    launched_as_asked += launched == group;
+                    if (group == too_large) {
+                        EXPECT_NE(launched, group);
+                    }
                 }
+                EXPECT_GE(launched_as_asked, 1) << "every kernel takes the driver's choice";
             }
 }
 

@@ -99,6 +99,7 @@ public:
     // frame launched with (kDriversGroup where the driver chose)
     const std::optional<GroupShape>& groupShape() const { return group_; }
     GroupShape launchedGroup() const { return launched_group_; }
+    const std::filesystem::path& cacheFolder() const { return options_.cache_folder; }
     bool programFromCache() const { return program_from_cache_; } // not compiled this time
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }

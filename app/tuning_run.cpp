@@ -1,0 +1,22 @@
+#include "app/tuning_run.h"
+
+#include "app/render_setup.h"
+#include "app/resume_count.h"
+#include "host/errors.h"
+
+namespace rc {
+
+void runTuneOnly(const CommandLine& options, std::ostream& log)
+{
+    countResumes();
+    const RenderSetup setup = renderSetupFor(options);
+    const RenderDevice device = renderDeviceFor(options, setup, log, resumesSoFar);
+    if (!device.tuning->completed)
+        throw RuntimeFailure("launch tuning gave up: paused more than " +
+                             std::to_string(kMaxRetimedFrames) + " times in one frame");
+    if (!device.tuning->stored)
+        throw RuntimeFailure("the launch tuning's choice could not be kept: no usable cache "
+                             "folder (see the note above)");
+}
+
+} // namespace rc
