@@ -25,6 +25,8 @@ public:
     // Renderer::renderChanges at this size: only sphere 1's tiles after a drag.
     PixelRect renderChanges(Size size, Image& out);
 
+    const Renderer& renderer() const { return renderer_; }
+
 private:
     void fitTo(Size size);
 

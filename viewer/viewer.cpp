@@ -6,9 +6,11 @@
 #include "viewer/viewer.h"
 
 #include "app/render_setup.h"
+#include "host/errors.h"
 #include "host/image/image.h"
 #include "host/opencl/device.h"
 #include "host/render/frame_timer.h"
+#include "viewer/background_tuning.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
 #include "viewer/glfw_window.h"
@@ -17,6 +19,7 @@
 #include "viewer/window_title.h"
 
 #include <chrono>
+#include <functional>
 #include <future>
 #include <iomanip>
 #include <memory>
@@ -31,6 +34,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kTailPercentile = 99; // of the drag frames logged at exit
+// This program, for the background tuning to run again with --tune-only.
+constexpr const char* kThisProgram = "/proc/self/exe";
+
+using RendererMaker = std::function<std::unique_ptr<FittedRenderer>()>;
 
 double millisecondsBetween(Clock::time_point from, Clock::time_point to)
 {
@@ -46,21 +53,28 @@ MaterialValues firstSphereMaterial(const Scene& scene)
 // What the loop owns besides the window: the frame, what it showed, and the timings it logs.
 class ViewerLoop {
 public:
-    ViewerLoop(Window& window, FittedRenderer& renderer, ViewerInput& input,
-               std::string device_name, Clock::time_point started, std::ostream& out,
-               std::ostream& log)
-        : window_(window), renderer_(renderer), input_(input), device_name_(std::move(device_name)),
-          started_(started), out_(out), log_(log)
+    ViewerLoop(Window& window, std::unique_ptr<FittedRenderer> renderer, RendererMaker remake,
+               ViewerInput& input, const CommandLine& options, std::string device_name,
+               Clock::time_point started, std::ostream& out, std::ostream& log)
+        : window_(window), renderer_(std::move(renderer)), remake_(std::move(remake)),
+          input_(input), options_(options), device_name_(std::move(device_name)), started_(started),
+          out_(out), log_(log)
     {
     }
 
     void run()
     {
         step(); // the first frame, before any event
+        startTuningIfWanted();
         while (!window_.shouldClose()) {
-            glfwWaitEvents();
+            if (tuning_)
+                glfwWaitEventsTimeout(kTuningPollSeconds);
+            else
+                glfwWaitEvents();
             step();
+            tendTuning();
         }
+        tuning_.reset(); // ends a tuning still running: nothing of it is kept
         logDragLatency();
         logDragFrames();
     }
@@ -78,11 +92,55 @@ private:
         saveRequested();
     }
 
+    void startTuningIfWanted()
+    {
+        if (!wantsBackgroundTuning(options_, renderer_->renderer()))
+            return;
+        try {
+            tuning_.emplace(kThisProgram, options_, log_);
+        } catch (const RuntimeFailure& e) { // the window works on without it
+            log_ << "raycaster: no background tuning: " << e.what() << std::endl;
+        }
+    }
+
+    // Resumes the tuning when the window is idle; once it has ended, launches as it chose
+    // (not in the middle of a drag).
+    void tendTuning()
+    {
+        if (tuning_)
+            if (const std::optional<ProcessExit> exit = tuning_->tend(last_frame_at_)) {
+                tuning_.reset();
+                switch_due_ = exit->status == 0;
+            }
+        if (switch_due_ && !input_.drag.dragging()) {
+            switch_due_ = false;
+            switchToTunedLaunch();
+        }
+    }
+
+    void switchToTunedLaunch()
+    {
+        std::unique_ptr<FittedRenderer> tuned = remake_(); // lanes 0: the launch cache's
+        const Renderer& next = tuned->renderer();
+        const Renderer& now = renderer_->renderer();
+        const std::string launch = std::to_string(next.config().lanes) + " lanes, work-group " +
+                                   (next.groupShape() ? describe(*next.groupShape()) : "default");
+        if (next.config().lanes == now.config().lanes && next.groupShape() == now.groupShape()) {
+            log_ << "raycaster: keeping " << launch << std::endl;
+            return;
+        }
+        tuned->setFirstSphereMaterial(input_.drag.values());
+        renderer_ = std::move(tuned);
+        stale_ = true; // the next frame is the new renderer's, whole
+        log_ << "raycaster: now launching " << launch << " (measured in the background)"
+             << std::endl;
+    }
+
     void takeMaterialChange()
     {
         if (!input_.material_changed)
             return;
-        renderer_.setFirstSphereMaterial(input_.drag.values());
+        renderer_->setFirstSphereMaterial(input_.drag.values());
         input_.material_changed = false;
         if (input_.changed_at && !change_in_flight_)
             change_in_flight_ = input_.changed_at;
@@ -94,11 +152,14 @@ private:
     // Kernel plus upload: what the title reports.
     void renderFrame(Size size, bool resized)
     {
+        if (tuning_)
+            tuning_->pauseForFrame();
         const Clock::time_point start = Clock::now();
-        const PixelRect changed = renderer_.renderChanges(size, image_);
+        const PixelRect changed = renderer_->renderChanges(size, image_);
         const Clock::time_point rendered = Clock::now();
         presenter_.upload(image_, changed);
         const Clock::time_point end = Clock::now();
+        last_frame_at_ = end;
         last_frame_ms_ = millisecondsBetween(start, end);
         if (drag_frame_due_ && !resized) {
             drag_frames_.add(end - start);
@@ -160,8 +221,10 @@ private:
     }
 
     Window& window_;
-    FittedRenderer& renderer_;
+    std::unique_ptr<FittedRenderer> renderer_;
+    RendererMaker remake_; // the renderer again, as the options and the launch cache say now
     ViewerInput& input_;
+    const CommandLine& options_;
     TexturePresenter presenter_; // needs the window's context, made current before
     std::string device_name_;
     Clock::time_point started_;
@@ -178,6 +241,9 @@ private:
     bool drag_frame_due_ = false; // the next frame shows a material change
     FrameTimes drag_frames_;
     FrameTimes drag_kernels_, drag_uploads_; // the two parts of each drag frame
+    std::optional<BackgroundTuning> tuning_; // while one runs
+    Clock::time_point last_frame_at_;        // when the last frame was on its way to the screen
+    bool switch_due_ = false;                // a tuning has ended, its choice not taken yet
 };
 
 } // namespace
@@ -195,9 +261,11 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     // the first run) takes most of a cold start; it runs on a worker thread while this
     // one opens the window and sets up GL.
     const Size reference{setup.width, setup.height};
+    const RendererMaker make = [&] {
+        return std::make_unique<FittedRenderer>(choice.device, scene, device.renderer, reference);
+    };
     auto building = std::async(std::launch::async, [&] {
-        auto renderer =
-            std::make_unique<FittedRenderer>(choice.device, scene, device.renderer, reference);
+        std::unique_ptr<FittedRenderer> renderer = make();
         Image warm_up;
         renderer->render(reference, warm_up);
         return renderer;
@@ -207,8 +275,7 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     ViewerInput input(firstSphereMaterial(scene));
     attachInput(window.handle(), input);
 
-    const std::unique_ptr<FittedRenderer> renderer = building.get();
-    ViewerLoop(window, *renderer, input, device_name, started, out, log).run();
+    ViewerLoop(window, building.get(), make, input, options, device_name, started, out, log).run();
 }
 
 } // namespace rc

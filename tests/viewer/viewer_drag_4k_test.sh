@@ -53,7 +53,9 @@ export DISPLAY=":$(head -n1 display.txt)"
 unset WAYLAND_DISPLAY
 
 read -r -a extra_flags <<<"${DRAG_FLAGS:-}" # e.g. --tiles off: every frame rendered whole
-"$binary" --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" >viewer.out 2>viewer.log &
+# --no-tune: the drag's frames are timed, and a background tuning at 4K would share the cores
+# between them (viewer_tuning_test.sh tests the tuning).
+"$binary" --no-tune --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" >viewer.out 2>viewer.log &
 viewer_pid=$!
 wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
     fail "no window"

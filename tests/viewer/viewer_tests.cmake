@@ -18,4 +18,9 @@ if(RAYCASTER_BUILD_VIEWER)
   add_test(NAME viewer_drag_4k
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_drag_4k_test.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(viewer_drag_4k PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+
+  # First use: the launch shape tuned in the background, paused by a drag, ended by closing.
+  add_test(NAME viewer_tuning
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_tuning_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_tuning PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
 endif()

@@ -79,7 +79,9 @@ DISPLAY=":$(head -n1 display.txt)"
 export DISPLAY
 unset WAYLAND_DISPLAY
 
-"$binary" >viewer.out 2>viewer.log &
+# --no-tune: a background tuning could switch the lane count between a save and the
+# --headless run it is compared with (viewer_tuning_test.sh tests the tuning).
+"$binary" --no-tune >viewer.out 2>viewer.log &
 viewer_pid=$!
 wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
     fail "no window titled raycaster within ${STEP_TIMEOUT_S}s"
