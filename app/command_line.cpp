@@ -165,16 +165,16 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
         ->transform(oneOf(kTileModes))
         ->capture_default_str();
     app.add_option("--lanes", o.lanes,
-                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the count --tune measured "
+                   "pixels per work-item (1, 2, 4, 8, 16); 0 = the count tuning measured "
                    "fastest on this device, else 16 on a CPU and the preferred vector width "
                    "on a GPU")
         ->transform(
             decimalMemberOf({0, 1, 2, 4, 8, 16}, "0 (measured, else a guess), 1, 2, 4, 8 or 16"))
         ->capture_default_str();
     app.add_flag("--tune", o.tune,
-                 "first time every lane count on the device at this size, and keep the fastest "
-                 "for later runs of this device and kernel build (in "
-                 "$XDG_CACHE_HOME/raycaster)");
+                 "first time every lane count on the device at this size, then work-group "
+                 "shapes, and keep the fastest for later runs of this device and kernel build "
+                 "(in $XDG_CACHE_HOME/raycaster)");
     app.add_flag("--tune-only", o.tune_only,
                  "tune as --tune for the device, scene and size the other flags name, keep the "
                  "choice, and render nothing (the window does this in the background on first "

@@ -170,11 +170,13 @@ TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
     RC_REQUIRE_DEVICE(device);
     const Scene scene = as4Scene();
     const GroupShape too_large{unsigned(2 * device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>()), 1};
+    // programs built once per lane count (Intel's runtime keeps none itself: 1.7 s each)
+    const fs::path programs = test::freshTestFolder("group-shapes");
     for (const unsigned lanes : {1u, 16u})
         for (const TileMode tiles : {TileMode::Never, TileMode::Always})
             for (const auto& [w, h] : {std::pair{37, 11}, std::pair{333, 77}}) {
                 RendererOptions options{KernelArithmetic::Float, lanes, tiles};
-                options.cache_folder.clear();
+                options.cache_folder = programs;
                 Image expected;
                 Renderer by_default(device, scene, options);
                 by_default.render(w, h, expected);
@@ -200,6 +202,7 @@ TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
                 }
                 EXPECT_GE(launched_as_asked, 1) << "every kernel takes the driver's choice";
             }
+    fs::remove_all(programs);
 }
 
 } // namespace
