@@ -3,7 +3,9 @@
 # yet the frame that `s` saves afterwards must equal, byte for byte, a full --headless render
 # at the exact values the viewer logs. Also prints the viewer's drag-frame statistics
 # (median and 99th percentile, kernel plus upload), which it must report.
-# Usage: [DRAG_WIDTH=W DRAG_HEIGHT=H DRAG_FLAGS=...] viewer_drag_4k_test.sh RAYCASTER_BINARY (needs Xvfb, xdotool)
+# DRAG_TUNING=background: an empty cache folder and no --no-tune, so the window tunes in the
+# background during the drag (to measure what that costs the drag's frames).
+# Usage: [DRAG_WIDTH=W DRAG_HEIGHT=H DRAG_FLAGS=... DRAG_TUNING=background] viewer_drag_4k_test.sh RAYCASTER_BINARY (needs Xvfb, xdotool)
 set -euo pipefail
 
 readonly STEP_TIMEOUT_S=30
@@ -55,7 +57,12 @@ unset WAYLAND_DISPLAY
 read -r -a extra_flags <<<"${DRAG_FLAGS:-}" # e.g. --tiles off: every frame rendered whole
 # --no-tune: the drag's frames are timed, and a background tuning at 4K would share the cores
 # between them (viewer_tuning_test.sh tests the tuning).
-"$binary" --no-tune --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" >viewer.out 2>viewer.log &
+tune_flags=(--no-tune)
+if [[ ${DRAG_TUNING:-} == background ]]; then
+    tune_flags=()
+    export XDG_CACHE_HOME=$work/cache
+fi
+"$binary" "${tune_flags[@]}" --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" >viewer.out 2>viewer.log &
 viewer_pid=$!
 wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
     fail "no window"
@@ -92,4 +99,5 @@ note "the dragged frame equals --headless $values"
 
 stats=$(grep 'drag frames:' viewer.log) || fail "no drag-frame statistics: $(cat viewer.log)"
 note "${stats#raycaster: }"
+grep -e "in the background" -e "background launch" -e "now launching" -e "keeping " viewer.log | sed "s/^raycaster: /viewer_drag_4k_test: /" || true
 note "PASS"
