@@ -12,47 +12,17 @@ readonly STEP_TIMEOUT_S=30
 readonly WIDTH=${DRAG_WIDTH:-3840} HEIGHT=${DRAG_HEIGHT:-2160} # the window (and screen) size
 readonly DRAG_STEPS=120    # pointer moves, about 3 s of dragging
 readonly STEP_PAUSE_S=0.025
+readonly TEST_NAME=viewer_drag_4k_test
+# shellcheck source=tests/viewer/xvfb_session.sh
+source "$(dirname "$0")/xvfb_session.sh"
+xvfb_session_begin "$@"
 
-fail() { echo "viewer_drag_4k_test: FAIL: $*" >&2; exit 1; }
-note() { echo "viewer_drag_4k_test: $*"; }
-
-[[ $# -eq 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
-binary=$(realpath "$1")
-readonly SKIP=77 # ctest's SKIP_RETURN_CODE
-for tool in Xvfb xdotool; do
-    command -v "$tool" >/dev/null || { echo "viewer_drag_4k_test: SKIP: no $tool"; exit "$SKIP"; }
-done
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/viewer_drag_4k_test.XXXXXX")
-xvfb_pid="" viewer_pid=""
-cleanup() {
-    local status=$?
-    [[ -n $viewer_pid ]] && kill "$viewer_pid" 2>/dev/null
-    [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null
-    wait 2>/dev/null || true
-    if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "files kept in $work" >&2; fi
-}
-trap cleanup EXIT
-cd "$work"
-
-wait_for() { # DESCRIPTION COMMAND...
-    local what=$1 deadline=$((SECONDS + STEP_TIMEOUT_S))
-    shift
-    until "$@"; do
-        ((SECONDS < deadline)) || fail "timed out after ${STEP_TIMEOUT_S}s waiting for $what"
-        sleep 0.05
-    done
-}
 viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died: $(cat viewer.log)"; }
 title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
 saved() { viewer_alive && [[ -f $1 ]]; }
 exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
 
-Xvfb -displayfd 3 -nolisten tcp -screen 0 "${WIDTH}x${HEIGHT}x24" 3>display.txt >xvfb.log 2>&1 &
-xvfb_pid=$!
-wait_for "Xvfb" test -s display.txt
-export DISPLAY=":$(head -n1 display.txt)"
-unset WAYLAND_DISPLAY
+start_xvfb "${WIDTH}x${HEIGHT}"
 
 read -r -a extra_flags <<<"${DRAG_FLAGS:-}" # e.g. --tiles off: every frame rendered whole
 # --no-tune: the drag's frames are timed, and a background tuning at 4K would share the cores

@@ -9,48 +9,11 @@ set -euo pipefail
 
 readonly STEP_TIMEOUT_S=20    # any single wait but the tuning's
 readonly TUNING_TIMEOUT_S=240 # the whole background tuning, cold caches, sanitizer build
-readonly SKIP=77              # ctest's SKIP_RETURN_CODE
+readonly TEST_NAME=viewer_tuning_test
+# shellcheck source=tests/viewer/xvfb_session.sh
+source "$(dirname "$0")/xvfb_session.sh"
+xvfb_session_begin "$@"
 
-fail() { echo "viewer_tuning_test: FAIL: $*" >&2; exit 1; }
-note() { echo "viewer_tuning_test: $*"; }
-
-[[ $# -eq 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
-binary=$(realpath "$1")
-[[ -x $binary ]] || fail "$binary is not an executable"
-for tool in Xvfb xdotool; do
-    if ! command -v "$tool" >/dev/null; then
-        echo "viewer_tuning_test: SKIP: $tool is not installed"
-        exit "$SKIP"
-    fi
-done
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/viewer_tuning_test.XXXXXX")
-xvfb_pid=""
-viewer_pid=""
-cleanup() {
-    local status=$?
-    if [[ -n $viewer_pid ]]; then kill "$viewer_pid" 2>/dev/null || true; fi
-    if [[ -n $xvfb_pid ]]; then kill "$xvfb_pid" 2>/dev/null || true; fi
-    wait 2>/dev/null || true
-    if [[ $status -eq 0 ]]; then
-        rm -rf "$work"
-    else
-        echo "viewer_tuning_test: files kept in $work" >&2
-        for log in "$work"/*.log; do sed "s|^|  $(basename "$log"): |" "$log" >&2; done
-    fi
-}
-trap cleanup EXIT
-cd "$work"
-
-wait_for() { # DESCRIPTION SECONDS COMMAND...
-    local what=$1 seconds=$2
-    shift 2
-    local deadline=$((SECONDS + seconds))
-    until "$@"; do
-        ((SECONDS < deadline)) || fail "timed out after ${seconds}s waiting for $what"
-        sleep 0.05
-    done
-}
 viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died early"; }
 logged() { viewer_alive && grep -q -- "$1" "$log"; }
 title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
@@ -68,12 +31,12 @@ start_viewer() {
     viewer_pid=$!
     wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --pid "$viewer_pid" --name '^raycaster' |
         head -n1) || fail "no window within ${STEP_TIMEOUT_S}s"
-    wait_for "the first frame" "$STEP_TIMEOUT_S" title_has " ms "
+    wait_for "the first frame" title_has " ms "
     timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
 }
 quit_viewer() {
     xdotool key q
-    wait_for "the viewer to exit" "$STEP_TIMEOUT_S" exited
+    wait_for "the viewer to exit" exited
     local status=0
     wait "$viewer_pid" || status=$?
     viewer_pid=""
@@ -81,17 +44,12 @@ quit_viewer() {
 }
 tuning_pid() { grep -o 'in the background (process [0-9]*' "$log" | grep -o '[0-9]*$'; }
 
-Xvfb -displayfd 3 -nolisten tcp -screen 0 1024x768x24 3>display.txt >xvfb.txt 2>&1 &
-xvfb_pid=$!
-wait_for "Xvfb to report its display" "$STEP_TIMEOUT_S" test -s display.txt
-DISPLAY=":$(head -n1 display.txt)"
-export DISPLAY
-unset WAYLAND_DISPLAY
+start_xvfb 1024x768
 export POCL_CACHE_DIR=$work/pocl # cold kernels, as on a new machine, shared by every run here
 
 # ---- first use: tuned in the background, paused by a drag, its choice taken ----------------
 start_viewer "$work/cache" first.log
-wait_for "the background tuning to start" "$STEP_TIMEOUT_S" logged "tuning the launch shape in the background"
+wait_for "the background tuning to start" logged "tuning the launch shape in the background"
 tuner=$(tuning_pid)
 [[ $(nice_of "$tuner") == 19 ]] || fail "the tuning runs at nice $(nice_of "$tuner"), not 19"
 xdotool mousemove --window "$wid" 256 256 mousedown 3
@@ -105,12 +63,12 @@ xdotool mouseup 3
 [[ -d /proc/$tuner ]] || fail "the tuning ended before the drag: nothing shows it was paused"
 ((stopped > 0)) || fail "the tuning was never stopped during the drag"
 note "the tuning (process $tuner, nice 19) was stopped in $stopped of 7 drag steps"
-wait_for "the background tuning's result" "$TUNING_TIMEOUT_S" logged "background launch tuning:"
-wait_for "the window to take it" "$STEP_TIMEOUT_S" logged "now launching\\|keeping "
+wait_seconds_for "$TUNING_TIMEOUT_S" "the background tuning's result" logged "background launch tuning:"
+wait_for "the window to take it" logged "now launching\\|keeping "
 [[ $(launch_entries "$work/cache") -eq 1 ]] || fail "no launch shape kept"
 note "$(grep -o 'chosen [^(]*' first.log)and $(grep -o -e 'now launching.*' -e 'keeping .*' first.log)"
 xdotool key s
-wait_for "the saved frame" "$STEP_TIMEOUT_S" test -s raycaster-0001.bmp
+wait_for "the saved frame" test -s raycaster-0001.bmp
 values=$(grep -o -- '--ksm [^ ]* --ksp [^ ]*' first.log | tail -n1)
 [[ -n $values ]] || fail "no saved values in the log"
 quit_viewer
@@ -131,7 +89,7 @@ note "a warm start tunes nothing"
 
 # ---- closing the window during a tuning ends it, keeping nothing ---------------------------
 POCL_CACHE_DIR=$work/pocl-cut start_viewer "$work/cut" cut.log # cold again: a tuning of seconds
-wait_for "the background tuning to start" "$STEP_TIMEOUT_S" logged "tuning the launch shape in the background"
+wait_for "the background tuning to start" logged "tuning the launch shape in the background"
 tuner=$(tuning_pid)
 quit_viewer
 [[ ! -d /proc/$tuner ]] || fail "the tuning process outlived the window"

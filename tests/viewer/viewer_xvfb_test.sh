@@ -8,49 +8,10 @@ set -euo pipefail
 readonly STEP_TIMEOUT_S=20  # any single wait; the whole script stays well under 60 s
 readonly FRAME_S=0.2        # about a frame, between input steps
 readonly SIZE=512           # the window's starting size, the default --width/--height
-
-fail() { echo "viewer_xvfb_test: FAIL: $*" >&2; exit 1; }
-note() { echo "viewer_xvfb_test: $*"; }
-
-[[ $# -eq 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
-binary=$(realpath "$1")
-[[ -x $binary ]] || fail "$binary is not an executable"
-readonly SKIP=77 # ctest's SKIP_RETURN_CODE
-for tool in Xvfb xdotool python3; do
-    if ! command -v "$tool" >/dev/null; then
-        echo "viewer_xvfb_test: SKIP: $tool is not installed"
-        exit "$SKIP"
-    fi
-done
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/viewer_xvfb_test.XXXXXX")
-xvfb_pid=""
-viewer_pid=""
-cleanup() {
-    local status=$?
-    if [[ -n $viewer_pid ]]; then kill "$viewer_pid" 2>/dev/null || true; fi
-    if [[ -n $xvfb_pid ]]; then kill "$xvfb_pid" 2>/dev/null || true; fi
-    wait 2>/dev/null || true
-    if [[ $status -eq 0 ]]; then
-        rm -rf "$work"
-    else
-        echo "viewer_xvfb_test: files kept in $work" >&2
-        [[ -f $work/viewer.log ]] && sed 's/^/  viewer log: /' "$work/viewer.log" >&2
-    fi
-}
-trap cleanup EXIT
-cd "$work"
-
-# wait_for DESCRIPTION COMMAND...: retries COMMAND until it succeeds or the step times out.
-wait_for() {
-    local what=$1
-    shift
-    local deadline=$((SECONDS + STEP_TIMEOUT_S))
-    until "$@"; do
-        ((SECONDS < deadline)) || fail "timed out after ${STEP_TIMEOUT_S}s waiting for $what"
-        sleep 0.05
-    done
-}
+readonly TEST_NAME=viewer_xvfb_test
+# shellcheck source=tests/viewer/xvfb_session.sh
+source "$(dirname "$0")/xvfb_session.sh"
+xvfb_session_begin "$@" python3
 
 viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died early"; }
 saved() { viewer_alive && [[ -f $1 ]]; }
@@ -72,12 +33,7 @@ timeout "$STEP_TIMEOUT_S" "$binary" --headless --output ref.bmp >/dev/null 2>ref
     fail "--headless failed: $(cat ref.log)"
 
 # ---- a display -------------------------------------------------------------------------
-Xvfb -displayfd 3 -nolisten tcp -screen 0 1024x768x24 3>display.txt >xvfb.log 2>&1 &
-xvfb_pid=$!
-wait_for "Xvfb to report its display" test -s display.txt
-DISPLAY=":$(head -n1 display.txt)"
-export DISPLAY
-unset WAYLAND_DISPLAY
+start_xvfb 1024x768
 
 # --no-tune: a background tuning could switch the lane count between a save and the
 # --headless run it is compared with (viewer_tuning_test.sh tests the tuning).
