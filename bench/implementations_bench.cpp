@@ -3,9 +3,10 @@
 // benchmark's time is one frame, kernel plus read-back. Register every implementation for
 // one run with ci/bench-implementations.sh, which writes docs/implementations.json.
 //
-// Names: frame/<implementation>/<lanes: default|1|2|4|8|16>/<size>,
+// Names: frame/<implementation>/<lanes: default|1|2|4|8|16|tuned>/<size> (tuned: the launch
+//        shape a tuning at that size chose, made before the first timed frame, untimed),
 //        tune/<implementation>/<size> (one tuning run each: builds from an empty program
-//        cache, the drivers' own caches as they are, then 6 frames per count).
+//        cache, the drivers' own caches as they are, then 6 frames per count and shape).
 #include "bench/frame_size.h"
 #include "host/opencl/device.h"
 #include "host/opencl/pocl_cache.h"
@@ -68,6 +69,51 @@ void tune(benchmark::State& state, const cl::Device& device, FrameSize size)
     state.SetLabel("group " + (chosen.group ? describe(*chosen.group) : std::string("default")));
 }
 
+// The renderer that launches as a tuning at `size` chose: made once, on first use.
+class TunedRenderer {
+public:
+    TunedRenderer(cl::Device device, FrameSize size) : device_(std::move(device)), size_(size) {}
+
+    Renderer& get()
+    {
+        if (!renderer_) {
+            const auto folder = std::filesystem::temp_directory_path() /
+                                ("raycaster-tuned-bench-" + std::to_string(::getpid()));
+            RendererOptions options;
+            options.cache_folder = folder;
+            chosen_ = tuneLaunch(device_, as4Scene(), size_.width, size_.height, options).chosen;
+            std::filesystem::remove_all(folder);
+            options.cache_folder.clear();
+            options.measured_launch = chosen_;
+            renderer_ = std::make_unique<Renderer>(device_, as4Scene(), options);
+        }
+        return *renderer_;
+    }
+
+    const LaunchShape& chosen() const { return chosen_; }
+
+private:
+    cl::Device device_;
+    FrameSize size_;
+    LaunchShape chosen_;
+    std::unique_ptr<Renderer> renderer_;
+};
+
+void tunedFrame(benchmark::State& state, const std::shared_ptr<TunedRenderer>& tuned,
+                FrameSize size)
+{
+    Renderer& renderer = tuned->get(); // before the timed loop
+    Image image;
+    renderer.render(size.width, size.height, image);
+    for (auto _ : state) {
+        renderer.render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    state.counters["lanes"] = renderer.config().lanes;
+    const auto& group = tuned->chosen().group;
+    state.SetLabel("group " + (group ? describe(*group) : std::string("default")));
+}
+
 void registerDevice(const cl::Device& device, const std::string& implementation)
 {
     for (const unsigned lanes : kLaneCounts) {
@@ -82,6 +128,13 @@ void registerDevice(const cl::Device& device, const std::string& implementation)
                 [renderer, s](benchmark::State& st) { frame(st, renderer, s); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
+    }
+    for (const FrameSize& s : kSizes) {
+        auto tuned = std::make_shared<TunedRenderer>(device, s);
+        benchmark::RegisterBenchmark(("frame/" + implementation + "/tuned/" + s.name()).c_str(),
+                                     [tuned, s](benchmark::State& st) { tunedFrame(st, tuned, s); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
     }
     const FrameSize big = kSizes[1];
     benchmark::RegisterBenchmark(("tune/" + implementation + "/" + big.name()).c_str(),
