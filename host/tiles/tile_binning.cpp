@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <thread>
 
@@ -133,23 +134,27 @@ std::string mebibytes(std::size_t entries)
         "fewer spheres covering the view");
 }
 
-// Sphere indices, nearest possible hit first (ties by index), so that filling the lists
-// in this order leaves every tile's list sorted for the kernel's early exit. Sorted as one
-// 64-bit key each: the bound's bits made order-preserving, then the index.
-std::vector<std::uint32_t> frontToBack(const std::vector<SphereBound>& bounds)
+// `t`'s bits as an unsigned key in the order of the floats (-infinity first).
+std::uint32_t depthKey(float t)
 {
-    std::vector<std::uint64_t> keys(bounds.size());
-    for (std::size_t k = 0; k < bounds.size(); ++k) {
-        std::uint32_t bits;
-        std::memcpy(&bits, &bounds[k].nearest_t, sizeof bits);
-        bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u); // total order of floats
-        keys[k] = (std::uint64_t(bits) << 32) | k;
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<std::uint32_t> order(bounds.size());
-    for (std::size_t k = 0; k < keys.size(); ++k)
-        order[k] = std::uint32_t(keys[k]);
-    return order;
+    std::uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
+
+// Each tile's list, nearest possible hit first, ties by index, for the kernel's early exit.
+// (Walking the spheres in index order rather than front to back keeps neighbours in the
+// scene neighbours in the cone tree: generated and modelled scenes list spheres near one
+// another together, and the walk's node loads then hit the cache.)
+void sortFrontToBack(TileLists& lists)
+{
+    for (std::size_t t = 0; t + 1 < lists.offsets.size(); ++t)
+        std::sort(lists.entries.begin() + lists.offsets[t],
+                  lists.entries.begin() + lists.offsets[t + 1],
+                  [](const rc_tile_entry& a, const rc_tile_entry& b) {
+                      const std::uint32_t ka = depthKey(a.nearest_t), kb = depthKey(b.nearest_t);
+                      return ka != kb ? ka < kb : a.sphere < b.sphere;
+                  });
 }
 
 } // namespace
@@ -192,6 +197,12 @@ struct TouchedTile {
 constexpr std::uint32_t kEveryTile = std::numeric_limits<std::uint32_t>::max();
 constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
 
+// Entries a worker counts on its own before adding them to the shared total: one atomic
+// add per sphere made the two workers fight over its cache line (13% of the walk at
+// 100,000 spheres). A worker stops within this many entries of passing the limit.
+constexpr std::size_t kEntriesPerSharedCount = 1 << 16;
+constexpr std::size_t kSpheresPerSharedCount = 256;
+
 // Finds the tiles of order[begin, end), in that order, adding to `total`; stops early
 // once `total` passes `max_entries` (the caller then refuses the scene).
 std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& grid,
@@ -201,25 +212,30 @@ std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& 
 {
     std::vector<TouchedTile> out;
     std::vector<int> stack;
+    std::size_t pending = 0; // entries not yet in `total`
+    std::size_t spheres = 0;
     for (const std::uint32_t* k = begin; k != end; ++k) {
         const SphereBound& b = bounds[*k];
-        std::size_t added = 0;
         if (b.everywhere) {
             out.push_back({kEveryTile, *k});
-            added = grid.tileCount();
+            pending += grid.tileCount();
         } else {
             forEachTouchedTile(tree, b, stack, [&](std::size_t t) {
                 out.push_back({std::uint32_t(t), *k});
-                ++added;
+                ++pending;
             });
         }
-        if (total.fetch_add(added) + added > max_entries)
-            break;
+        if (++spheres % kSpheresPerSharedCount != 0 && pending < kEntriesPerSharedCount)
+            continue;
+        if (total.fetch_add(pending) + pending > max_entries)
+            return out;
+        pending = 0;
     }
+    total.fetch_add(pending);
     return out;
 }
 
-// The spheres' touched tiles, front to back, found by one worker per slice of `order`.
+// The spheres' touched tiles, in index order, found by one worker per slice of `order`.
 std::vector<std::vector<TouchedTile>> touchedTilesInParallel(
     const TileConeTree& tree, const TileGrid& grid, const std::vector<SphereBound>& bounds,
     const std::vector<std::uint32_t>& order, std::size_t max_entries, std::size_t& total)
@@ -336,7 +352,8 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
     bounds.reserve(scene.spheres.size());
     for (const Sphere& s : scene.spheres)
         bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
-    const std::vector<std::uint32_t> order = frontToBack(bounds);
+    std::vector<std::uint32_t> order(bounds.size());
+    std::iota(order.begin(), order.end(), 0u);
 
     std::size_t total = 0;
     const auto slices = touchedTilesInParallel(tree, grid, bounds, order, max_entries, total);
@@ -361,6 +378,7 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
             forEachTile(touched, tiles, [&](std::size_t t) {
                 lists.entries[cursor[t]++] = {touched.sphere, bounds[touched.sphere].nearest_t};
             });
+    sortFrontToBack(lists);
 
     for (int ty = 0; ty < grid.rows; ++ty)
         for (int tx = 0; tx < grid.columns; ++tx) {
