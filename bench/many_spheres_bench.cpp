@@ -5,7 +5,8 @@
 // embree/sphereflake/4/3840x2160; pick with
 // --benchmark_filter. ours is the default renderer, ours_all_spheres the all-spheres loop
 // (TileMode::Never). Counters: Mrays_per_s, spheres; for ours binning_ms, tests_per_pixel and
-// tiled; for Embree build_ms (its BVH build).
+// tiled; for Embree build_ms (its BVH build). binning/<scene>/<size> times the host's binning
+// alone (binSpheres for the default float kernel, entries counter), each iteration anew.
 //
 // A frame estimated (from a 1/64-size probe frame) to take longer than --max_frame_seconds
 // (default 30) is skipped with a message, so the all-spheres loop does not spend minutes on
@@ -19,6 +20,7 @@
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
 #include "host/scene/scene.h"
+#include "host/tiles/tile_binning.h"
 
 #ifdef RAYCASTER_HAVE_EMBREE
 #include "bench/embree_baseline.h"
@@ -39,7 +41,6 @@
 
 namespace rc::bench {
 namespace {
-
 
 const FrameSize kSizes[] = {{1920, 1080}, {3840, 2160}};
 
@@ -141,8 +142,8 @@ double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
     return seconds * (double(size.width) * size.height) / (double(w) * h);
 }
 
-void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize size, std::size_t spheres,
-                double max_seconds)
+void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize size,
+                std::size_t spheres, double max_seconds)
 {
     const double estimate = estimatedFrameSeconds(render, size);
     if (estimate > max_seconds) {
@@ -166,7 +167,8 @@ void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize si
 
 // Counters beyond timeFrames': whether the frame walked tile lists, the binning's host
 // time (once per camera and size, not per frame), and the spheres a pixel tests on average.
-void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode mode, double max_seconds)
+void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode mode,
+               double max_seconds)
 {
     Renderer& renderer = s.ours(mode);
     timeFrames(
@@ -177,6 +179,22 @@ void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode 
     state.counters["binning_ms"] = t.binning_ms;
     state.counters["tests_per_pixel"] =
         t.tiles ? t.mean_list_per_pixel : double(s.scene().spheres.size());
+}
+
+// The tile lists the default renderer bins, once per iteration: what a camera or size change
+// costs on the host before its first frame.
+void binning(benchmark::State& state, BenchScene& s, FrameSize size)
+{
+    const TileGrid grid(size.width, size.height, kDefaultTileSize);
+    const BinningTolerance tolerance = binningToleranceFor(KernelArithmetic::Float);
+    std::size_t entries = 0;
+    for (auto _ : state) {
+        const TileLists lists = binSpheres(s.scene(), grid, tolerance, kMaxTileEntries);
+        entries = lists.entries.size();
+        benchmark::DoNotOptimize(lists.entries.data());
+    }
+    state.counters["entries"] = double(entries);
+    state.counters["spheres"] = double(s.scene().spheres.size());
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
@@ -210,6 +228,10 @@ void registerAll(double max_seconds)
                                              })
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
+            benchmark::RegisterBenchmark(("binning" + suffix).c_str(),
+                                         [=](benchmark::State& st) { binning(st, *s, size); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
             benchmark::RegisterBenchmark(("ours_all_spheres" + suffix).c_str(),
                                          [=](benchmark::State& st) {
                                              oursFrame(st, *s, size, TileMode::Never, max_seconds);
