@@ -23,20 +23,37 @@ constexpr int kCannotExecute = 127;    // the shell's status for a command not r
 constexpr int kSignalStatusBase = 128; // status of a program ended by a signal
 constexpr std::size_t kReadChunk = 4096;
 constexpr auto kStopPollInterval = std::chrono::milliseconds(10);
+constexpr int kDescriptorsClosedWithoutCloseRange = 1024;
+
+// `fd` moved to a descriptor above stderr (close-on-exec), so that the child's dup2 onto
+// stdout and stderr never meets it there: a parent started with those closed gets its
+// pipe at 1 or 2.
+int aboveStandardStreams(int fd)
+{
+    if (fd > STDERR_FILENO)
+        return fd;
+    const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    ::close(fd);
+    return moved;
+}
 
 // In the child, between fork and exec: async-signal-safe calls only.
 [[noreturn]] void becomeProgram(const char* program, char* const argv[], int output_fd,
                                 pid_t parent)
 {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) // the parent died before the line above
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL); // when the forking thread ends: the viewer's main thread
+    if (::getppid() != parent)          // the parent died before the line above
         ::_exit(kCannotExecute);
+    ::setpgid(0, 0); // its own process group: the terminal's Ctrl-Z and fg do not reach it
     ::setpriority(PRIO_PROCESS, 0, kLowestPriority);
     const int null_fd = ::open("/dev/null", O_RDONLY);
     if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 || ::dup2(output_fd, STDOUT_FILENO) < 0 ||
         ::dup2(output_fd, STDERR_FILENO) < 0)
         ::_exit(kCannotExecute);
-    ::close_range(STDERR_FILENO + 1, ~0U, 0); // the window system's sockets, the pipe itself
+    // the window system's sockets, the pipe itself (close_range needs Linux 5.9)
+    if (::close_range(STDERR_FILENO + 1, ~0U, 0) != 0)
+        for (int fd = STDERR_FILENO + 1; fd < kDescriptorsClosedWithoutCloseRange; ++fd)
+            ::close(fd);
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -63,11 +80,21 @@ BackgroundProcess::BackgroundProcess(const std::filesystem::path& program,
     if (::pipe2(pipe_fds.data(), O_CLOEXEC) != 0)
         throw RuntimeFailure(std::string("cannot make a pipe for ") + path + ": " +
                              std::strerror(errno));
+    for (int& fd : pipe_fds)
+        fd = aboveStandardStreams(fd);
+    if (pipe_fds[0] < 0 || pipe_fds[1] < 0) {
+        for (const int fd : pipe_fds)
+            if (fd >= 0)
+                ::close(fd);
+        throw RuntimeFailure("cannot place the pipe for " + path + ": " + std::strerror(errno));
+    }
     const pid_t parent = ::getpid();
     pid_ = ::fork();
     if (pid_ == 0)
         becomeProgram(path.c_str(), argv.data(), pipe_fds[1], parent);
     const int fork_error = errno;
+    if (pid_ > 0)
+        ::setpgid(pid_, pid_); // as the child does, so that no signal below can miss the group
     ::close(pipe_fds[1]);
     if (pid_ < 0) {
         ::close(pipe_fds[0]);
@@ -84,15 +111,22 @@ BackgroundProcess::~BackgroundProcess()
         ::close(output_fd_);
 }
 
+// The program and whatever it started (its own process group, made before it ran), or the
+// program alone in the moment before it made the group.
+bool BackgroundProcess::signalGroup(int signal_number) const
+{
+    return ::kill(-pid_, signal_number) == 0 || ::kill(pid_, signal_number) == 0;
+}
+
 void BackgroundProcess::pause()
 {
-    if (pid_ > 0 && !paused_ && ::kill(pid_, SIGSTOP) == 0)
+    if (pid_ > 0 && !paused_ && signalGroup(SIGSTOP))
         paused_ = true;
 }
 
 void BackgroundProcess::resume()
 {
-    if (pid_ > 0 && paused_ && ::kill(pid_, SIGCONT) == 0)
+    if (pid_ > 0 && paused_ && signalGroup(SIGCONT))
         paused_ = false;
 }
 
@@ -102,8 +136,9 @@ void BackgroundProcess::readOutput()
     while (output_fd_ >= 0) {
         const ssize_t got = ::read(output_fd_, chunk.data(), chunk.size());
         if (got > 0) {
-            const std::size_t room = kMaxKeptOutput - std::min(kMaxKeptOutput, output_.size());
-            output_.append(chunk.data(), std::min(room, std::size_t(got)));
+            output_.append(chunk.data(), std::size_t(got));
+            if (output_.size() > kMaxKeptOutput) // the end says how it ended: keep that
+                output_.erase(0, output_.size() - kMaxKeptOutput);
         } else if (got < 0 && errno == EINTR) {
             continue;
         } else {
@@ -144,8 +179,8 @@ void BackgroundProcess::stop()
 {
     if (pid_ <= 0)
         return;
-    ::kill(pid_, SIGTERM);
-    ::kill(pid_, SIGCONT); // a paused program takes its SIGTERM only once continued
+    signalGroup(SIGTERM);
+    signalGroup(SIGCONT); // a paused program takes its SIGTERM only once continued
     paused_ = false;
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(kStopGraceMilliseconds);
@@ -155,7 +190,7 @@ void BackgroundProcess::stop()
             return;
         std::this_thread::sleep_for(kStopPollInterval);
     }
-    ::kill(pid_, SIGKILL);
+    signalGroup(SIGKILL);
     reap(true);
 }
 

@@ -11,11 +11,12 @@
 
 namespace rc {
 
-// The most of the program's output (stdout and stderr together) that is kept; the rest is
-// read and dropped, so the program never blocks on a full pipe.
+// The most of the program's output (stdout and stderr together) that is kept, its last
+// part; the rest is read and dropped, so the program never blocks on a full pipe.
 inline constexpr std::size_t kMaxKeptOutput = 64 * 1024;
-// How long stop() lets the program end on SIGTERM (its signal cleanup removes any
-// temporary file it was writing) before it is killed.
+// How long stop() lets the program end on SIGTERM (raycaster's signal cleanup removes an
+// image it was writing; a cache entry cut short stays under its .partial- name, which the
+// program cache sweeps by age) before it is killed.
 inline constexpr int kStopGraceMilliseconds = 2000;
 
 struct ProcessExit {
@@ -25,8 +26,9 @@ struct ProcessExit {
 
 class BackgroundProcess {
 public:
-    // Starts `program` with `arguments` (argv[1..]) at nice 19, its stdout and stderr into a
-    // pipe read by poll(), no other descriptor inherited, and SIGKILL if this process dies.
+    // Starts `program` with `arguments` (argv[1..]) at nice 19 in a process group of its own
+    // (signals below go to the group), its stdout and stderr into a pipe read by poll(), no
+    // other descriptor inherited, and SIGKILL if this process dies.
     // A program that cannot be executed exits 127. Throws RuntimeFailure where no process
     // can be made.
     BackgroundProcess(const std::filesystem::path& program,
@@ -42,6 +44,7 @@ public:
 
     // Reads what the program wrote so far; once it has exited, its exit (once).
     std::optional<ProcessExit> poll();
+    const std::string& outputSoFar() const { return output_; } // as of the last poll()
 
     // Ends the program if it still runs (SIGTERM, and SIGKILL after kStopGraceMilliseconds)
     // and reaps it. Nothing is returned: what it was doing is abandoned.
@@ -49,6 +52,7 @@ public:
 
 private:
     void readOutput();
+    bool signalGroup(int signal_number) const;
     std::optional<int> reap(bool wait);
 
     pid_t pid_ = -1;     // -1 once reaped

@@ -2,7 +2,7 @@
 // a bounded output, a program that cannot run, and that stopping it leaves no process
 // behind, paused or not. Also the SIGCONT count a paused --tune-only run keeps.
 #include "app/background_process.h"
-#include "app/resume_count.h"
+#include "app/continue_signals.h"
 
 #include <gtest/gtest.h>
 
@@ -64,6 +64,13 @@ bool gone(pid_t pid)
     return ::kill(pid, 0) != 0 && errno == ESRCH;
 }
 
+// Gone, or dead and waiting to be reaped by whoever adopted it (a container's first process
+// may never reap).
+bool ended(pid_t pid)
+{
+    return gone(pid) || statField(pid, 3) == "Z";
+}
+
 TEST(BackgroundProcess, GivesItsStatusAndOutput)
 {
     BackgroundProcess process(kShell, {"-c", "echo out; echo err >&2; exit 3"});
@@ -89,7 +96,7 @@ TEST(BackgroundProcess, InheritsNoDescriptorButItsInputAndOutput)
 {
     const int held = ::open("/dev/null", O_RDONLY);
     ASSERT_GT(held, 2);
-    BackgroundProcess process(kShell, {"-c", "ls /proc/$$/fd"});
+    BackgroundProcess process(kShell, {"-c", "ls /proc/$$/fd; true"});
     const ProcessExit exit = waitForExit(process);
     ::close(held);
     EXPECT_EQ(exit.status, 0);
@@ -126,20 +133,48 @@ TEST(BackgroundProcess, KillsWhatIgnoresTermination)
 {
     BackgroundProcess process(kShell, {"-c", "trap '' TERM; echo ready; sleep 30"});
     const pid_t pid = process.pid();
-    ASSERT_TRUE(waitForState(pid, "S"));
+    const auto deadline = std::chrono::steady_clock::now() + kPatience;
+    while (process.outputSoFar().find("ready") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+        ASSERT_EQ(process.poll(), std::nullopt) << "the shell ended early";
+        std::this_thread::sleep_for(5ms);
+    }
+    ASSERT_NE(process.outputSoFar().find("ready"), std::string::npos); // its trap is set
     const auto start = std::chrono::steady_clock::now();
     process.stop();
+    const auto took = std::chrono::steady_clock::now() - start;
     EXPECT_TRUE(gone(pid));
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::milliseconds(kStopGraceMilliseconds) + kPatience);
+    EXPECT_GE(took, std::chrono::milliseconds(kStopGraceMilliseconds)) << "ended by SIGTERM?";
+    EXPECT_LT(took, std::chrono::milliseconds(kStopGraceMilliseconds) + kPatience);
 }
 
-TEST(BackgroundProcess, KeepsABoundedPartOfALongOutputAndNeverBlocksIt)
+// The end of the output is what says how a program ended: that part is kept.
+TEST(BackgroundProcess, KeepsTheEndOfALongOutputAndNeverBlocksIt)
 {
-    BackgroundProcess process(kShell, {"-c", "head -c 1000000 /dev/zero | tr '\\\\0' x; exit 0"});
+    BackgroundProcess process(kShell, {"-c", "head -c 1000000 /dev/zero; echo; echo last line"});
     const ProcessExit exit = waitForExit(process);
     EXPECT_EQ(exit.status, 0);
     EXPECT_EQ(exit.output.size(), kMaxKeptOutput);
+    EXPECT_EQ(exit.output.substr(exit.output.size() - 11), "\nlast line\n");
+}
+
+// Whatever the program starts is signalled with it: stopping it leaves no grandchild.
+TEST(BackgroundProcess, StoppingEndsWhatTheProgramStarted)
+{
+    BackgroundProcess process(kShell, {"-c", "sleep 30 & echo $!; wait"});
+    const auto deadline = std::chrono::steady_clock::now() + kPatience;
+    while (process.outputSoFar().find('\n') == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+        ASSERT_EQ(process.poll(), std::nullopt);
+        std::this_thread::sleep_for(5ms);
+    }
+    const pid_t grandchild = pid_t(std::stol(process.outputSoFar()));
+    process.stop();
+    // killed with the group; give its end a moment
+    const auto reaped_by = std::chrono::steady_clock::now() + kPatience;
+    while (!ended(grandchild) && std::chrono::steady_clock::now() < reaped_by)
+        std::this_thread::sleep_for(10ms);
+    EXPECT_TRUE(ended(grandchild));
 }
 
 TEST(BackgroundProcess, AProgramThatCannotRunExits127)
@@ -148,13 +183,17 @@ TEST(BackgroundProcess, AProgramThatCannotRunExits127)
     EXPECT_EQ(waitForExit(process).status, 127);
 }
 
-TEST(ResumeCount, CountsEachContinue)
+// A continue is seen once, however many came since the last look, and not again.
+TEST(ContinueSignals, SeesEachContinueOnce)
 {
-    countResumes();
-    const unsigned before = resumesSoFar();
+    ContinueSignals continues;
+    EXPECT_EQ(continues.count(), 0u);
+    ::raise(SIGCONT);
+    EXPECT_EQ(continues.count(), 1u);
+    EXPECT_EQ(continues.count(), 1u);
     ::raise(SIGCONT);
     ::raise(SIGCONT);
-    EXPECT_EQ(resumesSoFar(), before + 2);
+    EXPECT_EQ(continues.count(), 2u);
 }
 
 } // namespace
