@@ -93,7 +93,7 @@ set_source_files_properties(host/image/image.cpp PROPERTIES COMPILE_OPTIONS "-Wn
 
 # ---- the command line (app/): parsing, what to render, the headless run -----------------
 add_library(raycaster_app STATIC app/background_process.cpp app/command_line.cpp
-            app/headless_run.cpp app/render_setup.cpp app/resume_count.cpp app/tuning_run.cpp)
+            app/headless_run.cpp app/render_setup.cpp app/continue_signals.cpp app/tuning_run.cpp)
 target_link_libraries(raycaster_app PUBLIC raycaster_host)
 
 # ---- the program --------------------------------------------------------------------

@@ -43,11 +43,11 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
 {
     log << "raycaster: launch tuning:" << std::fixed << std::setprecision(2);
     for (const LaunchTiming& t : tuning.lane_timings)
-        log << " " << t.shape.lanes << " lanes " << t.median_ms << " ms;";
+        log << " " << t.shape.lanes << " lanes " << t.best_ms << " ms;";
     if (!tuning.group_timings.empty())
         log << " groups at " << tuning.group_timings.front().shape.lanes << " lanes:";
     for (const LaunchTiming& t : tuning.group_timings)
-        log << " " << describeGroup(t.shape.group) << " " << t.median_ms << " ms;";
+        log << " " << describeGroup(t.shape.group) << " " << t.best_ms << " ms;";
     if (tuning.retimed_frames > 0)
         log << " " << tuning.retimed_frames << " frame(s) timed again after a pause;";
     if (!tuning.completed)

@@ -1,16 +1,17 @@
 #include "app/tuning_run.h"
 
+#include "app/continue_signals.h"
 #include "app/render_setup.h"
-#include "app/resume_count.h"
 #include "host/errors.h"
 
 namespace rc {
 
 void runTuneOnly(const CommandLine& options, std::ostream& log)
 {
-    countResumes();
+    ContinueSignals continues; // before OpenCL starts its threads
     const RenderSetup setup = renderSetupFor(options);
-    const RenderDevice device = renderDeviceFor(options, setup, log, resumesSoFar);
+    const RenderDevice device =
+        renderDeviceFor(options, setup, log, [&continues] { return continues.count(); });
     if (!device.tuning->completed)
         throw RuntimeFailure("launch tuning gave up: paused more than " +
                              std::to_string(kMaxRetimedFrames) + " times in one frame");

@@ -84,10 +84,15 @@ TEST(LaunchTuning, ChoiceIsTimedStoredAndUsed)
     ASSERT_TRUE(tuning.completed);
     ASSERT_EQ(tuning.lane_timings.size(), 5u);
     for (const LaunchTiming& t : tuning.lane_timings)
-        EXPECT_GT(t.median_ms, 0) << t.shape.lanes;
-    // the default shape, and at least the driver's choice, which every kernel takes
-    ASSERT_GE(tuning.group_timings.size(), 2u);
+        EXPECT_GT(t.best_ms, 0) << t.shape.lanes;
+    // the default shape first, then candidates of groupCandidates() only
+    ASSERT_GE(tuning.group_timings.size(), 1u);
     EXPECT_EQ(tuning.group_timings.front().shape.group, std::nullopt);
+    const std::vector<GroupShape> candidates = groupCandidates(tuning.chosen.lanes);
+    for (std::size_t k = 1; k < tuning.group_timings.size(); ++k)
+        EXPECT_NE(
+            std::find(candidates.begin(), candidates.end(), *tuning.group_timings[k].shape.group),
+            candidates.end());
     const auto timed = [&](const LaunchShape& shape) {
         return std::any_of(tuning.group_timings.begin(), tuning.group_timings.end(),
                            [&](const LaunchTiming& t) { return t.shape == shape; });
@@ -181,6 +186,7 @@ TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
                 Renderer by_default(device, scene, options);
                 by_default.render(w, h, expected);
                 std::vector<GroupShape> shapes = groupCandidates(lanes);
+                shapes.push_back(kDriversGroup); // asked for, though not a CPU candidate
                 shapes.push_back(too_large);
                 int launched_as_asked = 0;
                 for (const GroupShape group : shapes) {
