@@ -1,5 +1,6 @@
 #include "host/render/launch_tuning.h"
 
+#include "host/errors.h"
 #include "host/render/frame_timer.h"
 #include "host/render/launch_cache.h"
 
@@ -32,12 +33,19 @@ struct Candidate {
     LaunchShape shape;
     std::unique_ptr<Renderer> renderer;
     FrameTimes times;
+    int retimed = 0; // frames of it timed again after a pause
 };
 
 // One tuning run: every candidate of a stage is built and run once, then timed one frame
 // each in turn, kTuningFrames rounds, so that a shared machine's drift from one second to
-// the next falls on all of them alike. A frame timed across a pause is timed again; past
-// kMaxRetimedFrames for one candidate the run gives up.
+// the next falls on all of them alike. Each is judged by its fastest frame: another
+// program's load only ever adds time, so the fastest of five is the one it disturbed
+// least (with the median, a tuning beside a busy build chose 4 lanes at 512x512, where 16
+// are 2.7x faster: 0.44 against 1.18 ms on PoCL, tuned alone). A frame timed across a
+// pause is timed again; past kMaxRetimedFrames for one candidate the run gives up. A
+// candidate the device cannot build or run (out of resources for its group, say) is left
+// out. All of a stage's renderers are alive at once: at 4K, 33 MB of pixels each, and
+// their tile lists.
 class Tuner {
 public:
     Tuner(const cl::Device& device, const Scene& scene, int width, int height,
@@ -60,7 +68,7 @@ public:
                 if (!timeFrame(c))
                     return false;
         for (const Candidate& c : candidates)
-            timings.push_back({c.shape, c.times.medianMilliseconds()});
+            timings.push_back({c.shape, c.times.percentileMilliseconds(0)}); // the fastest
         return true;
     }
 
@@ -83,7 +91,7 @@ private:
 
     bool timeFrame(Candidate& c)
     {
-        for (int retimed = 0; retimed <= kMaxRetimedFrames; ++retimed) {
+        while (c.retimed <= kMaxRetimedFrames) {
             const unsigned before = pausesSoFar();
             const Clock::time_point start = Clock::now();
             c.renderer->render(size_.first, size_.second, image_);
@@ -92,6 +100,7 @@ private:
                 c.times.add(took);
                 return true;
             }
+            ++c.retimed;
             ++result_.retimed_frames;
         }
         return false;
@@ -114,9 +123,9 @@ const LaunchTiming& choose(const std::vector<LaunchTiming>& timings, const Launc
 {
     const auto fastest = std::min_element(
         timings.begin(), timings.end(),
-        [](const LaunchTiming& a, const LaunchTiming& b) { return a.median_ms < b.median_ms; });
+        [](const LaunchTiming& a, const LaunchTiming& b) { return a.best_ms < b.best_ms; });
     for (const LaunchTiming& t : timings)
-        if (t.shape == preferred && t.median_ms <= fastest->median_ms * (1 + kTuningMargin))
+        if (t.shape == preferred && t.best_ms <= fastest->best_ms * (1 + kTuningMargin))
             return t;
     return *fastest;
 }
@@ -125,8 +134,11 @@ const LaunchTiming& choose(const std::vector<LaunchTiming>& timings, const Launc
 
 std::vector<GroupShape> groupCandidates(unsigned lanes)
 {
-    if (lanes > 1) // work-items of `lanes` pixels in a row: wider rows, two rows, squarer
-        return {{16, 1}, {32, 1}, {8, 2}, {4, 4}, kDriversGroup};
+    // Work-items of `lanes` pixels in a row: wider rows, two rows, squarer. Not the driver's
+    // choice: PoCL compiles its work-group function again for every new global size (about
+    // 150 ms), which a tuning at one size cannot see and a resizing window would pay at each.
+    if (lanes > 1)
+        return {{16, 1}, {32, 1}, {8, 2}, {4, 4}};
     return {{8, 8}, {16, 16}, {32, 4}, {32, 8}, {64, 4}, kDriversGroup};
 }
 
@@ -139,7 +151,7 @@ LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width,
     std::vector<LaunchShape> lane_shapes;
     for (const unsigned lanes : kLaneCandidates)
         lane_shapes.push_back({lanes, std::nullopt});
-    tuning.completed = tuner.time(lane_shapes, tuning.lane_timings);
+    tuning.completed = tuner.time(lane_shapes, tuning.lane_timings) && !tuning.lane_timings.empty();
     if (tuning.completed) {
         tuning.guess = startingLaneGuess(device, tuner.config().arithmetic);
         const LaunchShape lanes = choose(tuning.lane_timings, {tuning.guess, std::nullopt}).shape;
@@ -147,7 +159,8 @@ LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width,
             lanes}; // the default shape, timed again beside the rest
         for (const GroupShape group : groupCandidates(lanes.lanes))
             group_shapes.push_back({lanes.lanes, group});
-        tuning.completed = tuner.time(group_shapes, tuning.group_timings);
+        tuning.completed =
+            tuner.time(group_shapes, tuning.group_timings) && !tuning.group_timings.empty();
         if (tuning.completed) {
             tuning.chosen = choose(tuning.group_timings, lanes).shape;
             tuning.stored = LaunchCache(options.cache_folder)

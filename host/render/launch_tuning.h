@@ -29,8 +29,8 @@ inline constexpr int kMaxRetimedFrames = 200;
 using TuningPauses = std::function<unsigned()>;
 
 struct LaunchTiming {
-    LaunchShape shape; // shape.group: none for the renderer's default
-    double median_ms = 0;
+    LaunchShape shape;  // shape.group: none for the renderer's default
+    double best_ms = 0; // the fastest of its kTuningFrames frames
 };
 
 struct LaunchTuning {
@@ -38,7 +38,8 @@ struct LaunchTuning {
     std::vector<LaunchTiming> group_timings; // at the chosen lanes, the default shape first
     unsigned guess = 0;                      // startingLaneGuess()
     LaunchShape chosen;                      // the defaults unless beaten by kTuningMargin
-    bool completed = false; // false: gave up after kMaxRetimedFrames (chosen, stored unset)
+    bool completed = false; // false: gave up after kMaxRetimedFrames, or nothing ran
+                            // (chosen, stored unset)
     bool stored = false;    // kept in the launch cache
     int retimed_frames = 0; // frames timed again after a pause
     double seconds = 0;     // the whole tuning: builds (or cache loads) and frames
