@@ -10,6 +10,7 @@
 #include "host/image/image.h"
 #include "host/opencl/device.h"
 #include "host/render/frame_timer.h"
+#include "host/render/launch_cache.h"
 #include "viewer/background_tuning.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
@@ -67,7 +68,7 @@ public:
         step(); // the first frame, before any event
         startTuningIfWanted();
         while (!window_.shouldClose()) {
-            if (tuning_)
+            if (tuning_ || remaking_.valid())
                 glfwWaitEventsTimeout(kTuningPollSeconds);
             else
                 glfwWaitEvents();
@@ -103,37 +104,61 @@ private:
         }
     }
 
-    // Resumes the tuning when the window is idle; once it has ended, launches as it chose
-    // (not in the middle of a drag).
+    // Resumes the tuning when the window is idle; once it has ended, launches as it chose:
+    // the renderer is made again on a worker thread, as at the start, and taken outside a
+    // drag.
     void tendTuning()
     {
         if (tuning_)
             if (const std::optional<ProcessExit> exit = tuning_->tend(last_frame_at_)) {
                 tuning_.reset();
-                switch_due_ = exit->status == 0;
+                if (exit->status == 0)
+                    remakeIfTunedDifferently();
             }
-        if (switch_due_ && !input_.drag.dragging()) {
-            switch_due_ = false;
-            switchToTunedLaunch();
+        if (remaking_.valid() && !input_.drag.dragging() &&
+            remaking_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+            takeRemadeRenderer();
+    }
+
+    void remakeIfTunedDifferently()
+    {
+        const Renderer& now = renderer_->renderer();
+        const std::optional<LaunchShape> tuned =
+            LaunchCache(now.cacheFolder()).shape(LaunchCache::keyFor(now.device(), now.config()));
+        if (!tuned || (tuned->lanes == now.config().lanes && tuned->group == now.groupShape())) {
+            log_ << "raycaster: keeping " << describeLaunch(now) << std::endl;
+            return;
+        }
+        const Size size = image_.width > 0 ? Size{image_.width, image_.height} : Size{};
+        remaking_ = std::async(std::launch::async, [this, size] {
+            std::unique_ptr<FittedRenderer> remade = remake_(); // lanes 0: the launch cache's
+            if (!size.empty()) {
+                Image warm_up; // its first launch at this size compiles on some drivers
+                remade->render(size, warm_up);
+            }
+            return remade;
+        });
+    }
+
+    void takeRemadeRenderer()
+    {
+        try {
+            std::unique_ptr<FittedRenderer> remade = remaking_.get();
+            remade->setFirstSphereMaterial(input_.drag.values());
+            renderer_ = std::move(remade);
+            stale_ = true; // the next frame is the new renderer's, whole
+            log_ << "raycaster: now launching " << describeLaunch(renderer_->renderer())
+                 << " (measured in the background)" << std::endl;
+        } catch (const std::exception& e) { // the window works on as it was
+            log_ << "raycaster: keeping " << describeLaunch(renderer_->renderer())
+                 << ": the tuned renderer failed: " << e.what() << std::endl;
         }
     }
 
-    void switchToTunedLaunch()
+    static std::string describeLaunch(const Renderer& r)
     {
-        std::unique_ptr<FittedRenderer> tuned = remake_(); // lanes 0: the launch cache's
-        const Renderer& next = tuned->renderer();
-        const Renderer& now = renderer_->renderer();
-        const std::string launch = std::to_string(next.config().lanes) + " lanes, work-group " +
-                                   (next.groupShape() ? describe(*next.groupShape()) : "default");
-        if (next.config().lanes == now.config().lanes && next.groupShape() == now.groupShape()) {
-            log_ << "raycaster: keeping " << launch << std::endl;
-            return;
-        }
-        tuned->setFirstSphereMaterial(input_.drag.values());
-        renderer_ = std::move(tuned);
-        stale_ = true; // the next frame is the new renderer's, whole
-        log_ << "raycaster: now launching " << launch << " (measured in the background)"
-             << std::endl;
+        return std::to_string(r.config().lanes) + " lanes, work-group " +
+               (r.groupShape() ? describe(*r.groupShape()) : "default");
     }
 
     void takeMaterialChange()
@@ -243,7 +268,8 @@ private:
     FrameTimes drag_kernels_, drag_uploads_; // the two parts of each drag frame
     std::optional<BackgroundTuning> tuning_; // while one runs
     Clock::time_point last_frame_at_;        // when the last frame was on its way to the screen
-    bool switch_due_ = false;                // a tuning has ended, its choice not taken yet
+    // the renderer made again after a tuning, until taken (its destructor waits for it)
+    std::future<std::unique_ptr<FittedRenderer>> remaking_;
 };
 
 } // namespace
