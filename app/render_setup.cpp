@@ -50,7 +50,9 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
         log << " " << describeGroup(t.shape.group) << " " << t.best_ms << " ms;";
     if (tuning.retimed_frames > 0)
         log << " " << tuning.retimed_frames << " frame(s) timed again after a pause;";
-    if (!tuning.completed)
+    if (tuning.nothing_ran)
+        log << " given up: no candidate built and ran";
+    else if (!tuning.completed)
         log << " given up: paused too often";
     else
         log << " chosen " << tuning.chosen.lanes << " lanes, group "

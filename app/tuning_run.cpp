@@ -12,9 +12,12 @@ void runTuneOnly(const CommandLine& options, std::ostream& log)
     const RenderSetup setup = renderSetupFor(options);
     const RenderDevice device =
         renderDeviceFor(options, setup, log, [&continues] { return continues.count(); });
+    if (device.tuning->nothing_ran)
+        throw RuntimeFailure("launch tuning found no candidate that builds and runs here");
     if (!device.tuning->completed)
-        throw RuntimeFailure("launch tuning gave up: paused more than " +
-                             std::to_string(kMaxRetimedFrames) + " times in one frame");
+        throw RuntimeFailure("launch tuning gave up: one candidate's frames were paused more "
+                             "than " +
+                             std::to_string(kMaxRetimedFrames) + " times");
     if (!device.tuning->stored)
         throw RuntimeFailure("the launch tuning's choice could not be kept: no usable cache "
                              "folder (see the note above)");

@@ -10,8 +10,8 @@
 namespace rc {
 
 // Logs the device and the tuning's timings. A stop and continue (SIGSTOP, SIGCONT) makes it
-// time the frame it was timing again. Throws RuntimeFailure where it gave up, paused too
-// often, or where the choice could not be kept.
+// time the frame it was timing again. Throws RuntimeFailure where it gave up (paused too
+// often, or no candidate built and ran) or where the choice could not be kept.
 void runTuneOnly(const CommandLine& options, std::ostream& log);
 
 } // namespace rc

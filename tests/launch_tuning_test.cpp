@@ -153,6 +153,26 @@ TEST(LaunchTuning, FramesTimedAcrossAPauseAreTimedAgain)
     fs::remove_all(folder);
 }
 
+// A candidate that cannot run is left out rather than ending the tuning; where none can,
+// the tuning says so and keeps nothing. (Tile lists allowed one entry cannot hold AS4's.)
+TEST(LaunchTuning, CandidatesThatCannotRunAreLeftOut)
+{
+    RC_REQUIRE_DEVICE(device);
+    const fs::path folder = test::freshTestFolder("launch-tuning-none-run");
+    RendererOptions options;
+    options.cache_folder = folder;
+    options.tiles = TileMode::Always;
+    options.max_tile_entries = 1;
+    LaunchTuning tuning;
+    ASSERT_NO_THROW(tuning = tuneLaunch(device, as4Scene(), 16, 16, options));
+    EXPECT_TRUE(tuning.nothing_ran);
+    EXPECT_FALSE(tuning.completed);
+    EXPECT_FALSE(tuning.stored);
+    EXPECT_TRUE(tuning.lane_timings.empty());
+    EXPECT_FALSE(fs::exists(folder / "launch"));
+    fs::remove_all(folder);
+}
+
 // Explicit vector lanes give the default's pixels exactly. Scalar work-items (lanes 1) are
 // vectorised across the group by Intel's runtime and rusticl, differently for each shape,
 // and their rounding differs with it (up to 1/255 at a few pixels, as between lane counts):

@@ -80,13 +80,19 @@ private:
         RendererOptions options = options_;
         options.lanes = shape.lanes;
         options.group = shape.group;
-        auto renderer = std::make_unique<Renderer>(device_, scene_, options);
-        config_ = renderer->config();
-        renderer->render(size_.first, size_.second,
-                         image_); // the first launch compiles on some drivers
-        if (shape.group && renderer->launchedGroup() != *shape.group)
+        try {
+            auto renderer = std::make_unique<Renderer>(device_, scene_, options);
+            config_ = renderer->config();
+            // the first launch compiles on some drivers
+            renderer->render(size_.first, size_.second, image_);
+            if (shape.group && renderer->launchedGroup() != *shape.group)
+                return nullptr;
+            return renderer;
+        } catch (const cl::Error&) { // this count or shape only (out of resources, say)
             return nullptr;
-        return renderer;
+        } catch (const RuntimeFailure&) { // its program did not build
+            return nullptr;
+        }
     }
 
     bool timeFrame(Candidate& c)
@@ -151,7 +157,9 @@ LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width,
     std::vector<LaunchShape> lane_shapes;
     for (const unsigned lanes : kLaneCandidates)
         lane_shapes.push_back({lanes, std::nullopt});
-    tuning.completed = tuner.time(lane_shapes, tuning.lane_timings) && !tuning.lane_timings.empty();
+    const bool lanes_timed = tuner.time(lane_shapes, tuning.lane_timings);
+    tuning.nothing_ran = lanes_timed && tuning.lane_timings.empty();
+    tuning.completed = lanes_timed && !tuning.nothing_ran;
     if (tuning.completed) {
         tuning.guess = startingLaneGuess(device, tuner.config().arithmetic);
         const LaunchShape lanes = choose(tuning.lane_timings, {tuning.guess, std::nullopt}).shape;
@@ -159,8 +167,9 @@ LaunchTuning tuneLaunch(const cl::Device& device, const Scene& scene, int width,
             lanes}; // the default shape, timed again beside the rest
         for (const GroupShape group : groupCandidates(lanes.lanes))
             group_shapes.push_back({lanes.lanes, group});
-        tuning.completed =
-            tuner.time(group_shapes, tuning.group_timings) && !tuning.group_timings.empty();
+        const bool groups_timed = tuner.time(group_shapes, tuning.group_timings);
+        tuning.nothing_ran = groups_timed && tuning.group_timings.empty();
+        tuning.completed = groups_timed && !tuning.nothing_ran;
         if (tuning.completed) {
             tuning.chosen = choose(tuning.group_timings, lanes).shape;
             tuning.stored = LaunchCache(options.cache_folder)

@@ -38,11 +38,12 @@ struct LaunchTuning {
     std::vector<LaunchTiming> group_timings; // at the chosen lanes, the default shape first
     unsigned guess = 0;                      // startingLaneGuess()
     LaunchShape chosen;                      // the defaults unless beaten by kTuningMargin
-    bool completed = false; // false: gave up after kMaxRetimedFrames, or nothing ran
-                            // (chosen, stored unset)
-    bool stored = false;    // kept in the launch cache
-    int retimed_frames = 0; // frames timed again after a pause
-    double seconds = 0;     // the whole tuning: builds (or cache loads) and frames
+    bool completed = false;   // false: chosen and stored unset, for one of these reasons:
+    bool nothing_ran = false; // no candidate of a stage built and ran, or else it gave up
+                              // after kMaxRetimedFrames
+    bool stored = false;      // kept in the launch cache
+    int retimed_frames = 0;   // frames timed again after a pause
+    double seconds = 0;       // the whole tuning: builds (or cache loads) and frames
 };
 
 // The shapes tried at `lanes` besides the default, before the device's limits.
