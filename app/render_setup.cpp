@@ -34,11 +34,6 @@ RenderSetup renderSetupFor(const CommandLine& options)
 
 namespace {
 
-std::string describeGroup(const std::optional<GroupShape>& group)
-{
-    return group ? describe(*group) : "default";
-}
-
 void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& log)
 {
     log << "raycaster: launch tuning:" << std::fixed << std::setprecision(2);
@@ -47,7 +42,7 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
     if (!tuning.group_timings.empty())
         log << " groups at " << tuning.group_timings.front().shape.lanes << " lanes:";
     for (const LaunchTiming& t : tuning.group_timings)
-        log << " " << describeGroup(t.shape.group) << " " << t.best_ms << " ms;";
+        log << " " << describe(t.shape.group) << " " << t.best_ms << " ms;";
     if (tuning.retimed_frames > 0)
         log << " " << tuning.retimed_frames << " frame(s) timed again after a pause;";
     if (tuning.nothing_ran)
@@ -56,7 +51,7 @@ void logTuning(const LaunchTuning& tuning, unsigned asked_lanes, std::ostream& l
         log << " given up: paused too often";
     else
         log << " chosen " << tuning.chosen.lanes << " lanes, group "
-            << describeGroup(tuning.chosen.group) << " (guess " << tuning.guess << " lanes)";
+            << describe(tuning.chosen.group) << " (guess " << tuning.guess << " lanes)";
     log << ", in " << tuning.seconds << " s"
         << (tuning.completed && !tuning.stored ? " (not kept: no usable cache folder)" : "")
         << (asked_lanes ? "; --lanes " + std::to_string(asked_lanes) + " overrides it" : "")

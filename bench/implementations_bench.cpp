@@ -66,7 +66,7 @@ void tune(benchmark::State& state, const cl::Device& device, FrameSize size)
     }
     std::filesystem::remove_all(folder);
     state.counters["lanes"] = chosen.lanes;
-    state.SetLabel("group " + (chosen.group ? describe(*chosen.group) : std::string("default")));
+    state.SetLabel("group " + describe(chosen.group));
 }
 
 // The renderer that launches as a tuning at `size` chose: made once, on first use.
@@ -110,8 +110,7 @@ void tunedFrame(benchmark::State& state, const std::shared_ptr<TunedRenderer>& t
         benchmark::DoNotOptimize(image.rgba.data());
     }
     state.counters["lanes"] = renderer.config().lanes;
-    const auto& group = tuned->chosen().group;
-    state.SetLabel("group " + (group ? describe(*group) : std::string("default")));
+    state.SetLabel("group " + describe(tuned->chosen().group));
 }
 
 void registerDevice(const cl::Device& device, const std::string& implementation)

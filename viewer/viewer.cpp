@@ -157,8 +157,7 @@ private:
 
     static std::string describeLaunch(const Renderer& r)
     {
-        return std::to_string(r.config().lanes) + " lanes, work-group " +
-               (r.groupShape() ? describe(*r.groupShape()) : "default");
+        return std::to_string(r.config().lanes) + " lanes, work-group " + describe(r.groupShape());
     }
 
     void takeMaterialChange()

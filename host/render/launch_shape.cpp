@@ -8,4 +8,9 @@ std::string describe(GroupShape shape)
                             : std::to_string(shape.width) + "x" + std::to_string(shape.height);
 }
 
+std::string describe(const std::optional<GroupShape>& group)
+{
+    return group ? describe(*group) : "default";
+}
+
 } // namespace rc

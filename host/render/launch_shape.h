@@ -22,6 +22,8 @@ inline constexpr GroupShape kDriversGroup{};
 
 // "8x1", or "driver" for the driver's choice.
 std::string describe(GroupShape shape);
+// describe(*group), or "default" for the renderer's default shape.
+std::string describe(const std::optional<GroupShape>& group);
 
 struct LaunchShape {
     unsigned lanes = 0;
