@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <thread>
 
@@ -203,25 +202,25 @@ constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
 constexpr std::size_t kEntriesPerSharedCount = 1 << 16;
 constexpr std::size_t kSpheresPerSharedCount = 256;
 
-// Finds the tiles of order[begin, end), in that order, adding to `total`; stops early
+// Finds the tiles of spheres [begin, end), in index order, adding to `total`; stops early
 // once `total` passes `max_entries` (the caller then refuses the scene).
 std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& grid,
-                                      const std::vector<SphereBound>& bounds,
-                                      const std::uint32_t* begin, const std::uint32_t* end,
-                                      std::size_t max_entries, std::atomic<std::size_t>& total)
+                                      const std::vector<SphereBound>& bounds, std::uint32_t begin,
+                                      std::uint32_t end, std::size_t max_entries,
+                                      std::atomic<std::size_t>& total)
 {
     std::vector<TouchedTile> out;
     std::vector<int> stack;
     std::size_t pending = 0; // entries not yet in `total`
     std::size_t spheres = 0;
-    for (const std::uint32_t* k = begin; k != end; ++k) {
-        const SphereBound& b = bounds[*k];
+    for (std::uint32_t k = begin; k != end; ++k) {
+        const SphereBound& b = bounds[k];
         if (b.everywhere) {
-            out.push_back({kEveryTile, *k});
+            out.push_back({kEveryTile, k});
             pending += grid.tileCount();
         } else {
             forEachTouchedTile(tree, b, stack, [&](std::size_t t) {
-                out.push_back({std::uint32_t(t), *k});
+                out.push_back({std::uint32_t(t), k});
                 ++pending;
             });
         }
@@ -235,21 +234,23 @@ std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& 
     return out;
 }
 
-// The spheres' touched tiles, in index order, found by one worker per slice of `order`.
-std::vector<std::vector<TouchedTile>> touchedTilesInParallel(
-    const TileConeTree& tree, const TileGrid& grid, const std::vector<SphereBound>& bounds,
-    const std::vector<std::uint32_t>& order, std::size_t max_entries, std::size_t& total)
+// The spheres' touched tiles, in index order, found by one worker per slice of the spheres.
+std::vector<std::vector<TouchedTile>> touchedTilesInParallel(const TileConeTree& tree,
+                                                             const TileGrid& grid,
+                                                             const std::vector<SphereBound>& bounds,
+                                                             std::size_t max_entries,
+                                                             std::size_t& total)
 {
+    const std::size_t count = bounds.size();
     const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t workers =
-        std::clamp<std::size_t>(order.size() / kSpheresPerWorker, 1, hardware);
+    const std::size_t workers = std::clamp<std::size_t>(count / kSpheresPerWorker, 1, hardware);
     std::vector<std::vector<TouchedTile>> slices(workers);
     std::atomic<std::size_t> shared_total{0};
     std::vector<std::thread> threads;
-    const std::size_t per = (order.size() + workers - 1) / workers;
+    const std::size_t per = (count + workers - 1) / workers;
     for (std::size_t w = 0; w < workers; ++w) {
-        const std::uint32_t* begin = order.data() + std::min(order.size(), w * per);
-        const std::uint32_t* end = order.data() + std::min(order.size(), (w + 1) * per);
+        const auto begin = std::uint32_t(std::min(count, w * per));
+        const auto end = std::uint32_t(std::min(count, (w + 1) * per));
         threads.emplace_back([&, w, begin, end] {
             slices[w] = touchedTiles(tree, grid, bounds, begin, end, max_entries, shared_total);
         });
@@ -352,11 +353,9 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
     bounds.reserve(scene.spheres.size());
     for (const Sphere& s : scene.spheres)
         bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
-    std::vector<std::uint32_t> order(bounds.size());
-    std::iota(order.begin(), order.end(), 0u);
 
     std::size_t total = 0;
-    const auto slices = touchedTilesInParallel(tree, grid, bounds, order, max_entries, total);
+    const auto slices = touchedTilesInParallel(tree, grid, bounds, max_entries, total);
     if (total > max_entries)
         refuseTooManyEntries(grid, max_entries);
 
