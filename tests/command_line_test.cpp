@@ -65,6 +65,20 @@ protected:
         return o;
     }
 
+    // The environment prefix that makes `cache` the program's cache folder.
+    static std::string cacheIn(const fs::path& cache)
+    {
+        return "XDG_CACHE_HOME='" + cache.string() + "'";
+    }
+
+    // One whose cache folder lies below a plain file, so it cannot be made. PoCL follows
+    // XDG_CACHE_HOME too: it gets a folder of its own.
+    std::string unusableCache() const
+    {
+        std::ofstream(folder_ / "file") << "x";
+        return cacheIn(folder_ / "file") + " POCL_CACHE_DIR='" + (folder_ / "pocl").string() + "'";
+    }
+
     std::vector<fs::path> workFiles() const
     {
         std::vector<fs::path> names;
@@ -179,23 +193,18 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
 TEST_F(RaycasterProgram, TuneOnlyKeepsTheShapeAndWritesNoImage)
 {
     const fs::path cache = folder_ / "cache";
-    const std::string env = "XDG_CACHE_HOME='" + cache.string() + "'";
+    const std::string env = cacheIn(cache);
     const Outcome tuned = run("--tune-only --headless --width 32 --height 24", env);
     ASSERT_EQ(tuned.status, 0) << tuned.err;
     EXPECT_NE(tuned.err.find("launch tuning:"), std::string::npos) << tuned.err;
     EXPECT_EQ(tuned.out, "");
-    EXPECT_TRUE(fs::is_empty(folder_ / "work")) << "an image was written";
+    EXPECT_TRUE(workFiles().empty()) << "an image was written";
     ASSERT_TRUE(fs::is_directory(cache / "raycaster" / "launch"));
     EXPECT_EQ(std::distance(fs::directory_iterator(cache / "raycaster" / "launch"), {}), 1);
     const Outcome after = run("--headless --width 32 --height 24 --output a.bmp", env);
     EXPECT_NE(after.err.find("(measured by --tune)"), std::string::npos) << after.err;
 
-    {
-        std::ofstream(folder_ / "file") << "x";
-    }
-    const Outcome unkept = run("--tune-only --headless --width 32 --height 24",
-                               "XDG_CACHE_HOME='" + (folder_ / "file").string() +
-                                   "' POCL_CACHE_DIR='" + (folder_ / "pocl").string() + "'");
+    const Outcome unkept = run("--tune-only --headless --width 32 --height 24", unusableCache());
     EXPECT_EQ(unkept.status, 1) << unkept.err;
     EXPECT_NE(unkept.err.find("could not be kept"), std::string::npos) << unkept.err;
 }
@@ -378,21 +387,15 @@ TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
 TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
 {
     const fs::path cache = folder_ / "cache";
-    const std::string env = "XDG_CACHE_HOME='" + cache.string() + "'";
+    const std::string env = cacheIn(cache);
     const Outcome first = run("--headless --width 8 --height 8 --output a.bmp", env);
     ASSERT_EQ(first.status, 0) << first.err;
     EXPECT_EQ(first.err.find("note: cache folder"), std::string::npos) << first.err;
     ASSERT_TRUE(fs::is_directory(cache / "raycaster" / "programs"));
     EXPECT_FALSE(fs::is_empty(cache / "raycaster" / "programs"));
 
-    {
-        std::ofstream(folder_ / "file") << "x";
-    }
+    const Outcome noted = run("--headless --width 8 --height 8 --output b.bmp", unusableCache());
     const std::string below_a_file = (folder_ / "file").string();
-    // PoCL follows XDG_CACHE_HOME too: give it a folder of its own.
-    const Outcome noted = run("--headless --width 8 --height 8 --output b.bmp",
-                              "XDG_CACHE_HOME='" + below_a_file + "' POCL_CACHE_DIR='" +
-                                  (folder_ / "pocl").string() + "'");
     EXPECT_EQ(noted.status, 0) << noted.err;
     const std::string note =
         "note: cache folder \"" + below_a_file + "/raycaster\" is not writable";
@@ -406,7 +409,7 @@ TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
 // says it launches with it, and --lanes still overrides it.
 TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
 {
-    const std::string env = "XDG_CACHE_HOME='" + (folder_ / "cache").string() + "'";
+    const std::string env = cacheIn(folder_ / "cache");
     const Outcome before = run("--headless --width 32 --height 24 --output a.bmp", env);
     ASSERT_EQ(before.status, 0) << before.err;
     EXPECT_NE(before.err.find("(a guess; --tune measures)"), std::string::npos) << before.err;
