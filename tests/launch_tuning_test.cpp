@@ -147,6 +147,7 @@ TEST(LaunchTuning, FramesTimedAcrossAPauseAreTimedAgain)
     const TuningPauses always = [&] { return ++calls; };
     const LaunchTuning given_up = tuneLaunch(device, as4Scene(), 16, 16, options, always);
     EXPECT_FALSE(given_up.completed);
+    EXPECT_FALSE(given_up.nothing_ran); // it ran, but was paused too often
     EXPECT_FALSE(given_up.stored);
     EXPECT_EQ(given_up.retimed_frames, kMaxRetimedFrames + 1);
     EXPECT_FALSE(fs::exists(folder / "launch"));
