@@ -91,30 +91,31 @@ bool mayTouch(const PackedCone& cone, const SphereBound& b)
 }
 
 // Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
-// Only nodes that passed are stacked: both children of a passing node are tested side by
-// side (they are adjacent in memory), a leaf is visited at once.
+// Only nodes that passed are stacked: both children of a node are tested when it is
+// taken, a leaf is visited at once. `stack` holds tree.walkStackSize() indices.
 template <class Visit>
-void forEachTouchedTile(const TileConeTree& tree, const SphereBound& b, std::vector<int>& stack,
+void forEachTouchedTile(TileConeTree& tree, const SphereBound& b, std::vector<std::uint32_t>& stack,
                         Visit visit)
 {
-    const auto& nodes = tree.packed();
-    if (!mayTouch(nodes.front(), b))
+    if (!mayTouch(tree.node(TileConeTree::kRoot).cone, b))
         return;
-    stack.assign(1, 0);
-    while (!stack.empty()) {
-        const PackedCone& n = nodes[std::size_t(stack.back())];
-        stack.pop_back();
-        if (n.first_child < 0) {
-            visit(std::size_t(n.tile));
+    std::uint32_t* const bottom = stack.data();
+    std::uint32_t* top = bottom;
+    *top++ = TileConeTree::kRoot;
+    while (top != bottom) {
+        const std::uint32_t index = *--top;
+        const TileConeNode& n = tree.node(index);
+        if (n.isLeaf()) {
+            visit(tree.grid().index(n.rect.x0, n.rect.y0));
             continue;
         }
-        const std::size_t first = std::size_t(n.first_child);
-        const bool second_passes = mayTouch(nodes[first + 1], b);
-        const bool first_passes = mayTouch(nodes[first], b);
+        const std::uint32_t first = tree.expand(index);
+        const bool second_passes = mayTouch(tree.node(first + 1).cone, b);
+        const bool first_passes = mayTouch(tree.node(first).cone, b);
         if (second_passes)
-            stack.push_back(int(first + 1));
+            *top++ = first + 1;
         if (first_passes)
-            stack.push_back(int(first));
+            *top++ = first;
     }
 }
 
@@ -204,13 +205,13 @@ constexpr std::size_t kSpheresPerSharedCount = 256;
 
 // Finds the tiles of spheres [begin, end), in index order, adding to `total`; stops early
 // once `total` passes `max_entries` (the caller then refuses the scene).
-std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& grid,
+std::vector<TouchedTile> touchedTiles(TileConeTree& tree, const TileGrid& grid,
                                       const std::vector<SphereBound>& bounds, std::uint32_t begin,
                                       std::uint32_t end, std::size_t max_entries,
                                       std::atomic<std::size_t>& total)
 {
     std::vector<TouchedTile> out;
-    std::vector<int> stack;
+    std::vector<std::uint32_t> stack(tree.walkStackSize());
     std::size_t pending = 0; // entries not yet in `total`
     std::size_t spheres = 0;
     for (std::uint32_t k = begin; k != end; ++k) {
@@ -235,7 +236,9 @@ std::vector<TouchedTile> touchedTiles(const TileConeTree& tree, const TileGrid& 
 }
 
 // The spheres' touched tiles, in index order, found by one worker per slice of the spheres.
-std::vector<std::vector<TouchedTile>> touchedTilesInParallel(const TileConeTree& tree,
+// A single worker computes only the cones its walks reach; several share every cone,
+// computed before they start.
+std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
                                                              const TileGrid& grid,
                                                              const std::vector<SphereBound>& bounds,
                                                              std::size_t max_entries,
@@ -246,6 +249,13 @@ std::vector<std::vector<TouchedTile>> touchedTilesInParallel(const TileConeTree&
     const std::size_t workers = std::clamp<std::size_t>(count / kSpheresPerWorker, 1, hardware);
     std::vector<std::vector<TouchedTile>> slices(workers);
     std::atomic<std::size_t> shared_total{0};
+    if (workers == 1) {
+        slices[0] =
+            touchedTiles(tree, grid, bounds, 0, std::uint32_t(count), max_entries, shared_total);
+        total = shared_total;
+        return slices;
+    }
+    tree.expandAll();
     std::vector<std::thread> threads;
     const std::size_t per = (count + workers - 1) / workers;
     for (std::size_t w = 0; w < workers; ++w) {
@@ -278,14 +288,14 @@ bool mayCover(const PackedCone& cone, const SphereBound& b)
 {
     if (b.everywhere)
         return true;
-    if (b.sin_radius <= cone.sin_half || cone.cos_half < 0)
+    if (b.sin_radius <= cone.sin_half || cone.isUnbounded())
         return false;
     const double cos_angle =
         cone.axis_x * b.direction.x + cone.axis_y * b.direction.y + cone.axis_z * b.direction.z;
     return cos_angle >= b.cos_radius * cone.cos_half + b.sin_radius * cone.sin_half;
 }
 
-// The farthest near hit t of sphere `s` over the rays of `cone`, with room for the
+// The farthest near hit t of sphere `s` over the rays of a tile's `cone`, with room for the
 // kernel's rounding, where every ray of the cone surely hits `s`; infinity where not.
 double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
                         const BinningTolerance& tol)
@@ -295,8 +305,8 @@ double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
     const double r = s.radius - positionSlack(s, eye, d, tol); // every ray meeting it meets s
     const double depth_slack = tol.depth_relative * (d + s.radius);
     const double infinity = std::numeric_limits<double>::infinity();
-    if (cone.first_child >= 0 || cone.cos_half < 0 || !(r > 0) || !std::isfinite(d))
-        return infinity; // not a leaf, or an unbounded cone
+    if (cone.isUnbounded() || !(r > 0) || !std::isfinite(d))
+        return infinity;
     if (d < r)
         return d + s.radius + depth_slack; // the eye inside: every ray leaves by the far side
     const Vec3 axis{cone.axis_x, cone.axis_y, cone.axis_z};
@@ -314,7 +324,9 @@ std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene
                               const std::vector<SphereBound>& bounds, const TileConeTree& tree,
                               const BinningTolerance& tol)
 {
-    const PackedCone& cone = tree.tileCone(t);
+    if (lists.listLength(t) == 0)
+        return 0;
+    const PackedCone cone = tree.tileCone(t);
     double bound = std::numeric_limits<double>::infinity();
     std::size_t reached = 0;
     for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k) {
@@ -348,7 +360,7 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
                      std::size_t max_entries, std::uint64_t estimate_above)
 {
     max_entries = std::min<std::size_t>(max_entries, std::numeric_limits<std::uint32_t>::max());
-    const TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
+    TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
     std::vector<SphereBound> bounds;
     bounds.reserve(scene.spheres.size());
     for (const Sphere& s : scene.spheres)

@@ -1,6 +1,7 @@
 #include "host/tiles/tile_cone_tree.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +13,7 @@ namespace {
 // nothing useful.
 constexpr double kMinimumAxisLength = 1e-9;
 constexpr double kRightAngle = std::numbers::pi / 2;
+constexpr PackedCone kUnboundedCone{0, 0, 0, -1, 0};
 
 Vec3 viewportPoint(const Camera& c, double u, double v)
 {
@@ -19,14 +21,21 @@ Vec3 viewportPoint(const Camera& c, double u, double v)
            u * ((1 - v) * c.lower_right + v * c.upper_right);
 }
 
+// A full binary tree over n leaves has 2n - 1 nodes.
+std::size_t nodesOver(std::size_t tiles)
+{
+    return 2 * tiles - 1;
+}
+
 } // namespace
 
 TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin)
     : grid_(grid), cos_margin_(std::cos(std::min(angular_margin, kRightAngle))),
-      sin_margin_(std::sin(std::min(angular_margin, kRightAngle)))
+      sin_margin_(std::sin(std::min(angular_margin, kRightAngle))),
+      corners_(new Vec3[std::size_t(grid.columns + 1) * std::size_t(grid.rows + 1)]),
+      nodes_(new TileConeNode[nodesOver(grid.tileCount())])
 {
     const int nx = grid.columns + 1, ny = grid.rows + 1;
-    corners_.resize(std::size_t(nx) * ny);
     for (int by = 0; by < ny; ++by)
         for (int bx = 0; bx < nx; ++bx) {
             const double u =
@@ -37,16 +46,55 @@ TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double an
             const double len = length(d);
             corners_[std::size_t(by) * nx + bx] = len > 0 ? (1 / len) * d : Vec3{};
         }
-    nodes_.reserve(2 * grid.tileCount());
-    nodes_.push_back(nodeOver(0, 0, grid.columns, grid.rows));
-    split(0);
-    packed_.reserve(nodes_.size());
-    leaf_of_tile_.resize(grid.tileCount());
-    for (std::size_t k = 0; k < nodes_.size(); ++k) {
-        packed_.push_back(pack(nodes_[k]));
-        if (packed_.back().tile >= 0)
-            leaf_of_tile_[std::size_t(packed_.back().tile)] = k;
-    }
+    nodes_[kRoot] = nodeOver({0, 0, grid.columns, grid.rows}, kRoot + 1);
+}
+
+TileConeNode TileConeTree::nodeOver(const TileRect& r, std::uint32_t children) const
+{
+    return {coneOver(r), r, children, false};
+}
+
+// The longer side (in tiles) cut in two, so the depth is about log2 of the tile count.
+void TileConeTree::makeChildren(TileConeNode& parent)
+{
+    const TileRect& r = parent.rect;
+    const int across = r.x1 - r.x0, up = r.y1 - r.y0;
+    const bool split_x = across >= up;
+    const int mid = split_x ? r.x0 + across / 2 : r.y0 + up / 2;
+    const TileRect first{r.x0, r.y0, split_x ? mid : r.x1, split_x ? r.y1 : mid};
+    const TileRect second{split_x ? mid : r.x0, split_x ? r.y0 : mid, r.x1, r.y1};
+    const std::uint32_t c = parent.children;
+    nodes_[c] = nodeOver(first, c + 2);
+    nodes_[c + 1] = nodeOver(second, c + 2 * std::uint32_t(first.tiles()));
+    parent.expanded = true;
+}
+
+void TileConeTree::expandAll()
+{
+    expandSubtree(kRoot);
+}
+
+void TileConeTree::expandSubtree(std::uint32_t index)
+{
+    if (nodes_[index].isLeaf())
+        return;
+    const std::uint32_t c = expand(index);
+    expandSubtree(c);
+    expandSubtree(c + 1);
+}
+
+std::size_t TileConeTree::walkStackSize() const
+{
+    // halving a side of n tiles leaves at most ceil(n / 2): ceil(log2 n) halvings each way
+    const auto halvings = [](int n) { return std::size_t(std::bit_width(unsigned(n - 1))); };
+    return halvings(grid_.columns) + halvings(grid_.rows) + 3;
+}
+
+PackedCone TileConeTree::tileCone(std::size_t index) const
+{
+    const int tx = int(index % std::size_t(grid_.columns));
+    const int ty = int(index / std::size_t(grid_.columns));
+    return coneOver({tx, ty, tx + 1, ty + 1});
 }
 
 Vec3 TileConeTree::cornerDirection(int bx, int by) const
@@ -54,73 +102,31 @@ Vec3 TileConeTree::cornerDirection(int bx, int by) const
     return corners_[std::size_t(by) * (grid_.columns + 1) + bx];
 }
 
-ViewCone TileConeTree::coneOver(int x0, int y0, int x1, int y1) const
+PackedCone TileConeTree::coneOver(const TileRect& r) const
 {
-    const Vec3 corners[] = {cornerDirection(x0, y0), cornerDirection(x1, y0),
-                            cornerDirection(x0, y1), cornerDirection(x1, y1)};
-    ViewCone cone;
+    const Vec3 corners[] = {cornerDirection(r.x0, r.y0), cornerDirection(r.x1, r.y0),
+                            cornerDirection(r.x0, r.y1), cornerDirection(r.x1, r.y1)};
     Vec3 sum;
     for (const Vec3& c : corners) {
-        if (dot(c, c) == 0) { // a corner ray through the eye itself
-            cone.unbounded = true;
-            return cone;
-        }
+        if (dot(c, c) == 0) // a corner ray through the eye itself
+            return kUnboundedCone;
         sum = sum + c;
     }
     const double sum_length = length(sum);
-    if (sum_length < kMinimumAxisLength) {
-        cone.unbounded = true;
-        return cone;
-    }
-    cone.axis = (1 / sum_length) * sum;
+    if (sum_length < kMinimumAxisLength)
+        return kUnboundedCone;
+    const Vec3 axis = (1 / sum_length) * sum;
     double min_cos = 1;
     for (const Vec3& c : corners)
-        min_cos = std::min(min_cos, dot(cone.axis, c));
+        min_cos = std::min(min_cos, dot(axis, c));
     // widen by the margin: cos and sin of (half-angle + margin), without trigonometry
     const double cos_half = std::clamp(min_cos, -1.0, 1.0);
     const double sin_half = std::sqrt(1 - cos_half * cos_half);
-    cone.cos_half = cos_half * cos_margin_ - sin_half * sin_margin_;
-    cone.sin_half = sin_half * cos_margin_ + cos_half * sin_margin_;
-    if (cone.cos_half <= 0) // 90 degrees or more: not a convex cone
-        cone.unbounded = true;
-    return cone;
-}
-
-PackedCone TileConeTree::pack(const TileConeNode& n) const
-{
-    const int tile = n.isLeaf() ? int(grid_.index(n.tile_x0, n.tile_y0)) : -1;
-    if (n.cone.unbounded)
-        return {0, 0, 0, -1, 0, n.first_child, tile};
-    const ViewCone& c = n.cone;
-    return {c.axis.x, c.axis.y, c.axis.z, c.cos_half, c.sin_half, n.first_child, tile};
-}
-
-TileConeNode TileConeTree::nodeOver(int x0, int y0, int x1, int y1) const
-{
-    return {coneOver(x0, y0, x1, y1), x0, y0, x1, y1, -1};
-}
-
-// Splits the longer side (in tiles) in half until single tiles remain. Depth is about
-// log2 of the tile count.
-void TileConeTree::split(int index)
-{
-    const TileConeNode n = nodes_[index];
-    const int across = n.tile_x1 - n.tile_x0, up = n.tile_y1 - n.tile_y0;
-    if (across == 1 && up == 1)
-        return;
-    const int first = int(nodes_.size());
-    if (across >= up) {
-        const int mid = n.tile_x0 + across / 2;
-        nodes_.push_back(nodeOver(n.tile_x0, n.tile_y0, mid, n.tile_y1));
-        nodes_.push_back(nodeOver(mid, n.tile_y0, n.tile_x1, n.tile_y1));
-    } else {
-        const int mid = n.tile_y0 + up / 2;
-        nodes_.push_back(nodeOver(n.tile_x0, n.tile_y0, n.tile_x1, mid));
-        nodes_.push_back(nodeOver(n.tile_x0, mid, n.tile_x1, n.tile_y1));
-    }
-    nodes_[index].first_child = first;
-    split(first);
-    split(first + 1);
+    const double widened_cos = cos_half * cos_margin_ - sin_half * sin_margin_;
+    const double widened_sin = sin_half * cos_margin_ + cos_half * sin_margin_;
+    if (widened_cos <= 0) // 90 degrees or more: not a convex cone
+        return kUnboundedCone;
+    return {axis.x, axis.y, axis.z, widened_cos, widened_sin};
 }
 
 } // namespace rc

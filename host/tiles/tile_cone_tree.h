@@ -8,62 +8,93 @@
 // direction whose half-angle reaches every corner contains them all while the half-angle
 // stays below 90 degrees (such a cone is convex). Rectangles are bounded by pixel edges,
 // not centres, so the cone holds every pixel centre's ray with room to spare.
+//
+// A node halves its rectangle's longer side. The tree grows as walks reach it: a node's
+// two children are made (rectangles and cones) the first time a walk expands it, so a
+// scene whose spheres all lie in a few tiles (the depth stack) makes a few dozen nodes,
+// not two per tile of the grid. Where each node lives is fixed by the grid alone: its two
+// children side by side, so a walk finds both cones in neighbouring memory, then the
+// first child's descendants (2n - 2 nodes over its n tiles), then the second's.
 #pragma once
 
 #include "host/scene/scene.h"
 #include "host/scene/vec3.h"
 #include "host/tiles/tile_grid.h"
 
-#include <vector>
+#include <cstdint>
+#include <memory>
 
 namespace rc {
 
-struct ViewCone {
-    Vec3 axis;           // unit
-    double cos_half = 1; // of the half-angle, margin included
-    double sin_half = 0;
-    bool unbounded = false; // no convex cone holds these rays: everything may be seen
+// Tiles [x0, x1) x [y0, y1).
+struct TileRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+    int tiles() const { return (x1 - x0) * (y1 - y0); }
+    bool isSingleTile() const { return x1 - x0 == 1 && y1 - y0 == 1; }
 };
 
-struct TileConeNode {
-    ViewCone cone;
-    int tile_x0 = 0, tile_y0 = 0, tile_x1 = 0, tile_y1 = 0; // tiles [x0, x1) x [y0, y1)
-    int first_child = -1; // children are first_child and first_child + 1; -1 for a leaf
-
-    bool isLeaf() const { return first_child < 0; }
-};
-
-// What the traversal reads of a node, packed small (48 bytes) for the cache. An unbounded
-// cone is stored as one every sphere passes: axis 0, cos_half -1, sin_half 0.
+// What a walk tests of a node. An unbounded cone, one that no convex cone holds
+// (everything may be seen), is one every sphere passes: axis 0, cos_half -1, sin_half 0.
 struct PackedCone {
-    double axis_x, axis_y, axis_z, cos_half, sin_half;
-    int first_child; // -1 for a leaf
-    int tile;        // a leaf's tile index (row-major), else -1
+    double axis_x, axis_y, axis_z; // unit, or 0 where unbounded
+    double cos_half, sin_half;     // of the half-angle, margin included
+
+    bool isUnbounded() const { return cos_half < 0; }
+};
+
+// A node: 64 bytes, one cache line.
+struct TileConeNode {
+    PackedCone cone;
+    TileRect rect;
+    std::uint32_t children; // where its two children are (or will be made)
+    bool expanded;          // whether they have been
+
+    bool isLeaf() const { return rect.isSingleTile(); }
 };
 
 class TileConeTree {
 public:
+    static constexpr std::uint32_t kRoot = 0;
+
     // `angular_margin` (radians) widens every cone, for the kernel's own rounding of its
-    // rays.
+    // rays. Computes the unit ray directions at the tiles' corners and the root's cone.
     TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin);
 
-    const std::vector<PackedCone>& packed() const { return packed_; }
-    // The leaf cone of tile `index` (row-major).
-    const PackedCone& tileCone(std::size_t index) const { return packed_[leaf_of_tile_[index]]; }
+    const TileConeNode& node(std::uint32_t index) const { return nodes_[index]; }
+
+    // The index of node `index`'s first child (the second is the next), making both on
+    // first use. Not safe to call from several threads at once, unless expandAll() has
+    // run (every node is then only read).
+    std::uint32_t expand(std::uint32_t index)
+    {
+        TileConeNode& n = nodes_[index];
+        if (!n.expanded)
+            makeChildren(n);
+        return n.children;
+    }
+    void expandAll();
+
+    // Enough room for a depth-first walk's pending nodes, and two more: the levels below
+    // the root (each leaves at most one sibling waiting) plus the node being expanded.
+    std::size_t walkStackSize() const;
+
+    // The cone of a single tile (row-major index), computed as its leaf's would be.
+    PackedCone tileCone(std::size_t index) const;
+    const TileGrid& grid() const { return grid_; }
 
 private:
-    TileConeNode nodeOver(int x0, int y0, int x1, int y1) const;
-    PackedCone pack(const TileConeNode& n) const;
-    void split(int index);
-    ViewCone coneOver(int x0, int y0, int x1, int y1) const;
+    void makeChildren(TileConeNode& parent);
+    void expandSubtree(std::uint32_t index);
+    TileConeNode nodeOver(const TileRect& r, std::uint32_t children) const;
+    PackedCone coneOver(const TileRect& r) const;
     Vec3 cornerDirection(int boundary_x, int boundary_y) const;
 
     TileGrid grid_;
-    double cos_margin_, sin_margin_; // of the angular margin
-    std::vector<Vec3> corners_;      // unit ray directions at tile-edge grid points
-    std::vector<TileConeNode> nodes_;
-    std::vector<PackedCone> packed_;
-    std::vector<std::size_t> leaf_of_tile_;
+    double cos_margin_, sin_margin_;  // of the angular margin
+    std::unique_ptr<Vec3[]> corners_; // unit ray directions at tile-edge grid points
+    // Room for every node, left uninitialised (its pages untouched) until made.
+    std::unique_ptr<TileConeNode[]> nodes_;
 };
 
 } // namespace rc

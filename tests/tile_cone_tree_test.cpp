@@ -1,0 +1,118 @@
+// The cone tree's shape, which is not stored but derived from the grid: expanded whole, its
+// nodes fill their slots exactly once, each node's children split it in two, its leaves are
+// every tile once, and a leaf's cone is the one tileCone gives. A walk's depth fits the
+// stack room it asks for.
+#include "host/tiles/tile_binning.h"
+#include "host/tiles/tile_cone_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace rc {
+namespace {
+
+struct Shape {
+    std::size_t nodes = 0, leaves = 0, deepest = 0;
+};
+
+// Walks the whole expanded tree from `index`, checking each node against its parent's
+// rectangle, and counts what it finds in `seen` (slot) and `tiles` (leaf tile).
+void walk(const TileConeTree& tree, std::uint32_t index, std::size_t depth, std::vector<int>& seen,
+          std::vector<int>& tiles, Shape& shape)
+{
+    ASSERT_LT(index, seen.size());
+    ++seen[index];
+    ++shape.nodes;
+    shape.deepest = std::max(shape.deepest, depth);
+    const TileConeNode& n = tree.node(index);
+    if (n.isLeaf()) {
+        ++shape.leaves;
+        ++tiles[tree.grid().index(n.rect.x0, n.rect.y0)];
+        return;
+    }
+    ASSERT_TRUE(n.expanded);
+    const TileRect& a = tree.node(n.children).rect;
+    const TileRect& b = tree.node(n.children + 1).rect;
+    EXPECT_EQ(a.tiles() + b.tiles(), n.rect.tiles());
+    EXPECT_GT(a.tiles(), 0);
+    EXPECT_GT(b.tiles(), 0);
+    const bool split_x = a.x1 == b.x0 && a.y0 == b.y0 && a.y1 == b.y1;
+    const bool split_y = a.y1 == b.y0 && a.x0 == b.x0 && a.x1 == b.x1;
+    EXPECT_TRUE(split_x || split_y);
+    EXPECT_EQ(a.x0, n.rect.x0);
+    EXPECT_EQ(a.y0, n.rect.y0);
+    EXPECT_EQ(b.x1, n.rect.x1);
+    EXPECT_EQ(b.y1, n.rect.y1);
+    walk(tree, n.children, depth + 1, seen, tiles, shape);
+    walk(tree, n.children + 1, depth + 1, seen, tiles, shape);
+}
+
+class TileConeTreeShape : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(TileConeTreeShape, FillsEverySlotOnceAndEveryTileOnce)
+{
+    const auto [width, height] = GetParam();
+    const Scene scene = as4Scene();
+    const TileGrid grid(width, height, TileSize{});
+    TileConeTree tree(scene.camera, grid,
+                      rayAngularMargin(scene.camera, binningToleranceFor(KernelArithmetic::Float)));
+    tree.expandAll();
+    const std::size_t tiles = grid.tileCount();
+    std::vector<int> seen(2 * tiles - 1, 0), tile_hits(tiles, 0);
+    Shape shape;
+    walk(tree, TileConeTree::kRoot, 0, seen, tile_hits, shape);
+    EXPECT_EQ(shape.nodes, 2 * tiles - 1);
+    EXPECT_EQ(shape.leaves, tiles);
+    for (std::size_t k = 0; k < seen.size(); ++k)
+        EXPECT_EQ(seen[k], 1) << "slot " << k;
+    for (std::size_t t = 0; t < tiles; ++t)
+        EXPECT_EQ(tile_hits[t], 1) << "tile " << t;
+    // a walk holds at most one waiting sibling per level, plus the node it expands
+    EXPECT_LE(shape.deepest + 2, tree.walkStackSize());
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, TileConeTreeShape,
+                         ::testing::Values(std::pair{1, 1}, std::pair{17, 5}, std::pair{512, 512},
+                                           std::pair{1920, 1080}, std::pair{16384, 16},
+                                           std::pair{48, 16384}, std::pair{100, 3000}));
+
+TEST(TileConeTree, LeafConesAreTheTilesOwn)
+{
+    const Scene scene = as4Scene();
+    const TileGrid grid(200, 120, TileSize{});
+    TileConeTree tree(scene.camera, grid, 1e-6);
+    tree.expandAll();
+    std::vector<std::uint32_t> pending{TileConeTree::kRoot};
+    while (!pending.empty()) {
+        const TileConeNode& n = tree.node(pending.back());
+        pending.pop_back();
+        if (!n.isLeaf()) {
+            pending.push_back(n.children);
+            pending.push_back(n.children + 1);
+            continue;
+        }
+        const PackedCone own = tree.tileCone(grid.index(n.rect.x0, n.rect.y0));
+        EXPECT_EQ(own.axis_x, n.cone.axis_x);
+        EXPECT_EQ(own.axis_y, n.cone.axis_y);
+        EXPECT_EQ(own.axis_z, n.cone.axis_z);
+        EXPECT_EQ(own.cos_half, n.cone.cos_half);
+        EXPECT_EQ(own.sin_half, n.cone.sin_half);
+    }
+}
+
+TEST(TileConeTree, ExpandsOnlyWhatIsAsked)
+{
+    const Scene scene = as4Scene();
+    TileConeTree tree(scene.camera, TileGrid(1920, 1080, TileSize{}), 1e-6);
+    EXPECT_FALSE(tree.node(TileConeTree::kRoot).expanded);
+    const std::uint32_t first = tree.expand(TileConeTree::kRoot);
+    EXPECT_EQ(first, 1u);
+    EXPECT_TRUE(tree.node(TileConeTree::kRoot).expanded);
+    EXPECT_FALSE(tree.node(first).expanded);
+    EXPECT_FALSE(tree.node(first + 1).expanded);
+    EXPECT_EQ(tree.expand(TileConeTree::kRoot), first); // a second call makes nothing new
+}
+
+} // namespace
+} // namespace rc
