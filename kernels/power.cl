@@ -7,6 +7,9 @@
  *           (truncation below s^11/11 < 3.5e-10, under float's rounding);
  *   exp2 y: y = n + f, n = rint(y), |f| <= 1/2, 2^f = e^(f ln 2) by its Taylor series to
  *           the 7th power (truncation below 6e-9), 2^n assembled in the exponent bits.
+ *           rint is y + 1.5 2^23 rounded to float, less 1.5 2^23: exact for |y| < 2^22,
+ *           ties to even like rint, and n's bits are then the sum's low mantissa bits.
+ *           PoCL's own rint is about ten vector instructions on AVX-512.
  * Both stay within a few float ulps, so the highlight keeps float's accuracy even at
  * ksp = 1e4 (k log2 x is what matters, and its relative error stays ~1e-7).
  * Fast mode uses them too (PoCL's native_exp2/native_log2 are no faster than the
@@ -25,11 +28,11 @@
 #define RC_MANTISSA_MASK 0x007fffff
 #define RC_EXP2_MIN (-126.0f) /* below: the result is under float's smallest normal */
 #define RC_EXP2_MAX 127.0f
+#define RC_ROUNDING_SHIFTER 12582912.0f /* 1.5 2^23: float's spacing there is 1 */
 
 #define as_vmask RC_CAT(as_, RC_VTYPE(int))
 #define as_vreal RC_CAT(as_, RC_VTYPE(float))
 #define to_vreal_from_mask RC_CAT(convert_, RC_VTYPE(float))
-#define to_vmask_from_real RC_CAT(convert_, RC_VTYPE(int))
 
 /* 1/d for d in [1 + sqrt(1/2), 1 + sqrt(2)] without a division (the slowest vector
  * instruction there is): the best line A - B d for 1/d on the interval in relative error
@@ -76,7 +79,8 @@ vreal poly_log2(vreal x)
 vreal poly_exp2(vreal y)
 {
     const vreal clamped = clamp(y, (vreal)(RC_EXP2_MIN), (vreal)(RC_EXP2_MAX));
-    const vreal n = rint(clamped);
+    const vreal shifted = clamped + RC_ROUNDING_SHIFTER;
+    const vreal n = shifted - RC_ROUNDING_SHIFTER; /* rint(clamped) */
     const vreal z = (clamped - n) * RC_LN2;
     const vreal series =
         1.0f +
@@ -84,7 +88,8 @@ vreal poly_exp2(vreal y)
              z * (1.0f / 2 +
                   z * (1.0f / 6 +
                        z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
-    const vreal scale = as_vreal((to_vmask_from_real(n) + RC_EXPONENT_BIAS) << RC_MANTISSA_BITS);
+    /* the shifter's own bits are shifted out: only n + bias, in [1, 254], is left */
+    const vreal scale = as_vreal((as_vmask(shifted) + RC_EXPONENT_BIAS) << RC_MANTISSA_BITS);
     return select(series * scale, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
 }
 
