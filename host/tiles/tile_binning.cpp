@@ -321,7 +321,7 @@ double coveringHitBound(const Sphere& s, Vec3 eye, const PackedCone& cone,
 // Entries of tile `t` a ray can reach: after a sphere that covers the whole tile has been
 // tested, every ray's hit lies before its bound, so entries starting beyond are skipped.
 std::size_t entriesBeforeExit(const TileLists& lists, std::size_t t, const Scene& scene,
-                              const std::vector<SphereBound>& bounds, const TileConeTree& tree,
+                              const std::vector<SphereBound>& bounds, TileConeTree& tree,
                               const BinningTolerance& tol)
 {
     if (lists.listLength(t) == 0)

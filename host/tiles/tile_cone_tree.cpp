@@ -21,6 +21,11 @@ Vec3 viewportPoint(const Camera& c, double u, double v)
            u * ((1 - v) * c.lower_right + v * c.upper_right);
 }
 
+std::size_t cornersOf(const TileGrid& grid)
+{
+    return std::size_t(grid.columns + 1) * std::size_t(grid.rows + 1);
+}
+
 // A full binary tree over n leaves has 2n - 1 nodes.
 std::size_t nodesOver(std::size_t tiles)
 {
@@ -30,26 +35,15 @@ std::size_t nodesOver(std::size_t tiles)
 } // namespace
 
 TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin)
-    : grid_(grid), cos_margin_(std::cos(std::min(angular_margin, kRightAngle))),
+    : camera_(camera), grid_(grid), cos_margin_(std::cos(std::min(angular_margin, kRightAngle))),
       sin_margin_(std::sin(std::min(angular_margin, kRightAngle))),
-      corners_(new Vec3[std::size_t(grid.columns + 1) * std::size_t(grid.rows + 1)]),
+      corners_(new Vec3[cornersOf(grid)]), corner_row_known_(std::size_t(grid.rows + 1), false),
       nodes_(new TileConeNode[nodesOver(grid.tileCount())])
 {
-    const int nx = grid.columns + 1, ny = grid.rows + 1;
-    for (int by = 0; by < ny; ++by)
-        for (int bx = 0; bx < nx; ++bx) {
-            const double u =
-                double(std::min(bx * grid.tile.width, grid.image_width)) / grid.image_width;
-            const double v =
-                double(std::min(by * grid.tile.height, grid.image_height)) / grid.image_height;
-            const Vec3 d = viewportPoint(camera, u, v) - camera.eye;
-            const double len = length(d);
-            corners_[std::size_t(by) * nx + bx] = len > 0 ? (1 / len) * d : Vec3{};
-        }
     nodes_[kRoot] = nodeOver({0, 0, grid.columns, grid.rows}, kRoot + 1);
 }
 
-TileConeNode TileConeTree::nodeOver(const TileRect& r, std::uint32_t children) const
+TileConeNode TileConeTree::nodeOver(const TileRect& r, std::uint32_t children)
 {
     return {coneOver(r), r, children, false};
 }
@@ -90,19 +84,39 @@ std::size_t TileConeTree::walkStackSize() const
     return halvings(grid_.columns) + halvings(grid_.rows) + 3;
 }
 
-PackedCone TileConeTree::tileCone(std::size_t index) const
+PackedCone TileConeTree::tileCone(std::size_t index)
 {
     const int tx = int(index % std::size_t(grid_.columns));
     const int ty = int(index / std::size_t(grid_.columns));
     return coneOver({tx, ty, tx + 1, ty + 1});
 }
 
-Vec3 TileConeTree::cornerDirection(int bx, int by) const
+Vec3 TileConeTree::cornerDirection(int bx, int by)
 {
-    return corners_[std::size_t(by) * (grid_.columns + 1) + bx];
+    if (!corner_row_known_[std::size_t(by)])
+        computeCornerRow(by);
+    return corners_[std::size_t(by) * std::size_t(grid_.columns + 1) + std::size_t(bx)];
 }
 
-PackedCone TileConeTree::coneOver(const TileRect& r) const
+// A whole row at once: a walk that needs one corner of a row soon needs its neighbours,
+// and a check per row costs less than one per corner.
+void TileConeTree::computeCornerRow(int by)
+{
+    const int nx = grid_.columns + 1;
+    const double v =
+        double(std::min(by * grid_.tile.height, grid_.image_height)) / grid_.image_height;
+    Vec3* const row = &corners_[std::size_t(by) * std::size_t(nx)];
+    for (int bx = 0; bx < nx; ++bx) {
+        const double u =
+            double(std::min(bx * grid_.tile.width, grid_.image_width)) / grid_.image_width;
+        const Vec3 d = viewportPoint(camera_, u, v) - camera_.eye;
+        const double len = length(d);
+        row[bx] = len > 0 ? (1 / len) * d : Vec3{};
+    }
+    corner_row_known_[std::size_t(by)] = true;
+}
+
+PackedCone TileConeTree::coneOver(const TileRect& r)
 {
     const Vec3 corners[] = {cornerDirection(r.x0, r.y0), cornerDirection(r.x1, r.y0),
                             cornerDirection(r.x0, r.y1), cornerDirection(r.x1, r.y1)};

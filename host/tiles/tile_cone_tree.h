@@ -12,9 +12,11 @@
 // A node halves its rectangle's longer side. The tree grows as walks reach it: a node's
 // two children are made (rectangles and cones) the first time a walk expands it, so a
 // scene whose spheres all lie in a few tiles (the depth stack) makes a few dozen nodes,
-// not two per tile of the grid. Where each node lives is fixed by the grid alone: its two
-// children side by side, so a walk finds both cones in neighbouring memory, then the
-// first child's descendants (2n - 2 nodes over its n tiles), then the second's.
+// not two per tile of the grid. The ray directions at the tiles' corners are likewise
+// computed a row at a time, when a cone first needs one. Where each node lives is fixed
+// by the grid alone: its two children side by side, so a walk finds both cones in
+// neighbouring memory, then the first child's descendants (2n - 2 nodes over its n
+// tiles), then the second's.
 #pragma once
 
 #include "host/scene/scene.h"
@@ -23,6 +25,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace rc {
 
@@ -58,7 +61,7 @@ public:
     static constexpr std::uint32_t kRoot = 0;
 
     // `angular_margin` (radians) widens every cone, for the kernel's own rounding of its
-    // rays. Computes the unit ray directions at the tiles' corners and the root's cone.
+    // rays. Computes the root's cone.
     TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin);
 
     const TileConeNode& node(std::uint32_t index) const { return nodes_[index]; }
@@ -80,19 +83,23 @@ public:
     std::size_t walkStackSize() const;
 
     // The cone of a single tile (row-major index), computed as its leaf's would be.
-    PackedCone tileCone(std::size_t index) const;
+    PackedCone tileCone(std::size_t index);
     const TileGrid& grid() const { return grid_; }
 
 private:
     void makeChildren(TileConeNode& parent);
     void expandSubtree(std::uint32_t index);
-    TileConeNode nodeOver(const TileRect& r, std::uint32_t children) const;
-    PackedCone coneOver(const TileRect& r) const;
-    Vec3 cornerDirection(int boundary_x, int boundary_y) const;
+    TileConeNode nodeOver(const TileRect& r, std::uint32_t children);
+    PackedCone coneOver(const TileRect& r);
+    Vec3 cornerDirection(int boundary_x, int boundary_y);
+    void computeCornerRow(int boundary_y);
 
+    Camera camera_;
     TileGrid grid_;
-    double cos_margin_, sin_margin_;  // of the angular margin
-    std::unique_ptr<Vec3[]> corners_; // unit ray directions at tile-edge grid points
+    double cos_margin_, sin_margin_; // of the angular margin
+    // Unit ray directions at tile-edge grid points, a row computed on first use.
+    std::unique_ptr<Vec3[]> corners_;
+    std::vector<bool> corner_row_known_;
     // Room for every node, left uninitialised (its pages untouched) until made.
     std::unique_ptr<TileConeNode[]> nodes_;
 };
