@@ -32,6 +32,7 @@
 
 #define as_vmask RC_CAT(as_, RC_VTYPE(int))
 #define as_vreal RC_CAT(as_, RC_VTYPE(float))
+#define as_vuint RC_CAT(as_, RC_VTYPE(uint))
 #define to_vreal_from_mask RC_CAT(convert_, RC_VTYPE(float))
 
 /* 1/d for d in [1 + sqrt(1/2), 1 + sqrt(2)] without a division (the slowest vector
@@ -88,8 +89,10 @@ vreal poly_exp2(vreal y)
              z * (1.0f / 2 +
                   z * (1.0f / 6 +
                        z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
-    /* the shifter's own bits are shifted out: only n + bias, in [1, 254], is left */
-    const vreal scale = as_vreal((as_vmask(shifted) + RC_EXPONENT_BIAS) << RC_MANTISSA_BITS);
+    /* the shifter's own bits are shifted out, leaving n + bias (in [1, 254]); unsigned, as
+     * a signed shift past the top bit is undefined */
+    const vreal scale =
+        as_vreal((as_vuint(shifted) + (uint)RC_EXPONENT_BIAS) << (uint)RC_MANTISSA_BITS);
     return select(series * scale, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
 }
 
