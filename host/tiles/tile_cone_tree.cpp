@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace rc {
@@ -37,8 +38,9 @@ std::size_t nodesOver(std::size_t tiles)
 TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double angular_margin)
     : camera_(camera), grid_(grid), cos_margin_(std::cos(std::min(angular_margin, kRightAngle))),
       sin_margin_(std::sin(std::min(angular_margin, kRightAngle))),
-      corners_(new Vec3[cornersOf(grid)]), corner_row_known_(std::size_t(grid.rows + 1), false),
-      nodes_(new TileConeNode[nodesOver(grid.tileCount())])
+      corners_(uninitialisedArray<Vec3>(cornersOf(grid))),
+      corner_row_known_(std::size_t(grid.rows + 1), false),
+      nodes_(uninitialisedArray<TileConeNode>(nodesOver(grid.tileCount())))
 {
     nodes_[kRoot] = nodeOver({0, 0, grid.columns, grid.rows}, kRoot + 1);
 }
@@ -65,6 +67,11 @@ void TileConeTree::makeChildren(TileConeNode& parent)
 
 void TileConeTree::expandAll()
 {
+    // Every node will be written: touching them in order first lets the pages come in
+    // as the kernel likes them (scattered first writes made 100,000 spheres at 4K bin
+    // about a tenth slower). The root, made already, is kept.
+    const std::size_t count = nodesOver(grid_.tileCount());
+    std::uninitialized_default_construct_n(nodes_.get() + 1, count - 1);
     expandSubtree(kRoot);
 }
 

@@ -22,9 +22,9 @@
 #include "host/scene/scene.h"
 #include "host/scene/vec3.h"
 #include "host/tiles/tile_grid.h"
+#include "host/tiles/uninitialised_array.h"
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace rc {
@@ -98,10 +98,10 @@ private:
     TileGrid grid_;
     double cos_margin_, sin_margin_; // of the angular margin
     // Unit ray directions at tile-edge grid points, a row computed on first use.
-    std::unique_ptr<Vec3[]> corners_;
+    UninitialisedArray<Vec3> corners_;
     std::vector<bool> corner_row_known_;
     // Room for every node, left uninitialised (its pages untouched) until made.
-    std::unique_ptr<TileConeNode[]> nodes_;
+    UninitialisedArray<TileConeNode> nodes_;
 };
 
 } // namespace rc
