@@ -101,6 +101,22 @@ TEST(TileConeTree, LeafConesAreTheTilesOwn)
     }
 }
 
+// expandAll after a walk has made part of the tree keeps what was made and makes the rest.
+TEST(TileConeTree, ExpandsAllAfterPartOfItWasMade)
+{
+    const Scene scene = as4Scene();
+    const TileGrid grid(300, 200, TileSize{});
+    TileConeTree tree(scene.camera, grid, 1e-6);
+    const std::uint32_t first = tree.expand(TileConeTree::kRoot);
+    tree.expand(first);
+    tree.expandAll();
+    std::vector<int> seen(2 * grid.tileCount() - 1, 0), tile_hits(grid.tileCount(), 0);
+    Shape shape;
+    walk(tree, TileConeTree::kRoot, 0, seen, tile_hits, shape);
+    EXPECT_EQ(shape.nodes, 2 * grid.tileCount() - 1);
+    EXPECT_EQ(shape.leaves, grid.tileCount());
+}
+
 TEST(TileConeTree, ExpandsOnlyWhatIsAsked)
 {
     const Scene scene = as4Scene();
