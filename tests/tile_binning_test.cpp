@@ -270,6 +270,35 @@ TEST(TileBinning, OnePixelAndSixteenThousandWideImages)
     expectConservative(scene, wide);
 }
 
+// An image far wider than its viewport's aspect makes each tile a sliver of the view:
+// 1/256 of its width, all of its height. The circle around a sliver reaches across half
+// the view; the tile's edge planes do not, so a row of spheres one behind another lands
+// in the tiles it shows in, not in half of them.
+TEST(TileBinning, SliverTilesListOnlyWhatTheirEdgePlanesAdmit)
+{
+    Scene stack = as4Scene();
+    stack.spheres.clear();
+    constexpr int kSpheres = 200;
+    for (int k = 0; k < kSpheres; ++k)
+        stack.spheres.push_back(
+            oneSphere({0.01 * k, 0.02 * (k % 7), -10 - 1.5 * k}, 0.5).spheres.front());
+    const TileLists lists = bin(stack, 4096, 16);
+    ASSERT_EQ(lists.grid.columns, 256);
+    expectConservative(stack, lists);
+    expectConservativeBetweenPixels(stack, lists, 200);
+    // each sphere spans at most a tenth of the view across, so of its 256 tiles
+    const double tiles_per_sphere = double(lists.entries.size()) / kSpheres;
+    EXPECT_LT(tiles_per_sphere, 0.1 * 256) << tiles_per_sphere;
+
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Scene scene = test::randomManySphereScene(seed);
+        const TileLists wide = bin(scene, 4096, 16);
+        expectConservative(scene, wide);
+        expectConservativeBetweenPixels(scene, wide, 200);
+    }
+}
+
 TEST(TileBinning, ListsThatWouldNotFitAreRefusedWithTheReason)
 {
     const Scene scene = oneSphere({0, 0, 0}, 5); // around the eye: in every tile

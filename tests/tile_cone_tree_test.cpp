@@ -130,5 +130,65 @@ TEST(TileConeTree, ExpandsOnlyWhatIsAsked)
     EXPECT_EQ(tree.expand(TileConeTree::kRoot), first); // a second call makes nothing new
 }
 
+Vec3 pixelRay(const Camera& c, const TileGrid& grid, int i, int j)
+{
+    const double u = (i + 0.5) / grid.image_width, v = (j + 0.5) / grid.image_height;
+    return (1 - u) * ((1 - v) * c.lower_left + v * c.upper_left) +
+           u * ((1 - v) * c.lower_right + v * c.upper_right) - c.eye;
+}
+
+// Every pixel centre's ray lies on the inner side of each of its tile's edge planes, and
+// how many of those planes bound something (are not zero).
+int checkFacesHoldTheirPixels(const Camera& camera, const TileGrid& grid)
+{
+    TileConeTree tree(camera, grid, 1e-6);
+    int planes = 0;
+    for (int ty = 0; ty < grid.rows; ++ty)
+        for (int tx = 0; tx < grid.columns; ++tx) {
+            const TileFaces f = tree.faces(tx, ty);
+            for (const Vec3& n : f.inward) {
+                planes += dot(n, n) > 0;
+                for (int j = ty * grid.tile.height; j < ty * grid.tile.height + grid.tileHeight(ty);
+                     ++j)
+                    for (int i = tx * grid.tile.width;
+                         i < tx * grid.tile.width + grid.tileWidth(tx); ++i) {
+                        const Vec3 d = pixelRay(camera, grid, i, j);
+                        EXPECT_GE(dot(n, d), -1e-12 * length(d))
+                            << "tile " << tx << "," << ty << " pixel " << i << "," << j;
+                    }
+            }
+        }
+    return planes;
+}
+
+TEST(TileConeTree, EdgePlanesHoldEveryPixelOfTheirTile)
+{
+    const Scene scene = as4Scene();
+    for (const auto& [w, h] :
+         {std::pair{1, 1}, std::pair{37, 21}, std::pair{1024, 16}, std::pair{16, 700}}) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+        const TileGrid grid(w, h, TileSize{});
+        EXPECT_EQ(checkFacesHoldTheirPixels(scene.camera, grid), 4 * int(grid.tileCount()));
+    }
+    // a bilinear viewport that is not a parallelogram, seen from off its axis
+    Camera bent = scene.camera;
+    bent.upper_right = {1.6, 0.7, -2.2};
+    bent.eye = {0.3, -0.2, 0.4};
+    const TileGrid grid(90, 70, TileSize{});
+    EXPECT_EQ(checkFacesHoldTheirPixels(bent, grid), 4 * int(grid.tileCount()));
+}
+
+// A viewport twisted so that grid lines cross in the view: where a line's neighbour lies
+// on both of its sides, that plane bounds nothing, and the rest still hold their pixels.
+TEST(TileConeTree, TwistedViewportsKeepOnlyPlanesThatHold)
+{
+    Camera twisted = as4Scene().camera;
+    std::swap(twisted.upper_left, twisted.upper_right);
+    const TileGrid grid(64, 48, TileSize{});
+    const int planes = checkFacesHoldTheirPixels(twisted, grid);
+    EXPECT_LT(planes, 4 * int(grid.tileCount()));
+    EXPECT_GT(planes, 0);
+}
+
 } // namespace
 } // namespace rc

@@ -90,6 +90,19 @@ bool mayTouch(const PackedCone& cone, const SphereBound& b)
     return cos_angle >= cone.cos_half * b.cos_radius - cone.sin_half * b.sin_radius;
 }
 
+// Whether the sphere may reach the inner side of every edge plane of a tile: n.(c - e) >=
+// -r, less what the kernel's rays may stray (the margin's sine times the farthest
+// distance, d + r), all over d. A sphere that passes the tile's cone can still miss its
+// planes, since the cone is the circle around the tile. A zero normal always passes.
+bool mayTouchFaces(const TileFaces& faces, const SphereBound& b, double sin_margin)
+{
+    const double reach = -(b.sin_radius + sin_margin * (1 + b.sin_radius));
+    for (const Vec3& n : faces.inward)
+        if (dot(n, b.direction) < reach)
+            return false;
+    return true;
+}
+
 // Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
 // Only nodes that passed are stacked: both children of a node are tested when it is
 // taken, a leaf is visited at once. `stack` holds tree.walkStackSize() indices.
@@ -106,7 +119,8 @@ void forEachTouchedTile(TileConeTree& tree, const SphereBound& b, std::vector<st
         const std::uint32_t index = *--top;
         const TileConeNode& n = tree.node(index);
         if (n.isLeaf()) {
-            visit(tree.grid().index(n.rect.x0, n.rect.y0));
+            if (mayTouchFaces(tree.faces(n.rect.x0, n.rect.y0), b, tree.sinMargin()))
+                visit(tree.grid().index(n.rect.x0, n.rect.y0));
             continue;
         }
         const std::uint32_t first = tree.expand(index);

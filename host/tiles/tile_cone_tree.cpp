@@ -13,6 +13,9 @@ namespace {
 // Mean corner directions shorter than this (four unit vectors nearly cancelling) bound
 // nothing useful.
 constexpr double kMinimumAxisLength = 1e-9;
+// A grid line whose end rays are closer than this (as the sine of their angle) spans no
+// plane.
+constexpr double kMinimumEdgeSine = 1e-9;
 constexpr double kRightAngle = std::numbers::pi / 2;
 constexpr PackedCone kUnboundedCone{0, 0, 0, -1, 0};
 
@@ -40,7 +43,9 @@ TileConeTree::TileConeTree(const Camera& camera, const TileGrid& grid, double an
       sin_margin_(std::sin(std::min(angular_margin, kRightAngle))),
       corners_(uninitialisedArray<Vec3>(cornersOf(grid))),
       corner_row_known_(std::size_t(grid.rows + 1), false),
-      nodes_(uninitialisedArray<TileConeNode>(nodesOver(grid.tileCount())))
+      nodes_(uninitialisedArray<TileConeNode>(nodesOver(grid.tileCount()))),
+      column_planes_(linePlanes(grid.columns + 1, true)),
+      row_planes_(linePlanes(grid.rows + 1, false))
 {
     nodes_[kRoot] = nodeOver({0, 0, grid.columns, grid.rows}, kRoot + 1);
 }
@@ -101,6 +106,64 @@ PackedCone TileConeTree::tileCone(std::size_t index)
     return coneOver({tx, ty, tx + 1, ty + 1});
 }
 
+// Where grid line bx (or by) lies on the viewport: a tile edge, clamped to the image's.
+double TileConeTree::lineU(int bx) const
+{
+    return double(std::min(bx * grid_.tile.width, grid_.image_width)) / grid_.image_width;
+}
+
+double TileConeTree::lineV(int by) const
+{
+    return double(std::min(by * grid_.tile.height, grid_.image_height)) / grid_.image_height;
+}
+
+// The unit ray direction through viewport point (u, v); zero through the eye itself.
+Vec3 TileConeTree::rayThrough(double u, double v) const
+{
+    const Vec3 d = viewportPoint(camera_, u, v) - camera_.eye;
+    const double len = length(d);
+    return len > 0 ? (1 / len) * d : Vec3{};
+}
+
+// Each grid line's plane through the eye and its two end rays, oriented so that the next
+// line's end rays (and so every ray between them, a non-negative combination of the two)
+// lie on its inner side, and likewise towards the previous line.
+std::vector<TileConeTree::LinePlane> TileConeTree::linePlanes(int lines, bool columns) const
+{
+    const int last = columns ? grid_.rows : grid_.columns; // the other way's last line
+    const auto end_rays = [&](int line) {
+        return columns
+                   ? std::pair{rayThrough(lineU(line), 0), rayThrough(lineU(line), lineV(last))}
+                   : std::pair{rayThrough(0, lineV(line)), rayThrough(lineU(last), lineV(line))};
+    };
+    std::vector<Vec3> normals(static_cast<std::size_t>(lines));
+    for (int k = 0; k < lines; ++k) {
+        const auto [a, b] = end_rays(k);
+        const Vec3 n = cross(a, b);
+        const double len = length(n);
+        normals[std::size_t(k)] = len > kMinimumEdgeSine ? (1 / len) * n : Vec3{};
+    }
+    // n oriented so that both of `line`'s end rays lie on its non-negative side; zero if
+    // they lie on both sides
+    const auto oriented = [&](Vec3 n, int line) {
+        const auto [a, b] = end_rays(line);
+        const double da = dot(n, a), db = dot(n, b);
+        if (da >= 0 && db >= 0)
+            return n;
+        if (da <= 0 && db <= 0)
+            return -n;
+        return Vec3{};
+    };
+    std::vector<LinePlane> planes(static_cast<std::size_t>(lines));
+    for (int k = 0; k < lines; ++k) {
+        const Vec3 n = normals[std::size_t(k)];
+        LinePlane& p = planes[std::size_t(k)];
+        p.towards_next = k + 1 < lines ? oriented(n, k + 1) : Vec3{};
+        p.towards_previous = k > 0 ? oriented(n, k - 1) : Vec3{};
+    }
+    return planes;
+}
+
 Vec3 TileConeTree::cornerDirection(int bx, int by)
 {
     if (!corner_row_known_[std::size_t(by)])
@@ -113,16 +176,10 @@ Vec3 TileConeTree::cornerDirection(int bx, int by)
 void TileConeTree::computeCornerRow(int by)
 {
     const int nx = grid_.columns + 1;
-    const double v =
-        double(std::min(by * grid_.tile.height, grid_.image_height)) / grid_.image_height;
+    const double v = lineV(by);
     Vec3* const row = &corners_[std::size_t(by) * std::size_t(nx)];
-    for (int bx = 0; bx < nx; ++bx) {
-        const double u =
-            double(std::min(bx * grid_.tile.width, grid_.image_width)) / grid_.image_width;
-        const Vec3 d = viewportPoint(camera_, u, v) - camera_.eye;
-        const double len = length(d);
-        row[bx] = len > 0 ? (1 / len) * d : Vec3{};
-    }
+    for (int bx = 0; bx < nx; ++bx)
+        row[bx] = rayThrough(lineU(bx), v);
     corner_row_known_[std::size_t(by)] = true;
 }
 

@@ -17,6 +17,13 @@
 // by the grid alone: its two children side by side, so a walk finds both cones in
 // neighbouring memory, then the first child's descendants (2n - 2 nodes over its n
 // tiles), then the second's.
+//
+// A leaf is also bounded by its tile's four edge planes through the eye: over a bilinear
+// viewport a grid line (constant u or v) is straight, so the rays along it lie in one
+// plane, and every ray of the tile lies on the side of its edge's plane where the
+// neighbouring grid line's rays lie. That is a far tighter bound than the circle around
+// a sliver of a tile (an image much wider than its viewport). The planes are per grid
+// line, all made with the tree: a few hundred, not four per tile.
 #pragma once
 
 #include "host/scene/scene.h"
@@ -44,6 +51,14 @@ struct PackedCone {
     double cos_half, sin_half;     // of the half-angle, margin included
 
     bool isUnbounded() const { return cos_half < 0; }
+};
+
+// A tile's edge planes through the eye, as unit normals pointing into the tile: left,
+// right, bottom, top. A zero normal bounds nothing (no plane there: a grid line whose end
+// rays are too close to span one, or whose neighbour's rays lie on both of its sides, as
+// on a viewport twisted past the eye).
+struct TileFaces {
+    Vec3 inward[4];
 };
 
 // A node: 64 bytes, one cache line.
@@ -84,9 +99,29 @@ public:
 
     // The cone of a single tile (row-major index), computed as its leaf's would be.
     PackedCone tileCone(std::size_t index);
+    // Tile (tx, ty)'s edge planes. Read-only: safe from any thread.
+    TileFaces faces(int tx, int ty) const
+    {
+        return {{column_planes_[std::size_t(tx)].towards_next,
+                 column_planes_[std::size_t(tx) + 1].towards_previous,
+                 row_planes_[std::size_t(ty)].towards_next,
+                 row_planes_[std::size_t(ty) + 1].towards_previous}};
+    }
+    // The sine of the angular margin: how far, as a share of the distance, the kernel's
+    // rays may stray outside a tile's planes.
+    double sinMargin() const { return sin_margin_; }
     const TileGrid& grid() const { return grid_; }
 
 private:
+    // The plane through the eye and one grid line, oriented towards each neighbouring
+    // line (zero where it bounds nothing on that side, or there is no such line).
+    struct LinePlane {
+        Vec3 towards_next, towards_previous;
+    };
+    std::vector<LinePlane> linePlanes(int lines, bool columns) const;
+    double lineU(int boundary_x) const;
+    double lineV(int boundary_y) const;
+    Vec3 rayThrough(double u, double v) const;
     void makeChildren(TileConeNode& parent);
     void expandSubtree(std::uint32_t index);
     TileConeNode nodeOver(const TileRect& r, std::uint32_t children);
@@ -102,6 +137,8 @@ private:
     std::vector<bool> corner_row_known_;
     // Room for every node, left uninitialised (its pages untouched) until made.
     UninitialisedArray<TileConeNode> nodes_;
+    // Indexed by grid line: columns + 1 and rows + 1 of them.
+    std::vector<LinePlane> column_planes_, row_planes_;
 };
 
 } // namespace rc
