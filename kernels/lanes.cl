@@ -5,7 +5,8 @@
  *
  * Build-time constants (from the host, -D): RC_LANES in {1,2,4,8,16}; RC_USE_DOUBLE 0|1;
  * RC_FAST 0|1 (the textbook roots and fewer Newton steps; no -cl-fast-relaxed-math,
- * so every compiler keeps the written order of operations).
+ * so every compiler keeps the written order of operations); RC_MASK_REDUCTIONS 0|1
+ * (lanes_any below).
  */
 #if RC_USE_DOUBLE
 #define RC_REAL double
@@ -30,6 +31,15 @@ typedef rc_light_f32 rc_light;
 #define RC_TEXTBOOK_ROOTS 1
 #else
 #define RC_TEXTBOOK_ROOTS 0
+#endif
+
+/* For the few functions the compiler's heuristics leave as calls, whose vector arguments
+ * and results then pass through memory (every vector register is caller-saved). Not in
+ * an unoptimised build: there inlining leaves intrinsics that Oclgrind cannot run. */
+#if defined(__clang__) && defined(__OPTIMIZE__)
+#define RC_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define RC_ALWAYS_INLINE
 #endif
 
 #define RC_CAT_(a, b) a##b
@@ -165,6 +175,28 @@ typedef RC_CAT(RC_MASK, 8) rc_mask8;
 #define RC_OR(a, b) ((a) | (b))
 #define RC_AND(a, b) ((a) & (b))
 
+/* RC_MASK_REDUCTIONS (from the host, on PoCL): use clang's reductions where it has them.
+ * Not on drivers that go through SPIR-V (rusticl): its translator refuses them. */
+#if RC_MASK_REDUCTIONS && defined(__has_builtin)
+#if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#define RC_REDUCE_BUILTINS 1
+#endif
+#endif
+
+#ifdef RC_REDUCE_BUILTINS
+/* Clang's reductions (clang 14 and later): of a comparison's mask, LLVM tests the mask
+ * register itself (kortestw on AVX-512), where the fold below moves it to a vector and
+ * takes ten instructions. */
+int lanes_any(vmask m)
+{
+    return __builtin_reduce_or(m) < 0;
+}
+
+int lanes_all(vmask m)
+{
+    return __builtin_reduce_and(m) < 0;
+}
+#else
 int lanes_any(vmask m)
 {
     const rc_mask2 m2 = RC_FOLD_TO_2(m, RC_OR);
@@ -176,6 +208,7 @@ int lanes_all(vmask m)
     const rc_mask2 m2 = RC_FOLD_TO_2(m, RC_AND);
     return (m2.x & m2.y) < 0;
 }
+#endif
 
 RC_MASK lanes_max(vmask m)
 {

@@ -12,9 +12,13 @@ vuint packed_pixels(lvec3 rho)
            (vuint)(RC_ALPHA_OPAQUE << 24);
 }
 
+/* One aligned vector store: `out` is a work-item's first pixel, and rows are padded to a
+ * multiple of RC_LANES in a buffer aligned to at least a vector (the device's base
+ * alignment, or the host frame's page), so it is aligned to RC_LANES pixels. vstore is
+ * for any alignment, and PoCL split it into three stores. */
 void store_pixels(lvec3 rho, __global uint* out)
 {
-    RC_STORE(packed_pixels(rho), out);
+    *(__global vuint*)out = packed_pixels(rho);
 }
 
 /* 32-bit lane masks for selecting pixels (fp64 modes' masks are 64-bit). */

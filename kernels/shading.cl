@@ -173,10 +173,13 @@ lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* ligh
 
 /* The colour of every lane: its hit shaded, or the background where it hit nothing. Runs
  * of pixels that see only background (most of a sparse scene) skip the shading with one
- * uniform branch per work-item, not per lane, so the code stays vector. */
-lvec3 shade_hits(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                 RC_LIGHT_SPACE const rc_light* lights, __global const rc_light_lo* lights_lo,
-                 const nearest_hit* hit, lvec3 dir, real_t first_ksm, real_t first_ksp)
+ * uniform branch per work-item, not per lane, so the code stays vector. Inlined: as a
+ * call, PoCL passed the hit through memory and kept the caller's vectors there. */
+RC_ALWAYS_INLINE lvec3 shade_hits(__constant const rc_camera* cam,
+                                  RC_SPHERE_SPACE const rc_sphere* spheres,
+                                  RC_LIGHT_SPACE const rc_light* lights,
+                                  __global const rc_light_lo* lights_lo, const nearest_hit* hit,
+                                  lvec3 dir, real_t first_ksm, real_t first_ksp)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     const vmask missed = hit->sphere < (vmask)(0);

@@ -112,8 +112,9 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     ProgramConfig c;
     c.arithmetic = arithmetic;
     c.extended = request.extended;
-    c.fused_multiply_add =
-        (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_FMA) != 0;
+    c.fused_multiply_add = (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_FMA) != 0;
+    c.mask_reductions = isPoclPlatform(
+        cl::Platform(device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>());
     if (lanes == 0)
         lanes = startingLaneGuess(device, arithmetic);
     if (!isSupportedLaneCount(lanes))
@@ -141,6 +142,7 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_FAST=" << (config.arithmetic == KernelArithmetic::FastFloat ? 1 : 0)
       << " -DRC_EXTENDED=" << static_cast<int>(config.extended)
       << " -DRC_FMA=" << (config.fused_multiply_add ? 1 : 0)
+      << " -DRC_MASK_REDUCTIONS=" << (config.mask_reductions ? 1 : 0)
       << " -DRC_DIRECTIONAL_COUNT=" << config.directional_count
       << " -DRC_POINT_COUNT=" << config.point_count
       << " -DRC_SPHERES_CONSTANT=" << (config.spheres_in_constant ? 1 : 0)
