@@ -103,36 +103,6 @@ bool mayTouchFaces(const TileFaces& faces, const SphereBound& b, double sin_marg
     return true;
 }
 
-// Calls visit(tile index) for every tile a bounded (not `everywhere`) sphere may touch.
-// Only nodes that passed are stacked: both children of a node are tested when it is
-// taken, a leaf is visited at once. `stack` holds tree.walkStackSize() indices.
-template <class Visit>
-void forEachTouchedTile(TileConeTree& tree, const SphereBound& b, std::vector<std::uint32_t>& stack,
-                        Visit visit)
-{
-    if (!mayTouch(tree.node(TileConeTree::kRoot).cone, b))
-        return;
-    std::uint32_t* const bottom = stack.data();
-    std::uint32_t* top = bottom;
-    *top++ = TileConeTree::kRoot;
-    while (top != bottom) {
-        const std::uint32_t index = *--top;
-        const TileConeNode& n = tree.node(index);
-        if (n.isLeaf()) {
-            if (mayTouchFaces(tree.faces(n.rect.x0, n.rect.y0), b, tree.sinMargin()))
-                visit(tree.grid().index(n.rect.x0, n.rect.y0));
-            continue;
-        }
-        const std::uint32_t first = tree.expand(index);
-        const bool second_passes = mayTouch(tree.node(first + 1).cone, b);
-        const bool first_passes = mayTouch(tree.node(first).cone, b);
-        if (second_passes)
-            *top++ = first + 1;
-        if (first_passes)
-            *top++ = first;
-    }
-}
-
 std::string mebibytes(std::size_t entries)
 {
     return std::to_string((entries * sizeof(rc_tile_entry)) >> 20) + " MiB";
@@ -156,10 +126,8 @@ std::uint32_t depthKey(float t)
     return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
 }
 
-// Each tile's list, nearest possible hit first, ties by index, for the kernel's early exit.
-// (Walking the spheres in index order rather than front to back keeps neighbours in the
-// scene neighbours in the cone tree: generated and modelled scenes list spheres near one
-// another together, and the walk's node loads then hit the cache.)
+// Each tile's list, nearest possible hit first, ties by index, for the kernel's early exit:
+// a total order, so the lists do not depend on the order the walk found their entries in.
 void sortFrontToBack(TileLists& lists)
 {
     for (std::size_t t = 0; t + 1 < lists.offsets.size(); ++t)
@@ -213,47 +181,134 @@ constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
 
 // Entries a worker counts on its own before adding them to the shared total: one atomic
 // add per sphere made the two workers fight over its cache line (13% of the walk at
-// 100,000 spheres). A worker stops within this many entries of passing the limit.
+// 100,000 spheres). A worker stops within about this many entries of passing the limit.
 constexpr std::size_t kEntriesPerSharedCount = 1 << 16;
-constexpr std::size_t kSpheresPerSharedCount = 256;
 
-// Finds the tiles of spheres [begin, end), in index order, adding to `total`; stops early
-// once `total` passes `max_entries` (the caller then refuses the scene).
-std::vector<TouchedTile> touchedTiles(TileConeTree& tree, const TileGrid& grid,
-                                      const std::vector<SphereBound>& bounds, std::uint32_t begin,
-                                      std::uint32_t end, std::size_t max_entries,
-                                      std::atomic<std::size_t>& total)
+// Finds the tiles of many spheres at once, depth first down the cone tree: each node
+// takes the spheres that passed its parent and hands on to each child those that pass
+// the child's cone, and a leaf keeps those that pass its edge planes as well. A sphere at
+// a time walked the same nodes with a branch and a dependent load per test (about 30
+// cycles each, 49 tests per sphere of the 100,000 field at 1080p); a node's spheres in a
+// row are a short loop without either. Adds to `total` as it goes and stops once `total`
+// passes `max_entries` (the caller then refuses the scene).
+class BatchWalk {
+public:
+    BatchWalk(TileConeTree& tree, const std::vector<SphereBound>& bounds, std::size_t max_entries,
+              std::atomic<std::size_t>& total, std::vector<TouchedTile>& out)
+        : tree_(tree), bounds_(bounds), max_entries_(max_entries), total_(total), out_(out),
+          scratch_(tree.walkStackSize())
+    {
+    }
+
+    // An `everywhere` sphere: one entry that stands for every tile.
+    void addEverywhere(std::uint32_t sphere)
+    {
+        out_.push_back({kEveryTile, sphere});
+        count(tree_.grid().tileCount());
+    }
+
+    // Spheres that passed node `index`'s cone (in `spheres`, ascending).
+    void walk(std::uint32_t index, std::size_t depth, const std::uint32_t* spheres, std::size_t n)
+    {
+        if (over_)
+            return;
+        const TileConeNode& node = tree_.node(index);
+        if (node.isLeaf()) {
+            keepFacing(node, spheres, n);
+            return;
+        }
+        const std::uint32_t first = tree_.expand(index);
+        std::vector<std::uint32_t>& passed = scratch_[depth];
+        passed.resize(std::max(passed.size(), n));
+        for (std::uint32_t child = first; child != first + 2; ++child) {
+            const std::size_t m = passing(tree_.node(child).cone, spheres, n, passed.data());
+            if (m)
+                walk(child, depth + 1, passed.data(), m);
+        }
+    }
+
+    // Whether `total` passed the limit.
+    bool finish()
+    {
+        flush();
+        return over_;
+    }
+
+private:
+    std::size_t passing(const PackedCone& cone, const std::uint32_t* spheres, std::size_t n,
+                        std::uint32_t* passed) const
+    {
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            passed[m] = spheres[i]; // kept only if it passes
+            m += mayTouch(cone, bounds_[spheres[i]]);
+        }
+        return m;
+    }
+
+    void keepFacing(const TileConeNode& leaf, const std::uint32_t* spheres, std::size_t n)
+    {
+        const TileFaces faces = tree_.faces(leaf.rect.x0, leaf.rect.y0);
+        const auto tile = std::uint32_t(tree_.grid().index(leaf.rect.x0, leaf.rect.y0));
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (mayTouchFaces(faces, bounds_[spheres[i]], tree_.sinMargin())) {
+                out_.push_back({tile, spheres[i]});
+                ++kept;
+            }
+        count(kept);
+    }
+
+    void count(std::size_t entries)
+    {
+        pending_ += entries;
+        if (pending_ >= kEntriesPerSharedCount)
+            flush();
+    }
+
+    void flush()
+    {
+        if (total_.fetch_add(pending_) + pending_ > max_entries_)
+            over_ = true;
+        pending_ = 0;
+    }
+
+    TileConeTree& tree_;
+    const std::vector<SphereBound>& bounds_;
+    std::size_t max_entries_;
+    std::atomic<std::size_t>& total_;
+    std::vector<TouchedTile>& out_;
+    // The spheres passing a child, one buffer per depth, reused across siblings.
+    std::vector<std::vector<std::uint32_t>> scratch_;
+    std::size_t pending_ = 0; // entries not yet in `total_`
+    bool over_ = false;
+};
+
+// The tiles of spheres [begin, end).
+std::vector<TouchedTile> touchedTiles(TileConeTree& tree, const std::vector<SphereBound>& bounds,
+                                      std::uint32_t begin, std::uint32_t end,
+                                      std::size_t max_entries, std::atomic<std::size_t>& total)
 {
     std::vector<TouchedTile> out;
-    std::vector<std::uint32_t> stack(tree.walkStackSize());
-    std::size_t pending = 0; // entries not yet in `total`
-    std::size_t spheres = 0;
+    BatchWalk walk(tree, bounds, max_entries, total, out);
+    const PackedCone& root = tree.node(TileConeTree::kRoot).cone;
+    std::vector<std::uint32_t> in_view;
     for (std::uint32_t k = begin; k != end; ++k) {
-        const SphereBound& b = bounds[k];
-        if (b.everywhere) {
-            out.push_back({kEveryTile, k});
-            pending += grid.tileCount();
-        } else {
-            forEachTouchedTile(tree, b, stack, [&](std::size_t t) {
-                out.push_back({std::uint32_t(t), k});
-                ++pending;
-            });
-        }
-        if (++spheres % kSpheresPerSharedCount != 0 && pending < kEntriesPerSharedCount)
-            continue;
-        if (total.fetch_add(pending) + pending > max_entries)
-            return out;
-        pending = 0;
+        if (bounds[k].everywhere)
+            walk.addEverywhere(k);
+        else if (mayTouch(root, bounds[k]))
+            in_view.push_back(k);
     }
-    total.fetch_add(pending);
+    if (!in_view.empty())
+        walk.walk(TileConeTree::kRoot, 0, in_view.data(), in_view.size());
+    walk.finish();
     return out;
 }
 
-// The spheres' touched tiles, in index order, found by one worker per slice of the spheres.
+// The spheres' touched tiles, found by one worker per slice of the spheres.
 // A single worker computes only the cones its walks reach; several share every cone,
 // computed before they start.
 std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
-                                                             const TileGrid& grid,
                                                              const std::vector<SphereBound>& bounds,
                                                              std::size_t max_entries,
                                                              std::size_t& total)
@@ -264,8 +319,7 @@ std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
     std::vector<std::vector<TouchedTile>> slices(workers);
     std::atomic<std::size_t> shared_total{0};
     if (workers == 1) {
-        slices[0] =
-            touchedTiles(tree, grid, bounds, 0, std::uint32_t(count), max_entries, shared_total);
+        slices[0] = touchedTiles(tree, bounds, 0, std::uint32_t(count), max_entries, shared_total);
         total = shared_total;
         return slices;
     }
@@ -276,7 +330,7 @@ std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
         const auto begin = std::uint32_t(std::min(count, w * per));
         const auto end = std::uint32_t(std::min(count, (w + 1) * per));
         threads.emplace_back([&, w, begin, end] {
-            slices[w] = touchedTiles(tree, grid, bounds, begin, end, max_entries, shared_total);
+            slices[w] = touchedTiles(tree, bounds, begin, end, max_entries, shared_total);
         });
     }
     for (auto& t : threads)
@@ -381,7 +435,7 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
         bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
 
     std::size_t total = 0;
-    const auto slices = touchedTilesInParallel(tree, grid, bounds, max_entries, total);
+    const auto slices = touchedTilesInParallel(tree, bounds, max_entries, total);
     if (total > max_entries)
         refuseTooManyEntries(grid, max_entries);
 
