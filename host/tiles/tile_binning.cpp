@@ -227,12 +227,8 @@ public:
         }
     }
 
-    // Whether `total` passed the limit.
-    bool finish()
-    {
-        flush();
-        return over_;
-    }
+    // Adds what is still pending to `total`.
+    void finish() { flush(); }
 
 private:
     std::size_t passing(const PackedCone& cone, const std::uint32_t* spheres, std::size_t n,

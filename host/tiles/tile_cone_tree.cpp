@@ -131,23 +131,24 @@ Vec3 TileConeTree::rayThrough(double u, double v) const
 std::vector<TileConeTree::LinePlane> TileConeTree::linePlanes(int lines, bool columns) const
 {
     const int last = columns ? grid_.rows : grid_.columns; // the other way's last line
-    const auto end_rays = [&](int line) {
-        return columns
-                   ? std::pair{rayThrough(lineU(line), 0), rayThrough(lineU(line), lineV(last))}
-                   : std::pair{rayThrough(0, lineV(line)), rayThrough(lineU(last), lineV(line))};
+    struct EndRays {
+        Vec3 a, b;
     };
+    std::vector<EndRays> ends(static_cast<std::size_t>(lines));
     std::vector<Vec3> normals(static_cast<std::size_t>(lines));
     for (int k = 0; k < lines; ++k) {
-        const auto [a, b] = end_rays(k);
-        const Vec3 n = cross(a, b);
+        EndRays& e = ends[std::size_t(k)];
+        e = columns ? EndRays{rayThrough(lineU(k), 0), rayThrough(lineU(k), lineV(last))}
+                    : EndRays{rayThrough(0, lineV(k)), rayThrough(lineU(last), lineV(k))};
+        const Vec3 n = cross(e.a, e.b);
         const double len = length(n);
         normals[std::size_t(k)] = len > kMinimumEdgeSine ? (1 / len) * n : Vec3{};
     }
     // n oriented so that both of `line`'s end rays lie on its non-negative side; zero if
     // they lie on both sides
     const auto oriented = [&](Vec3 n, int line) {
-        const auto [a, b] = end_rays(line);
-        const double da = dot(n, a), db = dot(n, b);
+        const EndRays& e = ends[std::size_t(line)];
+        const double da = dot(n, e.a), db = dot(n, e.b);
         if (da >= 0 && db >= 0)
             return n;
         if (da <= 0 && db <= 0)

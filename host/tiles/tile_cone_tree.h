@@ -93,8 +93,8 @@ public:
     }
     void expandAll();
 
-    // Enough room for a depth-first walk's pending nodes, and two more: the levels below
-    // the root (each leaves at most one sibling waiting) plus the node being expanded.
+    // More levels than a depth-first walk goes down, with two to spare: a walk that keeps
+    // a buffer (or a waiting sibling) per level below the root fits in this many.
     std::size_t walkStackSize() const;
 
     // The cone of a single tile (row-major index), computed as its leaf's would be.
