@@ -34,6 +34,7 @@ endif()
 # ---- kernels, embedded into the library -------------------------------------------
 set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/raycaster_types.h
+  ${CMAKE_SOURCE_DIR}/kernels/avx512.cl
   ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
   ${CMAKE_SOURCE_DIR}/kernels/extended_real.cl
   ${CMAKE_SOURCE_DIR}/kernels/scene_memory.cl

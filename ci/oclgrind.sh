@@ -6,7 +6,10 @@
 # the built-in scene at 17x13 and 1x1 and one hard-case scene file; then a drag's record
 # and re-shade passes at lanes 1 to 8 (incremental_frames_test's TinyDragsUnderTheSimulator,
 # which checks each frame against a full render). Any line Oclgrind prints fails the case;
-# so does an image that differs from PoCL's for the same command.
+# so does an image that differs from PoCL's for the same command. PoCL builds the portable
+# code for that (POCL_EXTRA_BUILD_FLAGS=-DRC_AVX512=0): its AVX-512 instructions
+# (kernels/avx512.cl) round differently in the last bit from the portable steps
+# Oclgrind runs, so a byte may differ where both are right.
 # Usage: ci/oclgrind.sh [RAYCASTER [INCREMENTAL_FRAMES_TEST]] (default build/raycaster and
 # build/tests/incremental_frames_test). Needs oclgrind and
 # oclgrind-kernel (Debian package oclgrind); OCLGRIND names another oclgrind binary.
@@ -85,7 +88,8 @@ run_case() {
         echo "oclgrind: FAIL: $name did not run on Oclgrind's device: $(head -n 1 "$log")" >&2
         return
     fi
-    "$binary" --type cpu --headless "$@" --output "$image.pocl.bmp" >/dev/null 2>&1 ||
+    POCL_EXTRA_BUILD_FLAGS=-DRC_AVX512=0 POCL_CACHE_DIR="$work/pocl-cache" \
+        "$binary" --type cpu --headless "$@" --output "$image.pocl.bmp" >/dev/null 2>&1 ||
         { failed+=("$name"); echo "oclgrind: FAIL: $name: PoCL could not run it" >&2; return; }
     cmp -s "$image" "$image.pocl.bmp" ||
         { failed+=("$name"); echo "oclgrind: FAIL: $name: image differs from PoCL's" >&2; return; }

@@ -225,8 +225,10 @@ RC_MASK lanes_max(vmask m)
  * a division, the slowest instructions of the frame; this is the classic integer estimate
  * (relative error under 3.5%) refined by Newton steps y (3 - x y^2) / 2, each of which
  * squares the error: 1.8e-3, 4.7e-6, then float's own rounding. Precise mode takes three
- * steps (the 1/255 tests and the hard cases hold), fast mode two. For x > 0 only, which is
- * all it is given. In fp64 the built-in is used. */
+ * steps (the 1/255 tests and the hard cases hold), fast mode two. With AVX-512
+ * (kernels/avx512.cl) the estimate is rsqrt14's, within 2^-14, and one step reaches
+ * float's rounding in either mode. For x > 0 only, which is all it is given. In fp64 the
+ * built-in is used. */
 #define RC_RSQRT_MAGIC 0x5f3759df
 
 vreal rsqrt_newton_step(vreal y, vreal half_x)
@@ -238,6 +240,8 @@ vreal rsqrt_without_division(vreal x)
 {
 #if RC_USE_DOUBLE
     return rsqrt(x);
+#elif RC_AVX512
+    return rsqrt_newton_step(avx512_rsqrt_estimate(x), (real_t)0.5f * x);
 #else
     const vreal half_x = (real_t)0.5f * x;
     const vreal y = RC_CAT(as_, RC_VTYPE(float))((vmask)(RC_RSQRT_MAGIC) -

@@ -12,6 +12,9 @@
  *           PoCL's own rint is about ten vector instructions on AVX-512.
  * Both stay within a few float ulps, so the highlight keeps float's accuracy even at
  * ksp = 1e4 (k log2 x is what matters, and its relative error stays ~1e-7).
+ * With AVX-512 (kernels/avx512.cl) the exponent and mantissa come from getexp and
+ * getmant, 1/d from rcp14 and one Newton step, rint from rndscale and 2^n from scalef:
+ * the same steps in fewer instructions.
  * Fast mode uses them too (PoCL's native_exp2/native_log2 are no faster than the
  * built-ins); fp64 mode uses the built-ins. */
 
@@ -50,29 +53,51 @@ vreal reciprocal_newton_step(vreal y, vreal d)
 
 vreal reciprocal_near_2(vreal d)
 {
+#if RC_AVX512
+    return reciprocal_newton_step(avx512_reciprocal_estimate(d), d);
+#else
     const vreal y = RC_RECIPROCAL_LINE_A - RC_RECIPROCAL_LINE_B * d;
     return reciprocal_newton_step(reciprocal_newton_step(reciprocal_newton_step(y, d), d), d);
+#endif
+}
+
+/* x > 0 as m 2^e, m in [1, 2), e a float. */
+typedef struct {
+    vreal mantissa;
+    vreal exponent;
+} float_parts;
+
+float_parts parts_of(vreal x)
+{
+    float_parts p;
+#if RC_AVX512
+    p.mantissa = avx512_mantissa(x);
+    p.exponent = avx512_exponent(x);
+#else
+    const vmask denormal = x < (vreal)(RC_FLOAT_MIN_NORMAL);
+    const vreal scaled = select(x, x * RC_DENORMAL_SCALE, denormal);
+    const vmask bits = as_vmask(scaled);
+    p.mantissa = as_vreal((bits & RC_MANTISSA_MASK) | (RC_EXPONENT_BIAS << RC_MANTISSA_BITS));
+    p.exponent = to_vreal_from_mask((bits >> RC_MANTISSA_BITS) - RC_EXPONENT_BIAS -
+                                    select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal));
+#endif
+    return p;
 }
 
 /* log2 of x > 0; -inf for x == 0. */
 vreal poly_log2(vreal x)
 {
-    const vmask denormal = x < (vreal)(RC_FLOAT_MIN_NORMAL);
-    const vreal scaled = select(x, x * RC_DENORMAL_SCALE, denormal);
-    const vmask bits = as_vmask(scaled);
-    /* exponent and mantissa in [1, 2), then folded into [sqrt(1/2), sqrt(2)) */
-    vmask e = (bits >> RC_MANTISSA_BITS) - RC_EXPONENT_BIAS;
-    vreal m = as_vreal((bits & RC_MANTISSA_MASK) | (RC_EXPONENT_BIAS << RC_MANTISSA_BITS));
-    const vmask high = m > (vreal)(1.0f / RC_SQRT_HALF);
-    m = select(m, m * 0.5f, high);
-    e = e + select((vmask)(0), (vmask)(1), high) -
-        select((vmask)(0), (vmask)(RC_DENORMAL_SCALE_LOG2), denormal);
+    const float_parts p = parts_of(x);
+    /* the mantissa folded into [sqrt(1/2), sqrt(2)) */
+    const vmask high = p.mantissa > (vreal)(1.0f / RC_SQRT_HALF);
+    const vreal m = select(p.mantissa, p.mantissa * 0.5f, high);
+    const vreal e = select(p.exponent, p.exponent + 1.0f, high);
 
     const vreal s = (m - 1.0f) * reciprocal_near_2(m + 1.0f);
     const vreal s2 = s * s;
     const vreal series =
         s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9)))));
-    const vreal result = to_vreal_from_mask(e) + RC_INV_LN2_TIMES_2 * series;
+    const vreal result = e + RC_INV_LN2_TIMES_2 * series;
     return select(result, (vreal)(-INFINITY), x == (vreal)(0));
 }
 
@@ -80,8 +105,12 @@ vreal poly_log2(vreal x)
 vreal poly_exp2(vreal y)
 {
     const vreal clamped = clamp(y, (vreal)(RC_EXP2_MIN), (vreal)(RC_EXP2_MAX));
+#if RC_AVX512
+    const vreal n = avx512_rint(clamped);
+#else
     const vreal shifted = clamped + RC_ROUNDING_SHIFTER;
     const vreal n = shifted - RC_ROUNDING_SHIFTER; /* rint(clamped) */
+#endif
     const vreal z = (clamped - n) * RC_LN2;
     const vreal series =
         1.0f +
@@ -89,11 +118,15 @@ vreal poly_exp2(vreal y)
              z * (1.0f / 2 +
                   z * (1.0f / 6 +
                        z * (1.0f / 24 + z * (1.0f / 120 + z * (1.0f / 720 + z * (1.0f / 5040)))))));
+#if RC_AVX512
+    const vreal scaled = avx512_scale(series, n);
+#else
     /* the shifter's own bits are shifted out, leaving n + bias (in [1, 254]); unsigned, as
      * a signed shift past the top bit is undefined */
-    const vreal scale =
-        as_vreal((as_vuint(shifted) + (uint)RC_EXPONENT_BIAS) << (uint)RC_MANTISSA_BITS);
-    return select(series * scale, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
+    const vreal scaled = series * as_vreal((as_vuint(shifted) + (uint)RC_EXPONENT_BIAS)
+                                           << (uint)RC_MANTISSA_BITS);
+#endif
+    return select(scaled, (vreal)(0), y < (vreal)(RC_EXP2_MIN));
 }
 
 #define RC_POW_EXP2 poly_exp2

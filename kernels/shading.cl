@@ -155,10 +155,12 @@ lvec3 combine_shading(__constant const rc_camera* cam, const lane_material* m,
     return rho;
 }
 
-/* Linear colour of each lane's hit, before clamping. */
-lvec3 shade(__constant const rc_camera* cam, RC_LIGHT_SPACE const rc_light* lights,
-            __global const rc_light_lo* lights_lo, const nearest_hit* hit, const lane_material* m,
-            lvec3 dir)
+/* Linear colour of each lane's hit, before clamping. Inlined: with AVX-512's shorter
+ * highlight (kernels/avx512.cl) PoCL's inliner made it a call, and the frame 1.1x slower. */
+RC_ALWAYS_INLINE lvec3 shade(__constant const rc_camera* cam,
+                             RC_LIGHT_SPACE const rc_light* lights,
+                             __global const rc_light_lo* lights_lo, const nearest_hit* hit,
+                             const lane_material* m, lvec3 dir)
 {
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
