@@ -11,7 +11,7 @@
  * The reshaded pixels are bit-identical to a full render's, since they run the same
  * functions (kernels/shading.cl) on the same values. Every other pixel of the frame is
  * left as it is.
- * Global size (tile_width / RC_LANES, tile_height, tile count). `terms` holds
+ * Global size (RC_TILE_WIDTH / RC_LANES, RC_TILE_HEIGHT, tile count). `terms` holds
  * RC_DRAG_TERM_COUNT lanes-wide rows per work-item (raycaster_types.h), in the order of
  * the global ids: with one or two lights, max(l.n, 0) and the highlight log of each light
  * in turn; otherwise the diffuse sums' x, y and z, then each light's highlight log

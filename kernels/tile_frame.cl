@@ -1,15 +1,16 @@
 /* The tiled kernels: a work-item tests only the spheres of its screen tile's list (host/
  * tiles/tile_binning.cpp), which holds every sphere whose silhouette can touch the tile,
- * front to back. Tiles are tile_width x tile_height pixels, numbered row-major from the
- * bottom left; tile_width is a multiple of RC_LANES, so a work-item's pixels share one
+ * front to back. Tiles are RC_TILE_WIDTH x RC_TILE_HEIGHT pixels (build constants, so a
+ * work-item finds its tile without an integer division), numbered row-major from the
+ * bottom left; RC_TILE_WIDTH is a multiple of RC_LANES, so a work-item's pixels share one
  * tile. In a build with the extended path each tile's list comes in two parts
  * (host/tiles/tile_list_split.h): the spheres in float, then those on the extended path,
  * each walked front to back in a loop of its own.
  *   render_tiles: the whole frame; same launch shape, arguments and output as
  *     render_frame, with the lists in place of the extended spheres' index list.
  *   render_tile_subset: only the tiles named in `tiles`, the ones whose lists hold sphere
- *     1, for a drag (kernels/drag_terms.cl has its passes); global size (tile_width /
- *     RC_LANES, tile_height, tile count); the rest of the frame is left as it is. */
+ *     1, for a drag (kernels/drag_terms.cl has its passes); global size (RC_TILE_WIDTH /
+ *     RC_LANES, RC_TILE_HEIGHT, tile count); the rest of the frame is left as it is. */
 
 /* A tile's list, in the two parts. */
 typedef struct {
@@ -91,14 +92,13 @@ __kernel void render_tiles(__constant const rc_camera* cam,
                            __global const uint* extended_offsets,
                            __global const rc_tile_entry* extended_entries, real_t first_ksm,
                            real_t first_ksp, uint width, uint height, uint row_pitch,
-                           uint tile_width, uint tile_height, uint tile_columns,
-                           __global uint* pixels)
+                           uint tile_columns, __global uint* pixels)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;
     const uint row = (uint)get_global_id(1);
     if (row >= height || column0 >= width)
         return;
-    const uint tile = (row / tile_height) * tile_columns + column0 / tile_width;
+    const uint tile = (row / RC_TILE_HEIGHT) * tile_columns + column0 / RC_TILE_WIDTH;
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
@@ -117,13 +117,14 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
                                  __global const uint* extended_offsets,
                                  __global const rc_tile_entry* extended_entries, real_t first_ksm,
                                  real_t first_ksp, uint width, uint height, uint row_pitch,
-                                 uint tile_width, uint tile_height, uint tile_columns,
-                                 __global uint* pixels, __global const uint* tiles,
+                                 uint tile_columns, __global uint* pixels,
+                                 __global const uint* tiles,
                                  __global real_t* terms, __global int* spans, uint pass)
 {
     const uint tile = tiles[get_global_id(2)];
-    const uint column0 = (tile % tile_columns) * tile_width + (uint)get_global_id(0) * RC_LANES;
-    const uint row = (tile / tile_columns) * tile_height + (uint)get_global_id(1);
+    const uint column0 =
+        (tile % tile_columns) * RC_TILE_WIDTH + (uint)get_global_id(0) * RC_LANES;
+    const uint row = (tile / tile_columns) * RC_TILE_HEIGHT + (uint)get_global_id(1);
     if (row >= height || column0 >= width)
         return;
     __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);

@@ -120,6 +120,7 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     if (!isSupportedLaneCount(lanes))
         throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
     c.lanes = lanes;
+    c.tile = request.tile;
     // Unrolling copies the extended path into every iteration: its build time, not speed.
     const bool unroll =
         scene.spheres.size() <= kMaxUnrolledSpheres && c.extended == ExtendedPath::None;
@@ -146,7 +147,8 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_DIRECTIONAL_COUNT=" << config.directional_count
       << " -DRC_POINT_COUNT=" << config.point_count
       << " -DRC_SPHERES_CONSTANT=" << (config.spheres_in_constant ? 1 : 0)
-      << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0);
+      << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0)
+      << " -DRC_TILE_WIDTH=" << config.tile.width << " -DRC_TILE_HEIGHT=" << config.tile.height;
     if (config.unrolled_spheres > 0)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
     return o.str();

@@ -5,6 +5,7 @@
 #include "host/opencl/program_cache.h"
 #include "host/render/precision.h"
 #include "host/scene/scene.h"
+#include "host/tiles/tile_grid.h"
 
 #include <string>
 
@@ -27,6 +28,9 @@ struct ProgramConfig {
     unsigned point_count = 0;
     bool spheres_in_constant = true; // __constant where it fits the device, else __global
     bool lights_in_constant = true;
+    // The tiled kernels' tile, a build constant so that a work-item finds its tile with
+    // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
+    TileSize tile{};
 
     bool operator==(const ProgramConfig&) const = default;
 };
@@ -49,6 +53,7 @@ struct ProgramRequest {
     unsigned lanes = 0;                    // 0: startingLaneGuess()
     std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
     ExtendedPath extended = ExtendedPath::None;
+    TileSize tile{};
 };
 
 // The configuration for `scene` on `device`. Double, or an fp64 extended path, throws

@@ -49,8 +49,6 @@ enum TileKernelArg : cl_uint {
     kTileWidth,
     kTileHeight,
     kTileRowPitch,
-    kTileTileWidth,
-    kTileTileHeight,
     kTileTileColumns,
     kTilePixels,
     kSubsetTiles, // render_tile_subset only: the tiles to render,
@@ -111,9 +109,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     : device_(device), context_(device), queue_(context_, device), options_(options), scene_(scene)
 {
     validateTileSize(options.tile_size);
-    config_ = configureProgram(
-        scene, device,
-        {options.arithmetic, options.lanes, options.constant_memory_limit, options.extended});
+    config_ = configureProgram(scene, device,
+                               {options.arithmetic, options.lanes, options.constant_memory_limit,
+                                options.extended, options.tile_size});
     if (options.lanes == 0) {
         const auto measured =
             options.measured_launch
@@ -313,8 +311,6 @@ void Renderer::prepareTiles()
     if (!tiling_.tiled)
         return;
     uploadTileLists(lists);
-    setTiledArg(kTileTileWidth, cl_uint(grid.tile.width));
-    setTiledArg(kTileTileHeight, cl_uint(grid.tile.height));
     setTiledArg(kTileTileColumns, cl_uint(grid.columns));
     noteChangedTiles(grid, lists.first_sphere_tiles);
 }

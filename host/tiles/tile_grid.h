@@ -15,6 +15,8 @@ inline constexpr int kTileWidthMultiple = 16;
 struct TileSize {
     int width = 16;
     int height = 16;
+
+    bool operator==(const TileSize&) const = default;
 };
 
 struct TileGrid {
