@@ -6,6 +6,14 @@ vuint channel_byte(vreal value)
     return to_vuint(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
 }
 
+/* channel_byte of one value, the same operations on a scalar: the same byte as every lane
+ * of channel_byte((vreal)(value)). */
+uint uniform_channel_byte(real_t value)
+{
+    const real_t clamped = clamp(value, (real_t)0, (real_t)1);
+    return (uint)(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
+}
+
 vuint packed_pixels(lvec3 rho)
 {
     return channel_byte(rho.x) | (channel_byte(rho.y) << 8) | (channel_byte(rho.z) << 16) |
@@ -19,6 +27,19 @@ vuint packed_pixels(lvec3 rho)
 void store_pixels(lvec3 rho, __global uint* out)
 {
     *(__global vuint*)out = packed_pixels(rho);
+}
+
+/* Every pixel of the work-item the background. Packed as a scalar and then spread to the
+ * lanes: PoCL neither hoists the camera's loads out of its work-item loop nor
+ * drops the 16-lane clamps, conversions and shifts of packing a uniform colour, which
+ * cost about 5% of the AS4 frame at 4K, where three quarters of the tiles are empty. */
+void store_background(__constant const rc_camera* cam, __global uint* out)
+{
+    const uint pixel = uniform_channel_byte((real_t)cam->background[0]) |
+                       (uniform_channel_byte((real_t)cam->background[1]) << 8) |
+                       (uniform_channel_byte((real_t)cam->background[2]) << 16) |
+                       ((uint)RC_ALPHA_OPAQUE << 24);
+    *(__global vuint*)out = (vuint)(pixel);
 }
 
 /* 32-bit lane masks for selecting pixels (fp64 modes' masks are 64-bit). */

@@ -41,7 +41,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 #endif
     if (nothing_listed) {
         /* nothing can be seen here: the background, and nothing else */
-        store_pixels(lvec3_uniform(uvec3_load(cam->background)), out);
+        store_background(cam, out);
         if (terms)
             record_no_first_sphere(terms, spans);
         return;
