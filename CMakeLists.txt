@@ -74,6 +74,7 @@ add_library(raycaster_host STATIC
   host/render/frame_timer.cpp
   host/render/launch_tuning.cpp
   host/render/launch_cache.cpp
+  host/render/highlight_floor.cpp
   host/render/launch_shape.cpp
   host/render/renderer.cpp
   host/render/scene_layout.cpp

@@ -136,12 +136,27 @@ vreal poly_exp2(vreal y)
 #define RC_POW_LOG2 log2
 #endif
 
-/* 2^(k log2_x) with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1).
- * log2(0) = -inf gives 2^-inf = 0 for k > 0. */
+/* The highlight is dropped where k log2 x < RC_HIGHLIGHT_FLOOR_LOG2, a build constant the
+ * host chooses per scene (host/render/highlight_floor.h) so that what is dropped, ks S I
+ * x^k, is under 2^-24 in every channel: a sixty-five-thousandth of an 8-bit step. It lets
+ * a uniform branch skip the log and the exponential wherever a steep highlight is out of
+ * reach (specular_power). The branch, the full computation and a drag's re-shade apply
+ * the same test to the same k log2 x, so they agree in every lane. */
+/* The branch's bound is k (x - 1) / ln 2 >= k log2 x (ln x <= x - 1). It skips one below
+ * the floor: a margin of 1/|floor| (4% at -24) for the rounding of both, a few float ulps
+ * each, so that wherever it skips, k log2 x as power_from_log2 computes it is below the
+ * floor too. */
+#define RC_HIGHLIGHT_SKIP_LOG2 (RC_HIGHLIGHT_FLOOR_LOG2 - 1)
+#define RC_INV_LN2 1.4426950408889634f
+
+/* 2^(k log2_x) with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1), and 0
+ * below the floor. log2(0) = -inf gives 0 for k > 0. */
 vreal power_from_log2(vreal log2_x, vreal k)
 {
     const vmask k_zero = (vmask)(k == (vreal)(0));
-    return select(RC_POW_EXP2(k * log2_x), (vreal)(1), k_zero);
+    const vreal y = k * log2_x;
+    const vmask below_floor = (vmask)(y < (vreal)(RC_HIGHLIGHT_FLOOR_LOG2));
+    return select(select(RC_POW_EXP2(y), (vreal)(0), below_floor), (vreal)(1), k_zero);
 }
 
 /* max(x, 0)^k, as power_from_log2. */
@@ -149,17 +164,22 @@ vreal specular_power(vreal cos_angle, vreal k)
 {
     const vreal x = fmax(cos_angle, (vreal)(0));
     const vmask k_zero = (vmask)(k == (vreal)(0));
-    /* Where no lane faces the reflection (x = 0) and none has k = 0, every lane's power is
-     * exactly 0: a uniform branch skips the log and the exponential, which most of a
-     * sphere's pixels need for at least one of the lights. */
-    if (!RC_ANY((vmask)(x > (vreal)(0)) | k_zero))
+    /* Where no lane faces the reflection (x = 0) or can reach the floor, and none has
+     * k = 0, every lane's power is exactly 0: a uniform branch skips the log and the
+     * exponential, which most of a sphere's pixels need for at least one of the lights.
+     * With ksp 150 and AS4's floor of -24 the bound skips wherever x < 0.88. */
+    const vreal bound = k * (x - (real_t)1) * (real_t)RC_INV_LN2;
+    const vmask needed = (vmask)(x > (vreal)(0)) &
+                         (vmask)(bound >= (vreal)(RC_HIGHLIGHT_SKIP_LOG2));
+    if (!RC_ANY(needed | k_zero))
         return (vreal)(0);
     return power_from_log2(RC_POW_LOG2(x), k);
 }
 
 /* log2 max(x, 0), -inf where x <= 0: what a drag keeps of a highlight, since k changes.
  * power_from_log2 of it is specular_power(x, k) in every lane: where x <= 0 that is
- * 2^-inf = 0 for k > 0 and 1 for k = 0, what specular_power's uniform branch returns. */
+ * 2^-inf = 0 for k > 0 and 1 for k = 0, and below the floor 0, what specular_power's
+ * uniform branch returns. */
 vreal highlight_log2(vreal cos_angle)
 {
     return RC_POW_LOG2(fmax(cos_angle, (vreal)(0)));

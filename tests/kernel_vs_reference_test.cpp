@@ -156,6 +156,29 @@ TEST(KernelRandomScenes, EveryStructureMatchesTheReference)
     }
 }
 
+// Only the highlights lit: no ambient or diffuse term, a point light a million times
+// AS4's. Where ks S I x^ksp is under 1, x^ksp is under 2e-6, and a highlight dropped
+// below a fixed 2^-24 would lose up to 0.03, eight levels, across every highlight's
+// fringe. The floor scales with the scene (host/render/highlight_floor.h), so every pixel
+// stays within the tolerance of the reference.
+Scene highlightsOnly(double intensity)
+{
+    Scene scene = as4Scene();
+    for (Sphere& s : scene.spheres)
+        s.material.ka = s.material.kd = 0;
+    scene.lights = {PointLight{{0, 0, -14}, {intensity, intensity, intensity}}};
+    return scene;
+}
+
+TEST(KernelHighlightFloor, BrightLightKeepsEveryHighlightsFringe)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr double kMillionTimesAs4 = 1.39e6;
+    constexpr int kSize = 256;
+    const Scene scene = highlightsOnly(kMillionTimesAs4);
+    expectMatchesReference(device, scene, kSize, kSize);
+}
+
 TEST(KernelDouble, MatchesReferenceWhereFp64Exists)
 {
     RC_REQUIRE_DEVICE(device);

@@ -5,6 +5,7 @@
 #include "host/opencl/kernel_source.h"
 #include "host/opencl/pocl_cache.h"
 #include "host/opencl/stable_hash.h"
+#include "host/render/highlight_floor.h"
 
 #include "kernels/raycaster_types.h"
 
@@ -127,6 +128,7 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.unrolled_spheres = unroll ? unsigned(scene.spheres.size()) : 0;
     c.directional_count = unsigned(lightsOf<DirectionalLight>(scene).size());
     c.point_count = unsigned(lightsOf<PointLight>(scene).size());
+    c.highlight_floor_log2 = highlightFloorLog2(scene);
     const std::size_t limit =
         request.constant_memory_limit
             ? request.constant_memory_limit
@@ -148,7 +150,8 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_POINT_COUNT=" << config.point_count
       << " -DRC_SPHERES_CONSTANT=" << (config.spheres_in_constant ? 1 : 0)
       << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0)
-      << " -DRC_TILE_WIDTH=" << config.tile.width << " -DRC_TILE_HEIGHT=" << config.tile.height;
+      << " -DRC_TILE_WIDTH=" << config.tile.width << " -DRC_TILE_HEIGHT=" << config.tile.height
+      << " -DRC_HIGHLIGHT_FLOOR_LOG2=" << config.highlight_floor_log2;
     if (config.unrolled_spheres > 0)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
     return o.str();

@@ -31,6 +31,7 @@ struct ProgramConfig {
     // The tiled kernels' tile, a build constant so that a work-item finds its tile with
     // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
     TileSize tile{};
+    int highlight_floor_log2 = 0; // host/render/highlight_floor.h
 
     bool operator==(const ProgramConfig&) const = default;
 };
