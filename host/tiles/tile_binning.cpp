@@ -301,20 +301,32 @@ std::vector<TouchedTile> touchedTiles(TileConeTree& tree, const std::vector<Sphe
     return out;
 }
 
-// The spheres' touched tiles, found by one worker per slice of the spheres.
+// Spheres [begin, end)'s bounds into `bounds`, sized for every sphere.
+void boundSpheres(const Scene& scene, const BinningTolerance& tolerance, std::uint32_t begin,
+                  std::uint32_t end, std::vector<SphereBound>& bounds)
+{
+    for (std::uint32_t k = begin; k != end; ++k)
+        bounds[k] = boundOf(scene.spheres[k], scene.camera.eye, tolerance);
+}
+
+// The spheres' bounds and touched tiles, found by one worker per slice of the spheres (the
+// bounds too: on one thread they were a quarter of the 100,000-sphere field's binning).
 // A single worker computes only the cones its walks reach; several share every cone,
 // computed before they start.
-std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
-                                                             const std::vector<SphereBound>& bounds,
+std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree, const Scene& scene,
+                                                             const BinningTolerance& tolerance,
+                                                             std::vector<SphereBound>& bounds,
                                                              std::size_t max_entries,
                                                              std::size_t& total)
 {
-    const std::size_t count = bounds.size();
+    const std::size_t count = scene.spheres.size();
+    bounds.assign(count, SphereBound{});
     const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = std::clamp<std::size_t>(count / kSpheresPerWorker, 1, hardware);
     std::vector<std::vector<TouchedTile>> slices(workers);
     std::atomic<std::size_t> shared_total{0};
     if (workers == 1) {
+        boundSpheres(scene, tolerance, 0, std::uint32_t(count), bounds);
         slices[0] = touchedTiles(tree, bounds, 0, std::uint32_t(count), max_entries, shared_total);
         total = shared_total;
         return slices;
@@ -326,6 +338,7 @@ std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree,
         const auto begin = std::uint32_t(std::min(count, w * per));
         const auto end = std::uint32_t(std::min(count, (w + 1) * per));
         threads.emplace_back([&, w, begin, end] {
+            boundSpheres(scene, tolerance, begin, end, bounds);
             slices[w] = touchedTiles(tree, bounds, begin, end, max_entries, shared_total);
         });
     }
@@ -426,12 +439,8 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
     max_entries = std::min<std::size_t>(max_entries, std::numeric_limits<std::uint32_t>::max());
     TileConeTree tree(scene.camera, grid, rayAngularMargin(scene.camera, tolerance));
     std::vector<SphereBound> bounds;
-    bounds.reserve(scene.spheres.size());
-    for (const Sphere& s : scene.spheres)
-        bounds.push_back(boundOf(s, scene.camera.eye, tolerance));
-
     std::size_t total = 0;
-    const auto slices = touchedTilesInParallel(tree, bounds, max_entries, total);
+    const auto slices = touchedTilesInParallel(tree, scene, tolerance, bounds, max_entries, total);
     if (total > max_entries)
         refuseTooManyEntries(grid, max_entries);
 
