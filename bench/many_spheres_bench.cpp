@@ -128,13 +128,16 @@ std::vector<std::shared_ptr<BenchScene>> benchScenes()
 
 using RenderFrame = std::function<void(int width, int height, Image& out)>;
 
-// Renders a probe frame (which also warms up allocation and caches) and scales its time
-// by the pixel count to the full frame's.
+// Renders a probe frame twice and scales the second's time by the pixel count to the full
+// frame's. The first warms up allocation and caches, and may include the driver's compile
+// for a new launch shape (PoCL builds a work-group function per shape, up to 0.7 s with an
+// empty cache), which scaled by 64 would look like a frame of many seconds.
 double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
 {
     Image probe;
     const int w = std::max(1, size.width / kProbeDivisor);
     const int h = std::max(1, size.height / kProbeDivisor);
+    render(w, h, probe);
     const auto start = std::chrono::steady_clock::now();
     render(w, h, probe);
     const double seconds =
@@ -142,10 +145,18 @@ double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
     return seconds * (double(size.width) * size.height) / (double(w) * h);
 }
 
+// A benchmark's frame estimate, taken by its first repetition and kept for the others: a
+// frame near --max_frame_seconds (sphereflake 4 at 4K, every sphere: 7 to 10 s) was run in
+// some repetitions and skipped in others, and Google Benchmark 1.7.1 aborts on
+// repetitions of unequal iteration counts (statistics.cc:135).
+using FrameEstimate = std::shared_ptr<std::optional<double>>;
+
 void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize size,
-                std::size_t spheres, double max_seconds)
+                std::size_t spheres, double max_seconds, const FrameEstimate& first_estimate)
 {
-    const double estimate = estimatedFrameSeconds(render, size);
+    if (!*first_estimate)
+        *first_estimate = estimatedFrameSeconds(render, size);
+    const double estimate = **first_estimate;
     if (estimate > max_seconds) {
         std::ostringstream why;
         why << std::setprecision(3) << "skipped: about " << estimate
@@ -168,12 +179,12 @@ void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize si
 // Counters beyond timeFrames': whether the frame walked tile lists, the binning's host
 // time (once per camera and size, not per frame), and the spheres a pixel tests on average.
 void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode mode,
-               double max_seconds)
+               double max_seconds, const FrameEstimate& estimate)
 {
     Renderer& renderer = s.ours(mode);
     timeFrames(
         state, [&](int w, int h, Image& out) { renderer.render(w, h, out); }, size,
-        s.scene().spheres.size(), max_seconds);
+        s.scene().spheres.size(), max_seconds, estimate);
     const TilingStats& t = renderer.tiling();
     state.counters["tiled"] = t.tiled ? 1 : 0;
     state.counters["binning_ms"] = t.binning_ms;
@@ -198,33 +209,41 @@ void binning(benchmark::State& state, BenchScene& s, FrameSize size)
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
-void embreeFrame(benchmark::State& state, BenchScene& s, FrameSize size, double max_seconds)
+void embreeFrame(benchmark::State& state, BenchScene& s, FrameSize size, double max_seconds,
+                 const FrameEstimate& estimate)
 {
     const EmbreeBaseline& embree = s.embree();
     timeFrames(
         state, [&](int w, int h, Image& out) { embree.render(w, h, out); }, size,
-        s.scene().spheres.size(), max_seconds);
+        s.scene().spheres.size(), max_seconds, estimate);
     state.counters["build_ms"] = embree.buildMilliseconds();
 }
 #endif
+
+FrameEstimate newEstimate()
+{
+    return std::make_shared<std::optional<double>>();
+}
 
 void registerAll(double max_seconds)
 {
     for (const auto& s : benchScenes())
         for (const FrameSize& size : kSizes) {
             const std::string suffix = "/" + s->name() + "/" + size.name();
-            benchmark::RegisterBenchmark(
-                ("ours" + suffix).c_str(),
-                [=](benchmark::State& st) { oursFrame(st, *s, size, TileMode::Auto, max_seconds); })
+            benchmark::RegisterBenchmark(("ours" + suffix).c_str(),
+                                         [=, e = newEstimate()](benchmark::State& st) {
+                                             oursFrame(st, *s, size, TileMode::Auto, max_seconds,
+                                                       e);
+                                         })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
             const bool crossover =
                 s->name().rfind("around_eye", 0) == 0 || s->name().rfind("covering", 0) == 0;
             if (crossover)
                 benchmark::RegisterBenchmark(("ours_tiles_on" + suffix).c_str(),
-                                             [=](benchmark::State& st) {
+                                             [=, e = newEstimate()](benchmark::State& st) {
                                                  oursFrame(st, *s, size, TileMode::Always,
-                                                           max_seconds);
+                                                           max_seconds, e);
                                              })
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
@@ -233,15 +252,17 @@ void registerAll(double max_seconds)
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
             benchmark::RegisterBenchmark(("ours_all_spheres" + suffix).c_str(),
-                                         [=](benchmark::State& st) {
-                                             oursFrame(st, *s, size, TileMode::Never, max_seconds);
+                                         [=, e = newEstimate()](benchmark::State& st) {
+                                             oursFrame(st, *s, size, TileMode::Never, max_seconds,
+                                                       e);
                                          })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
 #ifdef RAYCASTER_HAVE_EMBREE
-            benchmark::RegisterBenchmark(
-                ("embree" + suffix).c_str(),
-                [=](benchmark::State& st) { embreeFrame(st, *s, size, max_seconds); })
+            benchmark::RegisterBenchmark(("embree" + suffix).c_str(),
+                                         [=, e = newEstimate()](benchmark::State& st) {
+                                             embreeFrame(st, *s, size, max_seconds, e);
+                                         })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
 #endif
