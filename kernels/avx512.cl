@@ -13,7 +13,7 @@
  *   takes to float's rounding (the error squares, to 2^-28 and 1.5 2^-28).
  * Each replaces three to ten instructions: the bits of the exponent and mantissa moved
  * by hand, an integer estimate and two more Newton steps, a best-line estimate and two
- * more Newton steps. Together about 0.9x the AS4 frame at 4K (docs/performance.md). */
+ * more Newton steps. Together about 0.83x the AS4 frame at 4K (docs/performance.md). */
 
 #if !defined(RC_AVX512) && !RC_USE_DOUBLE && RC_LANES == 16 && defined(__AVX512F__) &&        \
     defined(__has_builtin)
