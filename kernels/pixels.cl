@@ -1,23 +1,28 @@
 /* Writing a work-item's pixels: RGBA8, each channel clamp(rho, 0, 1) rounded to 8 bits. */
 
+/* One channel's level before the conversion truncates it to its byte: clamped to [0, 1],
+ * scaled to 8 bits, plus a half so that truncating rounds. One definition for a lane's
+ * vector and for a scalar, so that a uniform colour packed as a scalar (store_background)
+ * is the byte every lane would give. */
+#define RC_CHANNEL_LEVEL(value)                                                                    \
+    (clamp((value), (real_t)0, (real_t)1) * (real_t)RC_CHANNEL_MAX + (real_t)0.5)
+
+/* The channels' bytes as one RGBA8 pixel (or a vector of them), alpha opaque. */
+#define RC_RGBA8(r, g, b) ((r) | ((g) << 8) | ((b) << 16) | ((uint)RC_ALPHA_OPAQUE << 24))
+
 vuint channel_byte(vreal value)
 {
-    const vreal clamped = clamp(value, (vreal)(0), (vreal)(1));
-    return to_vuint(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
+    return to_vuint(RC_CHANNEL_LEVEL(value));
 }
 
-/* channel_byte of one value, the same operations on a scalar: the same byte as every lane
- * of channel_byte((vreal)(value)). */
 uint uniform_channel_byte(real_t value)
 {
-    const real_t clamped = clamp(value, (real_t)0, (real_t)1);
-    return (uint)(clamped * (real_t)RC_CHANNEL_MAX + (real_t)0.5);
+    return (uint)RC_CHANNEL_LEVEL(value);
 }
 
 vuint packed_pixels(lvec3 rho)
 {
-    return channel_byte(rho.x) | (channel_byte(rho.y) << 8) | (channel_byte(rho.z) << 16) |
-           (vuint)(RC_ALPHA_OPAQUE << 24);
+    return RC_RGBA8(channel_byte(rho.x), channel_byte(rho.y), channel_byte(rho.z));
 }
 
 /* One aligned vector store: `out` is a work-item's first pixel, and rows are padded to a
@@ -35,10 +40,9 @@ void store_pixels(lvec3 rho, __global uint* out)
  * cost about 5% of the AS4 frame at 4K, where three quarters of the tiles are empty. */
 void store_background(__constant const rc_camera* cam, __global uint* out)
 {
-    const uint pixel = uniform_channel_byte((real_t)cam->background[0]) |
-                       (uniform_channel_byte((real_t)cam->background[1]) << 8) |
-                       (uniform_channel_byte((real_t)cam->background[2]) << 16) |
-                       ((uint)RC_ALPHA_OPAQUE << 24);
+    const uint pixel = RC_RGBA8(uniform_channel_byte((real_t)cam->background[0]),
+                                uniform_channel_byte((real_t)cam->background[1]),
+                                uniform_channel_byte((real_t)cam->background[2]));
     *(__global vuint*)out = (vuint)(pixel);
 }
 
