@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
-#include <variant>
 
 namespace rc {
 
@@ -26,14 +24,10 @@ double largestSpecularReflectance(const Scene& scene)
 double largestLightIntensity(const Scene& scene)
 {
     double most = 0;
-    for (const auto& light : scene.lights)
-        std::visit(
-            [&](const auto& l) {
-                using Kind = std::decay_t<decltype(l)>;
-                if constexpr (!std::is_same_v<Kind, AmbientLight>)
-                    most = std::max(most, largestChannel(l.color));
-            },
-            light);
+    for (const DirectionalLight& l : lightsOf<DirectionalLight>(scene))
+        most = std::max(most, largestChannel(l.color));
+    for (const PointLight& l : lightsOf<PointLight>(scene))
+        most = std::max(most, largestChannel(l.color));
     return most;
 }
 
