@@ -16,6 +16,7 @@ option(RAYCASTER_BUILD_FUZZER "Build the libFuzzer scene-file fuzzer (clang only
 find_package(OpenCL REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(simdjson REQUIRED)
 find_package(Threads REQUIRED)
 if(RAYCASTER_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
@@ -79,6 +80,8 @@ add_library(raycaster_host STATIC
   host/render/renderer.cpp
   host/render/scene_layout.cpp
   host/scene/scene.cpp
+  host/scene/checked_scene_reader.cpp
+  host/scene/fast_scene_reader.cpp
   host/scene/scene_file.cpp
   host/scene/strict_json.cpp
   host/tiles/tile_binning.cpp
@@ -89,7 +92,7 @@ add_library(raycaster_host STATIC
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson)
 # stb's implementation lives in image.cpp; its own code is not ours to warn about.
 set_source_files_properties(host/image/image.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function")
 

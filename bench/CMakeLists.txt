@@ -108,6 +108,10 @@ if(RAYCASTER_BUILD_TESTS)
 endif()
 
 # Speed against error per scene and precision mode (issue 9; docs/make_precision_plot.sh).
+# Scene-file reading against sphere count: the loader, the fast and the checked reader.
+add_executable(scene_load_bench scene_load_bench.cpp)
+target_link_libraries(scene_load_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+
 add_executable(precision_bench precision_bench.cpp image_error.cpp)
 target_link_libraries(precision_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 target_compile_definitions(precision_bench PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -9,7 +9,7 @@ packages=(
   mesa-opencl-icd libclc-15 oclgrind python3-venv
   libglfw3-dev libepoxy-dev
   googletest libgtest-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libstb-dev
+  libcli11-dev nlohmann-json3-dev libsimdjson-dev libstb-dev
   xvfb xdotool x11-utils
   clang libclang-rt-14-dev libomp-14-dev
   libembree-dev

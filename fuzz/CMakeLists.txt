@@ -7,12 +7,14 @@ set(RAYCASTER_FUZZ_SANITIZERS "fuzzer,address,undefined" CACHE STRING
 
 add_executable(scene_file_fuzzer
   scene_file_fuzzer.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/checked_scene_reader.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/fast_scene_reader.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/scene_file.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/strict_json.cpp
   ${PROJECT_SOURCE_DIR}/host/message_text.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/scene.cpp)
 target_include_directories(scene_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(scene_file_fuzzer PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(scene_file_fuzzer PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson)
 # -fno-sanitize-recover: a UBSan finding must stop the run like an ASan one, or libFuzzer
 # would only print it and carry on.
 set(fuzz_flags -fsanitize=${RAYCASTER_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined

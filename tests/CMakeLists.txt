@@ -54,6 +54,8 @@ target_compile_definitions(command_line_test PRIVATE RAYCASTER_EXE="$<TARGET_FIL
 add_dependencies(command_line_test raycaster)
 raycaster_gtest(scene_file_test scene_file_test.cpp)
 target_compile_definitions(scene_file_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+raycaster_gtest(fast_scene_reader_test fast_scene_reader_test.cpp)
+target_compile_definitions(fast_scene_reader_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 raycaster_gtest(float_float_test float_float_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)
 target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

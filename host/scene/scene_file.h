@@ -17,7 +17,10 @@ struct SceneFile {
     std::optional<int> width, height; // the file's "image", if it has one
 };
 
-// Parses `text` as the content of a file called `origin`. Throws UsageError.
+// Parses `text` as the content of a file called `origin`: with simdjson (host/scene/
+// fast_scene_reader.h), and where that refuses with nlohmann (host/scene/
+// checked_scene_reader.h), which reads what simdjson cannot or words the refusal; then
+// validateScene. Throws UsageError.
 SceneFile parseSceneFile(const std::string& text, const std::string& origin);
 
 // The largest scene file read (a scene of 200k lights is about 12 MB).

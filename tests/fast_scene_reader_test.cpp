@@ -1,0 +1,186 @@
+// The fast scene reader (simdjson) against the checked one (nlohmann): where the fast one
+// accepts a file, the checked one accepts it too and reads the same bits; where the
+// checked one refuses, so does the fast one; and what only the checked one can read still
+// loads, through it.
+#include "host/errors.h"
+#include "host/scene/checked_scene_reader.h"
+#include "host/scene/fast_scene_reader.h"
+#include "host/scene/scene_file.h"
+#include "scene_bits.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace rc {
+namespace {
+
+const std::string kCamera = R"("camera": {"eye": [0,0,0], "viewport": {"ll": [-1,-1,-3],
+  "ul": [-1,1,-3], "lr": [1,-1,-3], "ur": [1,1,-3]}})";
+const std::string kLights = R"("lights": [{"type": "directional", "direction": [0,0,-1],
+  "color": [1,1,1]}, {"type": "ambient", "color": [0.1,0.1,0.1]},
+  {"type": "point", "position": [1,2,3], "color": [0.5,0.5,0.5]}])";
+
+// A document with one sphere whose centre is (x, y, z), written as given.
+std::string sphereAt(const std::string& x, const std::string& y, const std::string& z)
+{
+    return "{" + kCamera + R"(, "spheres": [{"center": [)" + x + "," + y + "," + z +
+           R"(], "radius": 1, "color": [1,1,1], "material": {"ka": 0.1, "kd": 0.5,
+           "ks": 0.5, "ksp": 10, "ksm": 0}}], )" +
+           kLights + "}";
+}
+
+const std::string kMinimal = sphereAt("0", "0", "-10");
+
+std::string fileText(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Both readers on `text`: the fast one must read it, and read what the checked one does.
+void expectReadAlikeFast(const std::string& text, const std::string& what)
+{
+    const std::optional<SceneFile> fast = readSceneFast(text);
+    ASSERT_TRUE(fast.has_value()) << what << ": the fast reader refused it";
+    EXPECT_EQ(test::sceneBits(*fast), test::sceneBits(readSceneChecked(text, what))) << what;
+}
+
+TEST(FastSceneReader, ShippedAndHardCaseFilesReadAlike)
+{
+    int files = 0;
+    for (const char* folder :
+         {RAYCASTER_SOURCE_DIR "/scenes", RAYCASTER_SOURCE_DIR "/tests/scenes"})
+        for (const auto& entry : std::filesystem::directory_iterator(folder))
+            if (entry.path().extension() == ".json") {
+                expectReadAlikeFast(fileText(entry.path()), entry.path().string());
+                ++files;
+            }
+    EXPECT_GE(files, 10);
+}
+
+// Spellings of numbers a scene file may use, each read by simdjson.
+const std::vector<std::string> kSpellings = {"0",
+                                             "-0",
+                                             "0.0",
+                                             "-0.0",
+                                             "1",
+                                             "-1",
+                                             "1e5",
+                                             "1E-3",
+                                             "2.5e+2",
+                                             "-7.25E+01",
+                                             "0.1",
+                                             "123456789012345678901234567890e-20",
+                                             "0.30000000000000004",
+                                             "4.9e-324",
+                                             "-4.9e-324",
+                                             "2.2250738585072011e-308",
+                                             "2.2250738585072014e-308",
+                                             "1.7976931348623157e308",
+                                             "9007199254740993",
+                                             "-9223372036854775808",
+                                             "9223372036854775807",
+                                             "9223372036854775808",
+                                             "18446744073709551615",
+                                             "1e-400",
+                                             "-1e-400",
+                                             "0e999",
+                                             "1.00000000000000011102230246251565"};
+
+TEST(FastSceneReader, EveryNumberSpellingReadsAlike)
+{
+    for (const std::string& n : kSpellings)
+        expectReadAlikeFast(sphereAt(n, "0.5", n), n);
+}
+
+// Random doubles across the whole range, subnormals included, written with 17 digits
+// (round trip), 4 and 26 (more than a double holds).
+TEST(FastSceneReader, RandomNumbersReadAlike)
+{
+    std::mt19937_64 random(20261215);
+    std::uniform_int_distribution<int> exponent(-323, 307);
+    std::uniform_real_distribution<double> mantissa(1, 10);
+    constexpr int kDocuments = 400;
+    for (int i = 0; i < kDocuments; ++i) {
+        std::vector<std::string> xyz;
+        for (const char* format : {"%.17g", "%.3e", "%.25e"}) {
+            char text[64];
+            std::snprintf(text, sizeof text, format,
+                          mantissa(random) * std::pow(10.0, exponent(random)));
+            xyz.push_back(text);
+        }
+        expectReadAlikeFast(sphereAt(xyz[0], xyz[1], xyz[2]), xyz[0] + " " + xyz[1] + " " + xyz[2]);
+    }
+}
+
+// Each of these breaks the schema or JSON: both readers refuse it.
+TEST(FastSceneReader, RefusesWhatTheCheckedReaderRefuses)
+{
+    auto edited = [](const std::string& from, const std::string& to) {
+        std::string text = kMinimal;
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return text.replace(at, from.size(), to);
+    };
+    const std::vector<std::string> refused = {
+        edited("{\"center\"", "{\"radius\": 2, \"center\""), // a sphere's key twice
+        edited("\"ka\": 0.1", "\"ka\": 0.1, \"ka\": 0.2"),   // a material's key twice
+        edited("\"ll\": [-1,-1,-3]", "\"ll\": [-1,-1,-3], \"ll\": [0,0,0]"),
+        edited("{" + kCamera, "{" + kCamera + ", " + kCamera), // the document's key twice
+        edited("\"type\": \"ambient\"", "\"type\": \"ambient\", \"type\": \"ambient\""),
+        edited("\"radius\"", "\"radius \""), // unknown key
+        edited("\"ksm\": 0", "\"ksm\": 0, \"glow\": 1"),
+        edited("\"radius\": 1, ", ""),                // missing key
+        edited("\"radius\": 1", "\"radius\": \"1\""), // wrong types
+        edited("\"radius\": 1", "\"radius\": [1]"),
+        edited("\"radius\": 1", "\"radius\": null"),
+        edited("\"radius\": 1", "\"radius\": true"),
+        edited("[0,0,-10]", "[0,-10]"), // vectors of 2 and 4
+        edited("[0,0,-10]", "[0,0,-10,1]"),
+        edited("\"type\": \"point\"", "\"type\": \"spot\""), // unknown light
+        edited("\"type\": \"point\"", "\"type\": 1"),
+        edited("\"type\": \"point\", ", ""),
+        edited("\"spheres\": [", "\"spheres\": {\"a\": ") + "", // not an array
+        edited("{" + kCamera, "{\"image\": {\"width\": 512.5, \"height\": 512}, " + kCamera),
+        edited("{" + kCamera, "{\"image\": {\"width\": 0, \"height\": 512}, " + kCamera),
+        edited("{" + kCamera, "{\"image\": {\"width\": 16385, \"height\": 512}, " + kCamera),
+        edited("{" + kCamera,
+               "{\"image\": {\"width\": 18446744073709551615, \"height\": 1}, " + kCamera),
+        edited("{" + kCamera, "{\"image\": {\"width\": 512}, " + kCamera),
+        kMinimal + " x", // not JSON
+        kMinimal.substr(0, kMinimal.size() / 2),
+        edited("[0,0,-10]", "[0,0,-10,]"),
+        edited("[0,0,-10]", "[0,0,-010]"),
+        edited("[0,0,-10]", "[0,0,1e999]"),
+        "",
+        "[]",
+        std::string(100, '[') + std::string(100, ']'),
+    };
+    for (const std::string& text : refused) {
+        EXPECT_FALSE(readSceneFast(text).has_value()) << text;
+        EXPECT_THROW(readSceneChecked(text, "bad.json"), UsageError) << text;
+    }
+}
+
+// simdjson refuses a byte-order mark and integers beyond 64 bits, which nlohmann reads:
+// such a file still loads, through the checked reader.
+TEST(FastSceneReader, WhatOnlyTheCheckedReaderReadsStillLoads)
+{
+    const std::string with_mark = "\xEF\xBB\xBF" + kMinimal;
+    const std::string huge = sphereAt("18446744073709551616", "0", "-10");
+    for (const std::string& text : {with_mark, huge}) {
+        EXPECT_FALSE(readSceneFast(text).has_value());
+        const SceneFile file = parseSceneFile(text, "loads.json");
+        EXPECT_EQ(test::sceneBits(file), test::sceneBits(readSceneChecked(text, "loads.json")));
+    }
+    EXPECT_EQ(parseSceneFile(huge, "huge.json").scene.spheres[0].center.x, 0x1p64);
+}
+
+} // namespace
+} // namespace rc
