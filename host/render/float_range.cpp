@@ -1,5 +1,6 @@
 #include "host/render/float_range.h"
 
+#include "host/field_path.h"
 #include "host/message_text.h"
 
 #include <cmath>
@@ -19,42 +20,42 @@ std::string number(double value)
 
 class RangeCheck {
 public:
-    void length(const std::string& field, double value)
+    void length(const FieldPath& field, double value)
     {
         if (std::abs(value) > kMaxFloatLength)
             fail(field, value, "its square overflows float",
                  "[-" + number(kMaxFloatLength) + ", " + number(kMaxFloatLength) + "]");
     }
 
-    void length(const std::string& field, Vec3 v)
+    void length(const FieldPath& field, Vec3 v)
     {
         length(field + "[0]", v.x);
         length(field + "[1]", v.y);
         length(field + "[2]", v.z);
     }
 
-    void radius(const std::string& field, double value)
+    void radius(const FieldPath& field, double value)
     {
         if (value < kMinFloatRadius || value > kMaxFloatLength)
             fail(field, value, "its square leaves float's range",
                  "[" + number(kMinFloatRadius) + ", " + number(kMaxFloatLength) + "]");
     }
 
-    void factor(const std::string& field, double value)
+    void factor(const FieldPath& field, double value)
     {
         if (value > kMaxFloatFactor)
             fail(field, value, "a product of three such factors overflows float",
                  "up to " + number(kMaxFloatFactor));
     }
 
-    void colour(const std::string& field, Rgb c)
+    void colour(const FieldPath& field, Rgb c)
     {
         factor(field + "[0]", c.x);
         factor(field + "[1]", c.y);
         factor(field + "[2]", c.z);
     }
 
-    void exponent(const std::string& field, double value)
+    void exponent(const FieldPath& field, double value)
     {
         if ((value > 0 && value < kMinFloatExponent) || value > kMaxFloatExponent)
             fail(field, value, "float rounds it to 0 or infinity",
@@ -64,17 +65,17 @@ public:
     const std::optional<FloatRangeProblem>& problem() const { return problem_; }
 
 private:
-    void fail(const std::string& field, double value, const std::string& reason,
+    void fail(const FieldPath& field, double value, const std::string& reason,
               const std::string& allowed)
     {
         if (!problem_)
-            problem_ = FloatRangeProblem{field, value, reason, allowed};
+            problem_ = FloatRangeProblem{field.text(), value, reason, allowed};
     }
 
     std::optional<FloatRangeProblem> problem_;
 };
 
-void checkSphere(RangeCheck& check, const std::string& path, const Sphere& s)
+void checkSphere(RangeCheck& check, const FieldPath& path, const Sphere& s)
 {
     check.length(path + ".center", s.center);
     check.radius(path + ".radius", s.radius);
@@ -97,10 +98,11 @@ std::optional<FloatRangeProblem> floatRangeProblem(const Scene& scene)
     check.length("camera.viewport.lr", c.lower_right);
     check.length("camera.viewport.ur", c.upper_right);
     check.colour("background", scene.background);
+    const FieldPath spheres = "spheres", lights = "lights";
     for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-        checkSphere(check, indexed("spheres", i), scene.spheres[i]);
+        checkSphere(check, spheres[i], scene.spheres[i]);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const std::string path = indexed("lights", i);
+        const FieldPath path = lights[i];
         if (const auto* p = std::get_if<PointLight>(&scene.lights[i]))
             check.length(path + ".position", p->position);
         std::visit([&](const auto& l) { check.colour(path + ".color", l.color); }, scene.lights[i]);

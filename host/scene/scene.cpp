@@ -1,6 +1,7 @@
 #include "host/scene/scene.h"
 
 #include "host/errors.h"
+#include "host/field_path.h"
 #include "host/message_text.h"
 
 #include <algorithm>
@@ -40,41 +41,41 @@ class SceneChecker {
 public:
     explicit SceneChecker(const std::string& origin) : origin_(origin) {}
 
-    void finite(const std::string& path, double value) const
+    void finite(const FieldPath& path, double value) const
     {
         if (!std::isfinite(value))
             fail(path, value, "a finite number");
     }
 
-    void finite(const std::string& path, Vec3 v) const
+    void finite(const FieldPath& path, Vec3 v) const
     {
         finite(path + "[0]", v.x);
         finite(path + "[1]", v.y);
         finite(path + "[2]", v.z);
     }
 
-    void atLeast(const std::string& path, double value, double low) const
+    void atLeast(const FieldPath& path, double value, double low) const
     {
         finite(path, value);
         if (value < low)
             fail(path, value, ">= " + number(low));
     }
 
-    void positive(const std::string& path, double value) const
+    void positive(const FieldPath& path, double value) const
     {
         finite(path, value);
         if (!(value > 0))
             fail(path, value, "> 0");
     }
 
-    void within(const std::string& path, double value, double low, double high) const
+    void within(const FieldPath& path, double value, double low, double high) const
     {
         finite(path, value);
         if (value < low || value > high)
             fail(path, value, "in [" + number(low) + ", " + number(high) + "]");
     }
 
-    void colour(const std::string& path, Rgb c) const
+    void colour(const FieldPath& path, Rgb c) const
     {
         atLeast(path + "[0]", c.x, 0);
         atLeast(path + "[1]", c.y, 0);
@@ -82,7 +83,7 @@ public:
     }
 
     // Non-zero, and of a length that double can normalise (1e-320 squares to 0).
-    void normalisable(const std::string& path, Vec3 v) const
+    void normalisable(const FieldPath& path, Vec3 v) const
     {
         finite(path, v);
         if (v.x == 0 && v.y == 0 && v.z == 0)
@@ -95,14 +96,15 @@ public:
                            number(kMinVectorLength) + ", " + number(kMaxVectorLength) + "]");
     }
 
-    [[noreturn]] void fail(const std::string& path, double value, const std::string& allowed) const
+    [[noreturn]] void fail(const FieldPath& path, double value, const std::string& allowed) const
     {
-        throw UsageError(origin_ + ": " + path + " is " + number(value) + "; allowed: " + allowed);
+        throw UsageError(origin_ + ": " + path.text() + " is " + number(value) +
+                         "; allowed: " + allowed);
     }
 
-    [[noreturn]] void fail(const std::string& path, const std::string& problem) const
+    [[noreturn]] void fail(const FieldPath& path, const std::string& problem) const
     {
-        throw UsageError(origin_ + ": " + path + " " + problem);
+        throw UsageError(origin_ + ": " + path.text() + " " + problem);
     }
 
     static std::string number(double v) { return fullPrecision(v); }
@@ -161,7 +163,7 @@ void checkCamera(const SceneChecker& check, const Camera& c)
                                       "corners with ur = ul + lr - ll");
 }
 
-void checkSphere(const SceneChecker& check, const std::string& path, const Sphere& s)
+void checkSphere(const SceneChecker& check, const FieldPath& path, const Sphere& s)
 {
     check.finite(path + ".center", s.center);
     check.positive(path + ".radius", s.radius);
@@ -173,7 +175,7 @@ void checkSphere(const SceneChecker& check, const std::string& path, const Spher
     check.within(path + ".material.ksm", s.material.ksm, 0, 1);
 }
 
-void checkLight(const SceneChecker& check, const std::string& path, const Light& light)
+void checkLight(const SceneChecker& check, const FieldPath& path, const Light& light)
 {
     if (const auto* d = std::get_if<DirectionalLight>(&light))
         check.normalisable(path + ".direction", d->direction);
@@ -191,10 +193,11 @@ void validateScene(const Scene& scene, const std::string& origin)
     check.colour("background", scene.background);
     if (scene.spheres.empty())
         check.fail("spheres", "is empty; allowed: at least one sphere");
+    const FieldPath spheres = "spheres", lights = "lights";
     for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-        checkSphere(check, indexed("spheres", i), scene.spheres[i]);
+        checkSphere(check, spheres[i], scene.spheres[i]);
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        checkLight(check, indexed("lights", i), scene.lights[i]);
+        checkLight(check, lights[i], scene.lights[i]);
 }
 
 } // namespace rc
