@@ -387,7 +387,9 @@ TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
 TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
 {
     const fs::path cache = folder_ / "cache";
-    const std::string env = cacheIn(cache);
+    // PoCL's programs are left to PoCL's own cache unless that is off (programCacheKeeps
+    // in host/opencl/program.h): off here, so that the program comes to the cache folder.
+    const std::string env = cacheIn(cache) + " POCL_KERNEL_CACHE=0";
     const Outcome first = run("--headless --width 8 --height 8 --output a.bmp", env);
     ASSERT_EQ(first.status, 0) << first.err;
     EXPECT_EQ(first.err.find("note: cache folder"), std::string::npos) << first.err;

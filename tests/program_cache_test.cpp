@@ -2,6 +2,8 @@
 // and that a program loaded from it renders exactly what a fresh build renders.
 #include "environment_of.h"
 #include "host/opencl/cache_folder.h"
+#include "host/opencl/pocl_cache.h"
+#include "host/opencl/program.h"
 #include "host/opencl/program_cache.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 
 namespace fs = std::filesystem;
@@ -25,6 +28,8 @@ const ProgramBinary kBinary{0x7f, 'E', 'L', 'F', 0, 1, 2, 3};
 std::size_t entriesIn(const fs::path& folder)
 {
     std::size_t count = 0;
+    if (!fs::exists(folder / "programs"))
+        return 0;
     for (const auto& file : fs::directory_iterator(folder / "programs"))
         count += file.path().extension() == ".clbin";
     return count;
@@ -135,10 +140,13 @@ CachedRender renderAs4(const cl::Device& device, const fs::path& cache_folder)
 
 // The second renderer loads the first one's binary; a damaged entry (its hash line no
 // longer matching) is rebuilt from source and replaced. Every image equals an uncached
-// build's, bit for bit.
+// build's, bit for bit. Not PoCL's programs, which PoCL's own cache keeps (the next
+// test): the intel.* and rusticl.* runs of this test check the cache.
 TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
 {
     RC_REQUIRE_DEVICE(device);
+    if (!programCacheKeeps(device))
+        GTEST_SKIP() << "this device keeps its own programs";
     const fs::path folder = test::freshTestFolder("program-cache");
     const CachedRender fresh = renderAs4(device, {});
     const CachedRender storing = renderAs4(device, folder);
@@ -161,6 +169,33 @@ TEST(ProgramCache, CachedProgramsRenderExactlyLikeFreshBuilds)
     EXPECT_FALSE(rebuilt.from_cache);
     EXPECT_TRUE(renderAs4(device, folder).from_cache) << "the damaged entry was replaced";
     for (const CachedRender* r : {&storing, &loaded, &rebuilt})
+        EXPECT_TRUE(test::compareImages(fresh.image, r->image, 0).beyond.empty());
+    fs::remove_all(folder);
+}
+
+// PoCL keeps what it builds unless POCL_KERNEL_CACHE turns that off; then its programs
+// come to the program cache like any other device's.
+TEST(ProgramCache, PoclProgramsAreLeftToPoclsOwnCache)
+{
+    EXPECT_TRUE(poclKeepsKernels(environmentOf({})));
+    EXPECT_TRUE(poclKeepsKernels(environmentOf({{"POCL_KERNEL_CACHE", "1"}})));
+    EXPECT_FALSE(poclKeepsKernels(environmentOf({{"POCL_KERNEL_CACHE", "0"}})));
+    EXPECT_EQ(poclCacheFolder(environmentOf({{"POCL_KERNEL_CACHE", "0"}, {"HOME", "/h"}})),
+              fs::path("/h/.cache/pocl/uncached"));
+
+    RC_REQUIRE_DEVICE(device);
+    const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
+    const bool pocl = isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>());
+    EXPECT_EQ(programCacheKeeps(device), !pocl || !poclKeepsKernels(std::getenv));
+    if (programCacheKeeps(device))
+        GTEST_SKIP() << "the program cache keeps this device's programs (the test above)";
+    const fs::path folder = test::freshTestFolder("program-cache-pocl");
+    const CachedRender fresh = renderAs4(device, {});
+    const CachedRender first = renderAs4(device, folder);
+    const CachedRender second = renderAs4(device, folder);
+    EXPECT_EQ(entriesIn(folder), 0u);
+    EXPECT_FALSE(first.from_cache || second.from_cache);
+    for (const CachedRender* r : {&first, &second})
         EXPECT_TRUE(test::compareImages(fresh.image, r->image, 0).beyond.empty());
     fs::remove_all(folder);
 }

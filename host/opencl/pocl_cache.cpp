@@ -14,12 +14,17 @@ bool isPoclPlatform(const std::string& platform_name)
     return platform_name.find(kPoclPlatformName) != std::string::npos;
 }
 
+bool poclKeepsKernels(const EnvironmentLookup& environment)
+{
+    const char* kernel_cache = environment("POCL_KERNEL_CACHE");
+    return !kernel_cache || kernel_cache[0] == '1';
+}
+
 fs::path poclCacheFolder(const EnvironmentLookup& environment)
 {
     if (const char* folder = environment("POCL_CACHE_DIR"))
         return folder;
-    const char* kernel_cache = environment("POCL_KERNEL_CACHE");
-    const fs::path own = kernel_cache && kernel_cache[0] != '1' ? "pocl/uncached" : "pocl/kcache";
+    const fs::path own = poclKeepsKernels(environment) ? "pocl/kcache" : "pocl/uncached";
     const char* xdg_cache_home = environment("XDG_CACHE_HOME");
     if (xdg_cache_home && xdg_cache_home[0] != '\0')
         return xdg_cache_home / own;

@@ -21,6 +21,10 @@ bool isPoclPlatform(const std::string& platform_name);
 // A variable's value, or nullptr when it is not set (std::getenv's contract).
 using EnvironmentLookup = std::function<const char*(const char*)>;
 
+// Whether PoCL keeps the kernels it builds: unless POCL_KERNEL_CACHE is set to a value
+// not starting with "1".
+bool poclKeepsKernels(const EnvironmentLookup& environment);
+
 // Where PoCL (3.x, on Linux) keeps its kernel cache: POCL_CACHE_DIR as it is when set,
 // else $XDG_CACHE_HOME/pocl/kcache when that is set and not empty, else
 // $HOME/.cache/pocl/kcache, else /tmp/pocl/kcache; "uncached" in place of "kcache" when

@@ -10,6 +10,7 @@
 #include "kernels/raycaster_types.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
 
 namespace rc {
@@ -219,11 +220,18 @@ cl::Program programFromSource(const cl::Context& context, const cl::Device& devi
 
 } // namespace
 
+bool programCacheKeeps(const cl::Device& device)
+{
+    const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
+    return !isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>()) ||
+           !poclKeepsKernels([](const char* name) { return std::getenv(name); });
+}
+
 BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
                           const ProgramConfig& config, const ProgramCache& cache)
 {
     const std::string options = buildOptions(config);
-    if (!cache.enabled())
+    if (!cache.enabled() || !programCacheKeeps(device))
         return {programFromSource(context, device, options), false};
     const std::string key = programCacheKey(device, options);
     if (auto cached = programFromCache(context, device, options, cache, key))

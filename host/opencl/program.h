@@ -72,10 +72,17 @@ std::string buildOptions(const ProgramConfig& config);
 // the build options and a hash of the kernel source.
 std::string programCacheKey(const cl::Device& device, const std::string& options);
 
+// Whether the program cache keeps `device`'s programs: every device's but PoCL's while
+// PoCL keeps its own kernel cache. That one holds the built program and each kernel that
+// ran; handing the binary back (CL_PROGRAM_BINARIES) makes PoCL compile every kernel once
+// more, for any work-group size, only to serialise it: 1.4 to 2.0 s of a 3.0 to 3.7 s
+// first start (docs/performance.md, Start-up).
+bool programCacheKeeps(const cl::Device& device);
+
 // Builds the kernels for `device`, from `cache`'s binary where it holds one that the
 // driver builds and makes kernels of, else from source (then stored there, where the
-// driver hands its binary back). On failure throws RuntimeFailure
-// whose message holds the options and every device's build log.
+// driver hands its binary back). Where programCacheKeeps is false `cache` is not used. On failure
+// throws RuntimeFailure whose message holds the options and every device's build log.
 struct BuiltProgram {
     cl::Program program;
     bool from_cache = false; // loaded from `cache`'s binary rather than compiled

@@ -1,7 +1,7 @@
 // Built OpenCL programs kept on disk (CL_PROGRAM_BINARIES), so that a later start on the
 // same device, driver and build options skips the compiler: 1.7 s a start on Intel's CPU
-// runtime, which keeps nothing itself. PoCL and Mesa keep caches of their own; this one is
-// used for every device alike.
+// runtime, which keeps nothing itself. PoCL and Mesa keep caches of their own; this one
+// is used for every device but PoCL (programCacheKeeps in host/opencl/program.h says why).
 //
 // Each entry is one file, named by a stable hash of its key and holding the key itself,
 // so a hash collision or a foreign file is a miss, never a wrong program. Files are
