@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Time from launch to the first frame on screen, cold (empty PoCL kernel cache) and warm,
-# for the real viewer under Xvfb: the viewer logs "first frame after N ms" when it first
-# swaps buffers. Usage: ci/measure_startup.sh [RAYCASTER] [RUNS]
+# Time from launch to the first frame on screen, cold (every cache empty: a new
+# POCL_CACHE_DIR and XDG_CACHE_HOME, which holds the program cache and the launch tuning)
+# and warm (the same caches again), for the real viewer under Xvfb: the viewer logs "first
+# frame after N ms" when it first swaps buffers. VIEWER_FLAGS adds flags (--no-tune keeps
+# the background tuning from changing the warm start's program).
+# Usage: ci/measure_startup.sh [RAYCASTER] [RUNS]
 set -euo pipefail
 binary=$(realpath "${1:-build/raycaster}")
 runs=${2:-3}
@@ -26,7 +29,7 @@ first_frame() { # CACHE_DIR: prints the viewer's first-frame line
 }
 
 for ((i = 1; i <= runs; ++i)); do
-    export POCL_CACHE_DIR="$work/cache-$i"
+    export POCL_CACHE_DIR="$work/cache-$i" XDG_CACHE_HOME="$work/xdg-$i"
     echo "cold: $(first_frame)"
     echo "warm: $(first_frame)"
 done
