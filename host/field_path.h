@@ -14,10 +14,12 @@ public:
 
     // This path and then `segment` (".radius", "[0]"). Refers to this path: keep it no
     // longer than this one.
-    FieldPath operator+(const char* segment) const { return FieldPath(this, segment, kNoIndex); }
+    FieldPath operator+(const char* segment) const& { return FieldPath(this, segment, kNoIndex); }
+    FieldPath operator+(const char* segment) const&& = delete; // would outlive its parent
 
     // Element `index` of this array: "spheres[3]". Refers to this path, as above.
-    FieldPath operator[](std::size_t index) const { return FieldPath(this, "", index); }
+    FieldPath operator[](std::size_t index) const& { return FieldPath(this, "", index); }
+    FieldPath operator[](std::size_t index) const&& = delete;
 
     std::string text() const
     {

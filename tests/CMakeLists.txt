@@ -45,6 +45,13 @@ raycaster_gtest(highlight_floor_test highlight_floor_test.cpp)
 raycaster_gtest(device_messages_test device_messages_test.cpp)
 raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
 raycaster_gtest(program_cache_test program_cache_test.cpp)
+# PoCL's programs are left to PoCL's own cache; with it off they come to the program
+# cache, whose store, load and rebuild this run checks on PoCL too (not in a sanitizer
+# build, as for the other implementations' runs below).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  gtest_discover_tests(program_cache_test TEST_PREFIX "pocl_uncached." TEST_FILTER "ProgramCache.*"
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "POCL_KERNEL_CACHE=0")
+endif()
 raycaster_gtest(launch_tuning_test launch_tuning_test.cpp)
 raycaster_gtest(background_process_test background_process_test.cpp)
 raycaster_gtest(command_line_test command_line_test.cpp)

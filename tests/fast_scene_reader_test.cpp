@@ -99,7 +99,7 @@ TEST(FastSceneReader, EveryNumberSpellingReadsAlike)
         expectReadAlikeFast(sphereAt(n, "0.5", n), n);
 }
 
-// Random doubles across the whole range, subnormals included, written with 17 digits
+// Random doubles of either sign across the whole range, subnormals included, written with 17 digits
 // (round trip), 4 and 26 (more than a double holds).
 TEST(FastSceneReader, RandomNumbersReadAlike)
 {
@@ -111,15 +111,17 @@ TEST(FastSceneReader, RandomNumbersReadAlike)
         std::vector<std::string> xyz;
         for (const char* format : {"%.17g", "%.3e", "%.25e"}) {
             char text[64];
+            const double sign = random() % 2 ? -1.0 : 1.0;
             std::snprintf(text, sizeof text, format,
-                          mantissa(random) * std::pow(10.0, exponent(random)));
+                          sign * mantissa(random) * std::pow(10.0, exponent(random)));
             xyz.push_back(text);
         }
         expectReadAlikeFast(sphereAt(xyz[0], xyz[1], xyz[2]), xyz[0] + " " + xyz[1] + " " + xyz[2]);
     }
 }
 
-// Each of these breaks the schema or JSON: both readers refuse it.
+// Each of these breaks the schema or JSON: both readers refuse it, the checked one for the
+// reason given (a part of its message).
 TEST(FastSceneReader, RefusesWhatTheCheckedReaderRefuses)
 {
     auto edited = [](const std::string& from, const std::string& to) {
@@ -128,43 +130,61 @@ TEST(FastSceneReader, RefusesWhatTheCheckedReaderRefuses)
         EXPECT_NE(at, std::string::npos) << from;
         return text.replace(at, from.size(), to);
     };
-    const std::vector<std::string> refused = {
-        edited("{\"center\"", "{\"radius\": 2, \"center\""), // a sphere's key twice
-        edited("\"ka\": 0.1", "\"ka\": 0.1, \"ka\": 0.2"),   // a material's key twice
-        edited("\"ll\": [-1,-1,-3]", "\"ll\": [-1,-1,-3], \"ll\": [0,0,0]"),
-        edited("{" + kCamera, "{" + kCamera + ", " + kCamera), // the document's key twice
-        edited("\"type\": \"ambient\"", "\"type\": \"ambient\", \"type\": \"ambient\""),
-        edited("\"radius\"", "\"radius \""), // unknown key
-        edited("\"ksm\": 0", "\"ksm\": 0, \"glow\": 1"),
-        edited("\"radius\": 1, ", ""),                // missing key
-        edited("\"radius\": 1", "\"radius\": \"1\""), // wrong types
-        edited("\"radius\": 1", "\"radius\": [1]"),
-        edited("\"radius\": 1", "\"radius\": null"),
-        edited("\"radius\": 1", "\"radius\": true"),
-        edited("[0,0,-10]", "[0,-10]"), // vectors of 2 and 4
-        edited("[0,0,-10]", "[0,0,-10,1]"),
-        edited("\"type\": \"point\"", "\"type\": \"spot\""), // unknown light
-        edited("\"type\": \"point\"", "\"type\": 1"),
-        edited("\"type\": \"point\", ", ""),
-        edited("\"spheres\": [", "\"spheres\": {\"a\": ") + "", // not an array
-        edited("{" + kCamera, "{\"image\": {\"width\": 512.5, \"height\": 512}, " + kCamera),
-        edited("{" + kCamera, "{\"image\": {\"width\": 0, \"height\": 512}, " + kCamera),
-        edited("{" + kCamera, "{\"image\": {\"width\": 16385, \"height\": 512}, " + kCamera),
-        edited("{" + kCamera,
-               "{\"image\": {\"width\": 18446744073709551615, \"height\": 1}, " + kCamera),
-        edited("{" + kCamera, "{\"image\": {\"width\": 512}, " + kCamera),
-        kMinimal + " x", // not JSON
-        kMinimal.substr(0, kMinimal.size() / 2),
-        edited("[0,0,-10]", "[0,0,-10,]"),
-        edited("[0,0,-10]", "[0,0,-010]"),
-        edited("[0,0,-10]", "[0,0,1e999]"),
-        "",
-        "[]",
-        std::string(100, '[') + std::string(100, ']'),
+    const std::string image = "{\"image\": ";
+    struct Refused {
+        std::string text, reason;
     };
-    for (const std::string& text : refused) {
-        EXPECT_FALSE(readSceneFast(text).has_value()) << text;
-        EXPECT_THROW(readSceneChecked(text, "bad.json"), UsageError) << text;
+    const std::vector<Refused> refused = {
+        {edited("{\"center\"", "{\"radius\": 2, \"center\""),
+         "spheres[0] has the key \"radius\" twice"},
+        {edited("\"ka\": 0.1", "\"ka\": 0.1, \"ka\": 0.2"), "material has the key \"ka\" twice"},
+        {edited("\"ll\": [-1,-1,-3]", "\"ll\": [-1,-1,-3], \"ll\": [0,0,0]"), "key \"ll\" twice"},
+        {edited("{" + kCamera, "{" + kCamera + ", " + kCamera),
+         "the document has the key \"camera\" twice"},
+        {edited("\"type\": \"ambient\"", "\"type\": \"ambient\", \"type\": \"ambient\""),
+         "key \"type\" twice"},
+        {edited("\"radius\"", "\"radius \""), "spheres[0] has unknown key \"radius \""},
+        {edited("\"ksm\": 0", "\"ksm\": 0, \"glow\": 1"), "material has unknown key \"glow\""},
+        {edited("\"radius\": 1, ", ""), "spheres[0] has no \"radius\""},
+        {edited("\"radius\": 1", "\"radius\": \"1\""), "radius is a string"},
+        {edited("\"radius\": 1", "\"radius\": [1]"), "radius is an array"},
+        {edited("\"radius\": 1", "\"radius\": null"), "radius is null"},
+        {edited("\"radius\": 1", "\"radius\": true"), "radius is a boolean"},
+        {edited("[0,0,-10]", "[0,-10]"), "center is [0,-10]; allowed: an array of 3 numbers"},
+        {edited("[0,0,-10]", "[0,0,-10,1]"), "center is [0,0,-10,1]; allowed: an array of 3"},
+        {edited("\"type\": \"point\"", "\"type\": \"spot\""), "lights[2].type is \"spot\""},
+        {edited("\"type\": \"point\"", "\"type\": 1"), "lights[2].type is a number"},
+        {edited("\"type\": \"point\", ", ""), "lights[2] has no \"type\""},
+        {"{" + kCamera + ", \"spheres\": {}, " + kLights + "}",
+         "spheres is an object; allowed: an array"},
+        {edited("{" + kCamera, image + "{\"width\": 512.5, \"height\": 512}, " + kCamera),
+         "image.width is 512.5"},
+        {edited("{" + kCamera, image + "{\"width\": 0, \"height\": 512}, " + kCamera),
+         "image.width is 0"},
+        {edited("{" + kCamera, image + "{\"width\": 16385, \"height\": 512}, " + kCamera),
+         "image.width is 16385"},
+        {edited("{" + kCamera,
+                image + "{\"width\": 18446744073709551615, \"height\": 1}, " + kCamera),
+         "image.width is 18446744073709551615"},
+        {edited("{" + kCamera, image + "{\"width\": 512}, " + kCamera), "image has no \"height\""},
+        {kMinimal + " x", "not valid JSON"},
+        {kMinimal.substr(0, kMinimal.size() / 2), "not valid JSON"},
+        {edited("[0,0,-10]", "[0,0,-10,]"), "not valid JSON"},
+        {edited("[0,0,-10]", "[0,0,-010]"), "not valid JSON"},
+        {edited("[0,0,-10]", "[0,0,1e999]"), "number overflow"},
+        {"", "not valid JSON"},
+        {"[]", "the document is an array"},
+        {std::string(100, '[') + std::string(100, ']'), "nests arrays/objects deeper than 64"},
+    };
+    for (const Refused& r : refused) {
+        EXPECT_FALSE(readSceneFast(r.text).has_value()) << r.text;
+        try {
+            readSceneChecked(r.text, "bad.json");
+            ADD_FAILURE() << "the checked reader accepted " << r.text;
+        } catch (const UsageError& e) {
+            EXPECT_NE(std::string(e.what()).find(r.reason), std::string::npos)
+                << e.what() << "\nwanted: " << r.reason;
+        }
     }
 }
 

@@ -185,10 +185,16 @@ TEST(ProgramCache, PoclProgramsAreLeftToPoclsOwnCache)
 
     RC_REQUIRE_DEVICE(device);
     const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
-    const bool pocl = isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>());
-    EXPECT_EQ(programCacheKeeps(device), !pocl || !poclKeepsKernels(std::getenv));
-    if (programCacheKeeps(device))
+    if (!isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>())) {
+        EXPECT_TRUE(programCacheKeeps(device));
         GTEST_SKIP() << "the program cache keeps this device's programs (the test above)";
+    }
+    if (std::getenv("POCL_KERNEL_CACHE")) // ctest's pocl_uncached.* run
+        GTEST_SKIP() << "POCL_KERNEL_CACHE is set: the test above runs instead";
+    EXPECT_FALSE(programCacheKeeps(device));
+    ::setenv("POCL_KERNEL_CACHE", "0", 1); // read when asked, as PoCL reads it at start
+    EXPECT_TRUE(programCacheKeeps(device));
+    ::unsetenv("POCL_KERNEL_CACHE");
     const fs::path folder = test::freshTestFolder("program-cache-pocl");
     const CachedRender fresh = renderAs4(device, {});
     const CachedRender first = renderAs4(device, folder);
