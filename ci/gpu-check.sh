@@ -4,8 +4,10 @@
 # kernel tests on it, then the benchmarks, and leave the results in OUT (default
 # build/gpu-check). For the device tool: one prepared run, about 10 minutes.
 #   bash ci/gpu-check.sh            (after ci/build.sh, or it builds if cmake is there)
-# Needs the ICD loader (libOpenCL.so.1). Where the machine has none, set
-# OPENCL_LOADER_DEB to a carried ocl-icd-libopencl1 .deb: it is unpacked, not installed.
+# Needs the ICD loader (libOpenCL.so.1) and the libraries build/raycaster links
+# (libsimdjson14, libglfw3, libepoxy0: `ldd build/raycaster`). Where the machine lacks
+# them, set CARRIED_DEBS to the carried .deb files (space-separated; OPENCL_LOADER_DEB
+# names one more): they are unpacked, not installed.
 # For a dry run elsewhere: GPU_CHECK_ICD_LIBRARY=libpocl.so.2 GPU_CHECK_KIND=CPU
 # GPU_CHECK_QUICK=1 (one short repetition of each benchmark).
 set -euo pipefail
@@ -35,8 +37,9 @@ echo "$nvidia" >"$work/vendors/nvidia.icd"
 # Built first, without CI=true: an offline machine skips Intel's runtime download then.
 [ -x build/raycaster ] || CI= bash ci/build.sh
 export OCL_ICD_VENDORS="$work/vendors" CI=true XDG_CACHE_HOME="$work/cache"
-if [ -n "${OPENCL_LOADER_DEB:-}" ]; then
-  dpkg -x "$OPENCL_LOADER_DEB" "$work/loader"
+read -r -a debs <<<"${CARRIED_DEBS:-} ${OPENCL_LOADER_DEB:-}"
+if ((${#debs[@]})); then
+  for deb in "${debs[@]}"; do dpkg -x "$deb" "$work/loader"; done
   export LD_LIBRARY_PATH="$work/loader/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 fi
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv >"$out/gpu.txt" 2>&1 || true
