@@ -81,9 +81,4 @@ std::string fullPrecision(double value)
     return std::string(buffer, result.ptr);
 }
 
-std::string indexed(const std::string& array, std::size_t i)
-{
-    return array + "[" + std::to_string(i) + "]";
-}
-
 } // namespace rc

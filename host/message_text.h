@@ -18,9 +18,6 @@ std::string quotedEscaped(const std::string& text);
 // "... (N bytes)" appended.
 std::string shortened(const std::string& text);
 
-// "spheres[3]": an element's path in a message.
-std::string indexed(const std::string& array, std::size_t i);
-
 // The shortest decimal that reads back as `value`: 1e-320, 0.1, 150.
 std::string fullPrecision(double value);
 
