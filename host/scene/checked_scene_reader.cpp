@@ -21,13 +21,6 @@ using Json = nlohmann::json;
 
 constexpr std::size_t kVectorLength = 3;
 
-// True when `v` lies in [low, high]; compares across signedness without wrapping
-// (a JSON integer above INT64_MAX arrives as uint64).
-template <class Integer> bool inIntRange(Integer v, int low, int high)
-{
-    return !std::cmp_less(v, low) && !std::cmp_greater(v, high);
-}
-
 // "an object", "an array", "a string", "a number", "a boolean", "null"
 std::string typeName(const Json& j)
 {
@@ -112,8 +105,8 @@ public:
         // get<long long>() of a uint64 above INT64_MAX would wrap to a negative number
         // and name the wrong value in the message, so each representation is compared as it is.
         const bool in_range = value_.is_number_unsigned()
-                                  ? inIntRange(value_.get<std::uint64_t>(), low, high)
-                                  : inIntRange(value_.get<std::int64_t>(), low, high);
+                                  ? schema::inIntRange(value_.get<std::uint64_t>(), low, high)
+                                  : schema::inIntRange(value_.get<std::int64_t>(), low, high);
         if (!in_range)
             fail("is " + shown(value_) + "; allowed: an integer in [" + std::to_string(low) + ", " +
                  std::to_string(high) + "]");

@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <utility>
 
 namespace rc {
 
@@ -75,11 +74,11 @@ public:
     {
         if (value_.type() == element_type::INT64) {
             const std::int64_t v = value_.get_int64().value_unsafe();
-            if (std::cmp_greater_equal(v, low) && std::cmp_less_equal(v, high))
+            if (schema::inIntRange(v, low, high))
                 return int(v);
         } else if (value_.type() == element_type::UINT64) {
             const std::uint64_t v = value_.get_uint64().value_unsafe();
-            if (std::cmp_greater_equal(v, low) && std::cmp_less_equal(v, high))
+            if (schema::inIntRange(v, low, high))
                 return int(v);
         }
         fail({});

@@ -24,6 +24,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace rc {
 
@@ -31,6 +32,13 @@ namespace rc {
 using KeyList = std::initializer_list<std::string_view>;
 
 namespace schema {
+
+// True when `v` lies in [low, high]; compares across signedness without wrapping (a JSON
+// integer above INT64_MAX arrives as uint64).
+template <class Integer> bool inIntRange(Integer v, int low, int high)
+{
+    return !std::cmp_less(v, low) && !std::cmp_greater(v, high);
+}
 
 template <class Node> Camera readCamera(const Node& n)
 {
