@@ -1,6 +1,5 @@
 #include "host/opencl/cache_folder.h"
 
-#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 
@@ -25,7 +24,7 @@ fs::path cacheFolder(const EnvironmentLookup& environment)
 
 fs::path processCacheFolder()
 {
-    return cacheFolder([](const char* name) { return std::getenv(name); });
+    return cacheFolder(processEnvironment());
 }
 
 UsableCacheFolder usableCacheFolder()

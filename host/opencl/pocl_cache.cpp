@@ -14,6 +14,11 @@ bool isPoclPlatform(const std::string& platform_name)
     return platform_name.find(kPoclPlatformName) != std::string::npos;
 }
 
+EnvironmentLookup processEnvironment()
+{
+    return [](const char* name) -> const char* { return std::getenv(name); };
+}
+
 bool poclKeepsKernels(const EnvironmentLookup& environment)
 {
     const char* kernel_cache = environment("POCL_KERNEL_CACHE");
@@ -52,7 +57,7 @@ std::optional<std::string> folderWriteProblem(const fs::path& folder)
 
 std::optional<std::string> poclCacheProblem()
 {
-    const fs::path folder = poclCacheFolder([](const char* name) { return std::getenv(name); });
+    const fs::path folder = poclCacheFolder(processEnvironment());
     const auto problem = folderWriteProblem(folder);
     if (!problem)
         return std::nullopt;

@@ -21,6 +21,9 @@ bool isPoclPlatform(const std::string& platform_name);
 // A variable's value, or nullptr when it is not set (std::getenv's contract).
 using EnvironmentLookup = std::function<const char*(const char*)>;
 
+// This process's environment, read when asked.
+EnvironmentLookup processEnvironment();
+
 // Whether PoCL keeps the kernels it builds: unless POCL_KERNEL_CACHE is set to a value
 // not starting with "1".
 bool poclKeepsKernels(const EnvironmentLookup& environment);

@@ -10,7 +10,6 @@
 #include "kernels/raycaster_types.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <sstream>
 
 namespace rc {
@@ -224,7 +223,7 @@ bool programCacheKeeps(const cl::Device& device)
 {
     const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
     return !isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>()) ||
-           !poclKeepsKernels([](const char* name) { return std::getenv(name); });
+           !poclKeepsKernels(processEnvironment());
 }
 
 BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
