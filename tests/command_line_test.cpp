@@ -33,14 +33,6 @@ struct Outcome {
     std::string out, err;
 };
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 class RaycasterProgram : public ::testing::Test {
 protected:
     void SetUp() override
@@ -60,8 +52,8 @@ protected:
         const int raw = std::system(command.c_str());
         Outcome o;
         o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        o.out = slurp(out);
-        o.err = slurp(err);
+        o.out = test::fileContent(out);
+        o.err = test::fileContent(err);
         return o;
     }
 
@@ -404,7 +396,8 @@ TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
     const auto at = noted.err.find(note);
     EXPECT_NE(at, std::string::npos) << noted.err;
     EXPECT_EQ(noted.err.find(note, at + 1), std::string::npos) << "noted more than once";
-    EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / "b.bmp"));
+    EXPECT_EQ(test::fileContent(folder_ / "work" / "a.bmp"),
+              test::fileContent(folder_ / "work" / "b.bmp"));
 }
 
 // --tune times every lane count, then work-group shapes, and keeps the choice; the next run
@@ -436,7 +429,9 @@ TEST_F(RaycasterProgram, TuneMeasuresOnceAndLaterRunsUseIt)
     const Outcome asked = run("--headless --lanes 2 --width 32 --height 24 --output d.bmp", env);
     EXPECT_NE(asked.err.find("lanes: 2 (asked with --lanes)"), std::string::npos) << asked.err;
     for (const char* image : {"b.bmp", "c.bmp", "d.bmp"})
-        EXPECT_EQ(slurp(folder_ / "work" / "a.bmp"), slurp(folder_ / "work" / image)) << image;
+        EXPECT_EQ(test::fileContent(folder_ / "work" / "a.bmp"),
+                  test::fileContent(folder_ / "work" / image))
+            << image;
 }
 
 // With every implementation registered, PoCL listed last, the default is still PoCL's
@@ -556,7 +551,7 @@ TEST_F(RaycasterProgram, DefaultOutputIsTheFirstFreeNumberedBmp)
     const Outcome o = run("--headless --width 8 --height 8");
     ASSERT_EQ(o.status, 0) << o.err;
     EXPECT_EQ(o.out, "./raycaster-0002.bmp\n");
-    EXPECT_EQ(slurp(folder_ / "work" / "raycaster-0001.bmp"), "keep me");
+    EXPECT_EQ(test::fileContent(folder_ / "work" / "raycaster-0001.bmp"), "keep me");
     EXPECT_EQ(readImage(folder_ / "work" / "raycaster-0002.bmp").width, 8);
 }
 
@@ -579,7 +574,8 @@ TEST_F(RaycasterProgram, SceneFileAs4RendersLikeTheBuiltInScene)
     const Outcome o =
         run("--headless --output file.bmp --scene '" RAYCASTER_SOURCE_DIR "/scenes/as4.json'");
     ASSERT_EQ(o.status, 0) << o.err;
-    EXPECT_EQ(slurp(folder_ / "work" / "builtin.bmp"), slurp(folder_ / "work" / "file.bmp"));
+    EXPECT_EQ(test::fileContent(folder_ / "work" / "builtin.bmp"),
+              test::fileContent(folder_ / "work" / "file.bmp"));
 }
 
 // --tiles picks the kernel: the lists and the all-spheres loop give the same file, a
@@ -597,7 +593,8 @@ TEST_F(RaycasterProgram, TilesOnAndOffRenderTheSameImage)
                             "--frames 2");
     ASSERT_EQ(off.status, 0) << off.err;
     EXPECT_NE(off.err.find("every sphere at every pixel"), std::string::npos) << off.err;
-    EXPECT_EQ(slurp(folder_ / "work" / "on.bmp"), slurp(folder_ / "work" / "off.bmp"));
+    EXPECT_EQ(test::fileContent(folder_ / "work" / "on.bmp"),
+              test::fileContent(folder_ / "work" / "off.bmp"));
 }
 
 TEST_F(RaycasterProgram, SceneFileImageSizeAndFlagsOverrideIt)
@@ -606,9 +603,9 @@ TEST_F(RaycasterProgram, SceneFileImageSizeAndFlagsOverrideIt)
     (void)device;
     {
         std::ofstream f(folder_ / "work" / "small.json");
-        f << slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+        f << test::fileContent(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
     }
-    std::string text = slurp(folder_ / "work" / "small.json");
+    std::string text = test::fileContent(folder_ / "work" / "small.json");
     const std::string width = "\"width\": 512";
     text.replace(text.find(width), width.size(), "\"width\": 40");
     {
@@ -625,9 +622,10 @@ TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
     const std::pair<std::string, std::vector<std::string>> cases[] = {
         {"{\"camera\": ", {"bad.json", "not valid JSON", "line 1"}},
         {"[]", {"bad.json", "an array", "an object"}},
-        {slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json")
-             .replace(slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json").find("\"radius\": 2.5"), 13,
-                      "\"radius\": -1"),
+        {test::fileContent(RAYCASTER_SOURCE_DIR "/scenes/as4.json")
+             .replace(
+                 test::fileContent(RAYCASTER_SOURCE_DIR "/scenes/as4.json").find("\"radius\": 2.5"),
+                 13, "\"radius\": -1"),
          {"bad.json", "spheres[1].radius", "-1", "> 0"}},
     };
     for (const auto& [text, mentions] : cases) {
@@ -689,7 +687,7 @@ TEST_F(RaycasterProgram, PrecisionNotesPrintNoNanOrAbsurdValues)
 {
     RC_REQUIRE_DEVICE(device);
     (void)device;
-    const std::string as4 = slurp(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
+    const std::string as4 = test::fileContent(RAYCASTER_SOURCE_DIR "/scenes/as4.json");
     for (const auto& [from, to] :
          {std::pair<std::string, std::string>{"\"center\": [0, 4, -25], \"radius\": 2.5",
                                               "\"center\": [0, 0, -2e200], \"radius\": 1e200"},

@@ -7,12 +7,13 @@
 #include "host/scene/fast_scene_reader.h"
 #include "host/scene/scene_file.h"
 #include "scene_bits.h"
+#include "test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -37,12 +38,6 @@ std::string sphereAt(const std::string& x, const std::string& y, const std::stri
 
 const std::string kMinimal = sphereAt("0", "0", "-10");
 
-std::string fileText(const std::filesystem::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // Both readers on `text`: the fast one must read it, and read what the checked one does.
 void expectReadAlikeFast(const std::string& text, const std::string& what)
 {
@@ -58,7 +53,7 @@ TEST(FastSceneReader, ShippedAndHardCaseFilesReadAlike)
          {RAYCASTER_SOURCE_DIR "/scenes", RAYCASTER_SOURCE_DIR "/tests/scenes"})
         for (const auto& entry : std::filesystem::directory_iterator(folder))
             if (entry.path().extension() == ".json") {
-                expectReadAlikeFast(fileText(entry.path()), entry.path().string());
+                expectReadAlikeFast(test::fileContent(entry.path()), entry.path().string());
                 ++files;
             }
     EXPECT_GE(files, 10);
