@@ -43,9 +43,24 @@ typedef struct {
 #endif
 } primary_ray;
 
-primary_ray primary_ray_through(__constant const rc_camera* cam, vreal column, uint row,
+/* The pixel columns of a work-item's lanes, from its first, column0 < width.
+ * Workaround (Intel CPU runtime 2021.2): where that runtime vectorises a kernel across
+ * work-items (render_frame at 1 lane, on AVX2), a float it finds linear in the work-item
+ * id, such as u = (column + 0.5) / width, is computed for the first work-items only and then
+ * stepped by their difference: a running float sum that drifts by ulps from the product
+ * along a row, so that its render_frame and its (unvectorised) render_tiles differ in the
+ * last bit of their pixels. Clamping the column to the image, a no-op here, is an
+ * operation its analysis does not see through, so every work-item forms its own u
+ * (tests/tile_kernel_test.cpp, on Intel's runtime). */
+vreal pixel_columns(uint column0, uint width)
+{
+    return to_vreal(RC_LANE_INDEX) + (real_t)min(column0, width - 1u);
+}
+
+primary_ray primary_ray_through(__constant const rc_camera* cam, uint column0, uint row,
                                 uint width, uint height)
 {
+    const vreal column = pixel_columns(column0, width);
     primary_ray ray;
     ray.eye = uvec3_load(cam->eye);
     ray.dir = camera_ray_direction(cam, column, row, width, height);

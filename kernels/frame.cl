@@ -31,8 +31,7 @@ __kernel void render_frame(__constant const rc_camera* cam,
     const int count = (int)sphere_count;
 #endif
 
-    const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
-    primary_ray ray = primary_ray_through(cam, column, row, width, height);
+    primary_ray ray = primary_ray_through(cam, column0, row, width, height);
 
     nearest_hit hit = nearest_hit_none();
     for (int k = 0; k < count; ++k) {

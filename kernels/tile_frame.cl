@@ -47,8 +47,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
         return;
     }
 
-    const vreal column = to_vreal(RC_LANE_INDEX) + (real_t)column0;
-    primary_ray ray = primary_ray_through(cam, column, row, width, height);
+    primary_ray ray = primary_ray_through(cam, column0, row, width, height);
 
     nearest_hit hit = nearest_hit_none();
     for (uint k = begin; k < end; ++k) {
