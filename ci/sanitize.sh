@@ -22,6 +22,17 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=1"
 export ASAN_OPTIONS="${ASAN_OPTIONS_EXTRA:-}strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 # Its own kernel cache: a Debug/ASan host must not depend on what build/ compiled.
 export POCL_CACHE_DIR="$PWD/$BUILD/pocl-cache"
+# PoCL alone in every test process, through the build's own ICD folder: these tests run
+# on PoCL only, and the loader would otherwise load every implementation registered in
+# /etc/OpenCL/vendors. LeakSanitizer's fast unwinder cannot walk the frames of Mesa's
+# Clover on some CPUs (AMD EPYC, Zen 3), so its process-lifetime blocks come out with an
+# unknown caller that no suppression can name, and every kernel test failed at exit.
+# Loading only PoCL keeps the fast unwinder (fast_unwind_on_malloc=0 passes too, at
+# 2.2x this run's time). Tests that register other implementations set OCL_ICD_VENDORS
+# themselves. tests/sanitizer_leak_canary.cpp checks a leak of ours is still reported.
+pocl_only="$PWD/$BUILD/opencl-vendors/pocl"
+[ -d "$pocl_only" ] || { echo "sanitize: CMake registered no PoCL ICD in $pocl_only" >&2; exit 1; }
+export OCL_ICD_VENDORS="$pocl_only"
 cd "$BUILD"
 # No test is excluded: with the kernels cached per build the ASan suite takes about a
 # minute on 2 cores, the 1920x1080 kernel tests included.

@@ -78,6 +78,16 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
                                                        raycaster_scene_generators)
   endif()
 endif()
+# In a LeakSanitizer build: a leak of ours is still reported, with PoCL loaded and the
+# suppressions of ci/sanitize.sh in force. The report must name the canary's own module
+# or source file (symbolised or not), so a suppression that swallowed it fails the test.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
+  add_executable(sanitizer_leak_canary sanitizer_leak_canary.cpp)
+  target_link_libraries(sanitizer_leak_canary PRIVATE raycaster_app)
+  add_test(NAME sanitizer_leak_canary COMMAND sanitizer_leak_canary)
+  set_tests_properties(sanitizer_leak_canary PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+                       "Direct leak of 48 byte\\(s\\).*sanitizer_leak_canary")
+endif()
 # The kernels on Oclgrind's simulated device, which checks every memory access, data race
 # and use of an uninitialised value (ci/oclgrind.sh), where oclgrind is installed. Not in
 # a sanitizer build: oclgrind runs the program with LD_PRELOAD, which the ASan runtime
