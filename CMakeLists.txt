@@ -63,6 +63,7 @@ add_library(raycaster_host STATIC
   host/image/image.cpp
   host/image/signal_cleanup.cpp
   host/opencl/device.cpp
+  host/opencl/kernel_path.cpp
   host/opencl/cache_folder.cpp
   host/opencl/opencl_errors.cpp
   host/opencl/pocl_cache.cpp

@@ -104,6 +104,7 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
     const RenderDevice device = renderDeviceFor(options, setup, log);
     Renderer renderer(device.choice.device, setup.scene, device.renderer);
     logLanes(renderer, log);
+    log << "raycaster: kernel path: " << kernelPathName(renderer.kernelPath()) << "\n";
 
     Image image;
     FrameTimes times;

@@ -7,7 +7,7 @@
 # and re-shade passes at lanes 1 to 8 (incremental_frames_test's TinyDragsUnderTheSimulator,
 # which checks each frame against a full render). Any line Oclgrind prints fails the case;
 # so does an image that differs from PoCL's for the same command. PoCL builds the portable
-# code for that (POCL_EXTRA_BUILD_FLAGS=-DRC_AVX512=0): its AVX-512 instructions
+# code for that (RAYCASTER_AVX512=0): its AVX-512 instructions
 # (kernels/avx512.cl) round differently in the last bit from the portable steps
 # Oclgrind runs, so a byte may differ where both are right.
 # Usage: ci/oclgrind.sh [RAYCASTER [INCREMENTAL_FRAMES_TEST]] (default build/raycaster and
@@ -73,10 +73,11 @@ run_case() {
     cases=$((cases + 1))
     "$OCLGRIND" "${checks[@]}" --build-options "$BUILD_OPTIONS" \
         "$binary" --headless "$@" --output "$image" >/dev/null 2>"$log" || status=$?
-    # The raycaster's own lines are its device, its lanes and, for a scene beyond float, a note; any
-    # other line is Oclgrind's (a diagnostic, an API error, a fatal error).
+    # The raycaster's own lines are its device, its lanes, its kernel path and, for a scene
+    # beyond float, a note; any other line is Oclgrind's (a diagnostic, an API error, a fatal error).
     local foreign
-    foreign=$(grep -v -e '^raycaster: device: ' -e '^raycaster: note: ' -e '^raycaster: lanes: ' -e '^$' "$log" || true)
+    foreign=$(grep -v -e '^raycaster: device: ' -e '^raycaster: note: ' -e '^raycaster: lanes: ' \
+        -e '^raycaster: kernel path: ' -e '^$' "$log" || true)
     if ((status != 0)) || [[ -n $foreign ]]; then
         failed+=("$name")
         echo "oclgrind: FAIL: $name (exit status $status): oclgrind ${checks[*]} --build-options $BUILD_OPTIONS raycaster --headless $*" >&2
@@ -88,7 +89,7 @@ run_case() {
         echo "oclgrind: FAIL: $name did not run on Oclgrind's device: $(head -n 1 "$log")" >&2
         return
     fi
-    POCL_EXTRA_BUILD_FLAGS=-DRC_AVX512=0 POCL_CACHE_DIR="$work/pocl-cache" \
+    RAYCASTER_AVX512=0 POCL_CACHE_DIR="$work/pocl-cache" \
         "$binary" --type cpu --headless "$@" --output "$image.pocl.bmp" >/dev/null 2>&1 ||
         { failed+=("$name"); echo "oclgrind: FAIL: $name: PoCL could not run it" >&2; return; }
     cmp -s "$image" "$image.pocl.bmp" ||

@@ -3,10 +3,11 @@
  * AVX-512 and a work-item's lanes fill one 512-bit register: float kernels at 16 lanes on
  * PoCL, whose compiler defines __AVX512F__ for such a CPU and knows clang's x86
  * built-ins. Everywhere else (SPIR-V drivers such as rusticl, Oclgrind, GPUs, AVX2, fp64,
- * other lane counts) RC_AVX512 is 0 and the portable code runs; -DRC_AVX512=0 asks for
- * the portable code on PoCL too (ci/oclgrind.sh compares it with Oclgrind's image bit
- * for bit, which the instructions below, as exact as the portable steps but not equal
- * to them in the last bit, would not be). Each is one instruction:
+ * other lane counts) RC_AVX512 is 0 and the portable code runs; -DRC_AVX512=0, which the
+ * host passes for RAYCASTER_AVX512=0 (host/opencl/kernel_path.h), asks for the portable
+ * code on PoCL too (ci/oclgrind.sh compares it with Oclgrind's image bit for bit, which
+ * the instructions below, as exact as the portable steps but not equal to them in the
+ * last bit, would not be; the tests run both paths on a CPU with AVX-512). Each is one instruction:
  *   getexp, getmant: a float's exponent and its mantissa in [1, 2), denormals included;
  *   rint: round to nearest, ties to even (rndscale); scalef: x 2^n for integral n;
  *   rcp14, rsqrt14: 1/x and 1/sqrt(x) within 2^-14 relative, which one Newton step
@@ -85,4 +86,10 @@ float16 avx512_rsqrt_estimate(float16 x)
     return RC_FROM_AVX512(
         __builtin_ia32_rsqrt14ps512_mask(RC_TO_AVX512(x), RC_TO_AVX512(x), RC_AVX512_ALL_LANES));
 }
+#endif
+
+#if RC_AVX512
+/* Never run: a program holds it only where the compiler took this path, which the host
+ * reads back from the program's kernel names (host/opencl/kernel_path.h). */
+__kernel void rc_avx512_path(void) {}
 #endif

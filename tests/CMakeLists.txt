@@ -36,6 +36,7 @@ raycaster_gtest(tile_binning_test tile_binning_test.cpp)
 raycaster_gtest(tile_cone_tree_test tile_cone_tree_test.cpp)
 raycaster_gtest(tile_subset_test tile_subset_test.cpp)
 raycaster_gtest(tile_kernel_test tile_kernel_test.cpp)
+raycaster_gtest(kernel_path_test kernel_path_test.cpp)
 raycaster_gtest(incremental_frames_test incremental_frames_test.cpp)
 raycaster_gtest(frame_timer_test frame_timer_test.cpp)
 target_compile_definitions(tile_kernel_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -101,11 +102,31 @@ if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.
-foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test float_float_test
+foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
+                    float_float_test
                     incremental_frames_test program_cache_test launch_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
 if(TARGET tile_kernel_scenes_test)
   raycaster_on_every_implementation(tile_kernel_scenes_test)
+endif()
+# The kernels' tests again on PoCL with other code generation for this CPU, as
+# "pocl_<generation>.<suite>.<test>" (cmake/pocl_code_generation.cmake). Not the cache
+# and tuning tests: what differs is the compiled kernel, not the host.
+include(${CMAKE_SOURCE_DIR}/cmake/pocl_code_generation.cmake)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND RAYCASTER_OPENCL_ENV_pocl)
+  foreach(generation IN LISTS RAYCASTER_POCL_CODE_GENERATIONS)
+    foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
+                        float_float_test incremental_frames_test tile_kernel_scenes_test)
+      if(TARGET ${kernel_test})
+        gtest_discover_tests(${kernel_test} TEST_PREFIX "pocl_${generation}."
+                             DISCOVERY_TIMEOUT 60
+                             PROPERTIES TIMEOUT 300 LABELS pocl_${generation}
+                                        ENVIRONMENT "${RAYCASTER_OPENCL_ENV_pocl}"
+                                        ENVIRONMENT_MODIFICATION
+                                        "${RAYCASTER_POCL_CODE_GENERATION_${generation}}")
+      endif()
+    endforeach()
+  endforeach()
 endif()
 include(viewer/viewer_tests.cmake)

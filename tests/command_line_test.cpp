@@ -541,6 +541,29 @@ TEST_F(RaycasterProgram, HeadlessRenderMatchesReferenceAndReportsDevice)
     EXPECT_LE(cmp.max_delta, 1);
 }
 
+// The run says which kernel code path it took; RAYCASTER_AVX512=0 is the portable one, and
+// a value the switch does not know is refused before anything is built or written.
+TEST_F(RaycasterProgram, KernelPathIsLoggedAndItsSwitchChecked)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome chosen = run("--headless --output a.bmp --width 16 --height 8");
+    ASSERT_EQ(chosen.status, 0) << chosen.err;
+    EXPECT_NE(chosen.err.find("raycaster: kernel path: "), std::string::npos) << chosen.err;
+    const Outcome portable =
+        run("--headless --output b.bmp --width 16 --height 8", "RAYCASTER_AVX512=0");
+    ASSERT_EQ(portable.status, 0) << portable.err;
+    EXPECT_NE(portable.err.find("raycaster: kernel path: portable\n"), std::string::npos)
+        << portable.err;
+    const Outcome bad =
+        run("--headless --output c.bmp --width 16 --height 8", "RAYCASTER_AVX512=sometimes");
+    EXPECT_EQ(bad.status, 2) << bad.err;
+    EXPECT_NE(bad.err.find("RAYCASTER_AVX512 is \"sometimes\"; allowed: 0 or off"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_FALSE(fs::exists(folder_ / "work" / "c.bmp"));
+}
+
 TEST_F(RaycasterProgram, DefaultOutputIsTheFirstFreeNumberedBmp)
 {
     RC_REQUIRE_DEVICE(device);

@@ -2,6 +2,7 @@
 
 #include "host/errors.h"
 #include "host/opencl/device.h"
+#include "host/opencl/kernel_path.h"
 #include "host/opencl/kernel_source.h"
 #include "host/opencl/pocl_cache.h"
 #include "host/opencl/stable_hash.h"
@@ -122,6 +123,7 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
         throw UsageError("lane count " + std::to_string(lanes) + "; allowed: 1, 2, 4, 8 or 16");
     c.lanes = lanes;
     c.tile = request.tile;
+    c.avx512_allowed = request.avx512 && avx512AllowedBy(processEnvironment());
     // Unrolling copies the extended path into every iteration: its build time, not speed.
     const bool unroll =
         scene.spheres.size() <= kMaxUnrolledSpheres && c.extended == ExtendedPath::None;
@@ -154,6 +156,8 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_HIGHLIGHT_FLOOR_LOG2=" << config.highlight_floor_log2;
     if (config.unrolled_spheres > 0)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
+    if (!config.avx512_allowed)
+        o << " -DRC_AVX512=0";
     return o.str();
 }
 

@@ -32,6 +32,9 @@ struct ProgramConfig {
     // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
     TileSize tile{};
     int highlight_floor_log2 = 0; // host/render/highlight_floor.h
+    // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
+    // false: the portable code everywhere
+    bool avx512_allowed = true;
 
     bool operator==(const ProgramConfig&) const = default;
 };
@@ -55,11 +58,12 @@ struct ProgramRequest {
     std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
     ExtendedPath extended = ExtendedPath::None;
     TileSize tile{};
+    bool avx512 = true; // false: the portable code even where AVX-512 is there
 };
 
 // The configuration for `scene` on `device`. Double, or an fp64 extended path, throws
 // RuntimeFailure where the device has no fp64; an extended path outside the precise
-// float kernel is a UsageError.
+// float kernel is a UsageError, and so is a RAYCASTER_AVX512 value other than 0/off/1/on.
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
                                const ProgramRequest& request);
 

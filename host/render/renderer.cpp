@@ -111,7 +111,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     validateTileSize(options.tile_size);
     config_ = configureProgram(scene, device,
                                {options.arithmetic, options.lanes, options.constant_memory_limit,
-                                options.extended, options.tile_size});
+                                options.extended, options.tile_size, options.avx512});
     if (options.lanes == 0) {
         const auto measured =
             options.measured_launch
@@ -129,6 +129,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
         buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
     program_ = std::move(built.program);
     program_from_cache_ = built.from_cache;
+    kernel_path_ = kernelPathOf(program_);
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
     subset_kernel_ = cl::Kernel(program_, RC_TILE_SUBSET_KERNEL_NAME);

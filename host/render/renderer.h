@@ -5,6 +5,7 @@
 #include "host/image/image.h"
 #include "host/opencl/cache_folder.h"
 #include "host/opencl/device.h"
+#include "host/opencl/kernel_path.h"
 #include "host/opencl/opencl.h"
 #include "host/opencl/program.h"
 #include "host/render/conditioning.h"
@@ -46,6 +47,9 @@ struct RendererOptions {
     // a drag's later frames reshade sphere 1's pixels from what its first frame kept
     // (renderChanges); false: each renders sphere 1's tiles again (to measure the gain)
     bool reshade_drags = true;
+    // AVX-512's instructions where PoCL targets them; false (or RAYCASTER_AVX512=0): the
+    // portable code (host/opencl/kernel_path.h)
+    bool avx512 = true;
 };
 
 // The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.
@@ -101,6 +105,7 @@ public:
     GroupShape launchedGroup() const { return launched_group_; }
     const std::filesystem::path& cacheFolder() const { return options_.cache_folder; }
     bool programFromCache() const { return program_from_cache_; } // not compiled this time
+    KernelPath kernelPath() const { return kernel_path_; }
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
     // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)
@@ -138,6 +143,7 @@ private:
     GroupShape launched_group_;
     bool program_from_cache_ = false;
     cl::Program program_;
+    KernelPath kernel_path_ = KernelPath::Portable;
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists
     cl::Kernel subset_kernel_; // the tile lists, over the tiles named in changed_tiles_
