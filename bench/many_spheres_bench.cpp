@@ -14,6 +14,7 @@
 //
 //   build/bench/many_spheres_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > many_spheres.json
+#include "bench/cpu_context.h"
 #include "bench/frame_size.h"
 #include "bench/lazy_scene.h"
 #include "bench/scene_generators.h"
@@ -292,6 +293,7 @@ int main(int argc, char** argv)
 {
     const double max_frame_seconds = rc::bench::takeOwnFlags(argc, argv);
     benchmark::Initialize(&argc, argv);
+    rc::bench::addCpuContext();
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 1;
     rc::bench::registerAll(max_frame_seconds);

@@ -5,6 +5,7 @@
 //
 //   build/bench/render_bench --benchmark_format=json --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
+#include "bench/cpu_context.h"
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/openmp_baseline.h"
@@ -60,6 +61,7 @@ void kernelFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Fr
         benchmark::DoNotOptimize(image.rgba.data());
     }
     reportFrame(state, size, image, scene);
+    state.SetLabel("kernel path: " + kernelPathName(renderer->kernelPath()));
 }
 
 // A drag's frames: each iteration changes sphere 1's material (alternating between two
@@ -142,6 +144,12 @@ void registerKernels()
                 {"fast", {KernelArithmetic::FastFloat, 0}}};
             if (deviceSupportsDouble(devices[d]))
                 variants.push_back({"double", {KernelArithmetic::Double, 0}});
+            // "precise_portable": the portable code where "precise" takes AVX-512's
+            // instructions (host/opencl/kernel_path.h), to time the two in one run
+            RendererOptions portable;
+            portable.avx512 = false;
+            if (Renderer(devices[d], as4Scene()).kernelPath() == KernelPath::Avx512)
+                variants.push_back({"precise_portable", portable});
             for (const auto& v : variants) {
                 auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
                 for (const FrameSize& s : kSizes)
@@ -193,6 +201,7 @@ void registerBaselines()
 int main(int argc, char** argv)
 {
     benchmark::Initialize(&argc, argv);
+    rc::bench::addCpuContext();
     rc::bench::registerBaselines();
     rc::bench::registerKernels();
     benchmark::RunSpecifiedBenchmarks();

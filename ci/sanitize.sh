@@ -27,9 +27,9 @@ export POCL_CACHE_DIR="$PWD/$BUILD/pocl-cache"
 # /etc/OpenCL/vendors. LeakSanitizer's fast unwinder cannot walk the frames of Mesa's
 # Clover on some CPUs (AMD EPYC, Zen 3), so its process-lifetime blocks come out with an
 # unknown caller that no suppression can name, and every kernel test failed at exit.
-# Loading only PoCL keeps the fast unwinder (fast_unwind_on_malloc=0 passes too, at
-# 2.2x this run's time). Tests that register other implementations set OCL_ICD_VENDORS
-# themselves. tests/sanitizer_leak_canary.cpp checks a leak of ours is still reported.
+# Loading only PoCL keeps the fast unwinder: fast_unwind_on_malloc=0 with every ICD
+# loaded passes too, but at 2.9x the time (docs/performance.md, CI time). Tests that
+# register other implementations set OCL_ICD_VENDORS themselves. tests/sanitizer_leak_canary.cpp checks a leak of ours is still reported.
 pocl_only="$PWD/$BUILD/opencl-vendors/pocl"
 [ -d "$pocl_only" ] || { echo "sanitize: CMake registered no PoCL ICD in $pocl_only" >&2; exit 1; }
 export OCL_ICD_VENDORS="$pocl_only"
