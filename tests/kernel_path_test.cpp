@@ -2,6 +2,7 @@
 // becomes, which path each device's program took, and that the two paths really are two:
 // on a CPU with AVX-512 the 4K AS4 frame differs between them in the last bit of a few
 // pixels (docs/performance.md), so a switch that did nothing would fail here.
+#include "environment_of.h"
 #include "host/errors.h"
 #include "host/opencl/kernel_path.h"
 #include "host/opencl/program.h"
@@ -13,30 +14,23 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <string>
 
 namespace rc {
 namespace {
 
-EnvironmentLookup environmentWith(std::map<std::string, std::string> variables)
-{
-    return [variables = std::move(variables)](const char* name) -> const char* {
-        const auto it = variables.find(name);
-        return it == variables.end() ? nullptr : it->second.c_str();
-    };
-}
+using test::environmentOf;
 
 TEST(KernelPath, TheSwitchReadsZeroOffOneOnAndRefusesTheRest)
 {
-    EXPECT_TRUE(avx512AllowedBy(environmentWith({})));
+    EXPECT_TRUE(avx512AllowedBy(environmentOf({})));
     for (const char* on : {"1", "on"})
-        EXPECT_TRUE(avx512AllowedBy(environmentWith({{kAvx512Switch, on}}))) << on;
+        EXPECT_TRUE(avx512AllowedBy(environmentOf({{kAvx512Switch, on}}))) << on;
     for (const char* off : {"0", "off"})
-        EXPECT_FALSE(avx512AllowedBy(environmentWith({{kAvx512Switch, off}}))) << off;
+        EXPECT_FALSE(avx512AllowedBy(environmentOf({{kAvx512Switch, off}}))) << off;
     for (const char* bad : {"", "yes", "OFF ", "2", "\x1b[31m"}) {
         try {
-            avx512AllowedBy(environmentWith({{kAvx512Switch, bad}}));
+            avx512AllowedBy(environmentOf({{kAvx512Switch, bad}}));
             ADD_FAILURE() << "accepted \"" << bad << "\"";
         } catch (const UsageError& e) {
             const std::string message = e.what();
