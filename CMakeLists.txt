@@ -64,6 +64,7 @@ add_library(raycaster_host STATIC
   host/image/signal_cleanup.cpp
   host/opencl/device.cpp
   host/opencl/kernel_path.cpp
+  host/opencl/cache_entry.cpp
   host/opencl/cache_folder.cpp
   host/opencl/opencl_errors.cpp
   host/opencl/pocl_cache.cpp

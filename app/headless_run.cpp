@@ -105,6 +105,8 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
     Renderer renderer(device.choice.device, setup.scene, device.renderer);
     logLanes(renderer, log);
     log << "raycaster: kernel path: " << kernelPathName(renderer.kernelPath()) << "\n";
+    for (const std::string& note : renderer.cacheNotes())
+        log << "raycaster: " << note << "\n";
 
     Image image;
     FrameTimes times;

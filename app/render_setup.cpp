@@ -1,5 +1,6 @@
 #include "app/render_setup.h"
 
+#include "host/errors.h"
 #include "host/opencl/cache_folder.h"
 #include "host/render/conditioning.h"
 #include "host/scene/scene_file.h"
@@ -76,6 +77,12 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
     d.renderer.lanes = options.lanes;
     d.renderer.tiles = options.tiles;
     const UsableCacheFolder cache = usableCacheFolder();
+    if (options.tune_only && cache.folder.empty()) // found before the tuning's seconds, not after
+        throw RuntimeFailure(
+            "--tune-only keeps what it measures in the cache folder, and none can be used: " +
+            (cache.reason.empty() ? std::string("neither XDG_CACHE_HOME nor HOME is set to an "
+                                                "absolute path")
+                                  : cache.reason));
     if (!cache.note.empty())
         log << "raycaster: " << cache.note << std::endl;
     d.renderer.cache_folder = cache.folder;

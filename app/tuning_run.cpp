@@ -3,6 +3,7 @@
 #include "app/continue_signals.h"
 #include "app/render_setup.h"
 #include "host/errors.h"
+#include "host/opencl/cache_folder.h"
 
 namespace rc {
 
@@ -19,8 +20,8 @@ void runTuneOnly(const CommandLine& options, std::ostream& log)
                              "than " +
                              std::to_string(kMaxRetimedFrames) + " times");
     if (!device.tuning->stored)
-        throw RuntimeFailure("the launch tuning's choice could not be kept: no usable cache "
-                             "folder (see the note above)");
+        throw RuntimeFailure("the launch tuning's choice could not be written into the cache "
+                             "folder's " + std::string(kLaunchSubfolder) + " folder");
 }
 
 } // namespace rc

@@ -42,9 +42,9 @@ std::string unicodeEscape(unsigned code)
 
 } // namespace
 
-std::string quotedEscaped(const std::string& text)
+std::string quotedEscaped(const std::string& text, std::size_t limit)
 {
-    const std::size_t cut = cutPoint(text, kMaxEchoedBytes);
+    const std::size_t cut = cutPoint(text, limit);
     std::string out = "\"";
     for (std::size_t i = 0; i < cut; ++i) {
         const auto c = static_cast<unsigned char>(text[i]);
@@ -66,6 +66,11 @@ std::string quotedEscaped(const std::string& text)
             out += char(c);
     }
     return out + "\"" + lengthNote(text, cut);
+}
+
+std::string quotedPath(const std::string& path)
+{
+    return quotedEscaped(path, kMaxEchoedPathBytes);
 }
 
 std::string shortened(const std::string& text)

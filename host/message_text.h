@@ -10,9 +10,15 @@ namespace rc {
 // Text echoed in a message is cut after this many bytes, with a note of its length.
 inline constexpr std::size_t kMaxEchoedBytes = 40;
 
+// A path echoed in a message is cut only past PATH_MAX: its end is what says which file.
+inline constexpr std::size_t kMaxEchoedPathBytes = 4096;
+
 // `text` in double quotes with ", \ and control characters (C0, DEL and C1) escaped,
-// cut after kMaxEchoedBytes with "... (N bytes)" appended.
-std::string quotedEscaped(const std::string& text);
+// cut after `limit` bytes with "... (N bytes)" appended.
+std::string quotedEscaped(const std::string& text, std::size_t limit = kMaxEchoedBytes);
+
+// quotedEscaped for a path: "/a/b\nc".
+std::string quotedPath(const std::string& path);
 
 // `text` (already printable, e.g. a JSON dump) cut after kMaxEchoedBytes with
 // "... (N bytes)" appended.

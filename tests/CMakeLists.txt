@@ -46,6 +46,7 @@ raycaster_gtest(highlight_floor_test highlight_floor_test.cpp)
 raycaster_gtest(device_messages_test device_messages_test.cpp)
 raycaster_gtest(pocl_cache_test pocl_cache_test.cpp)
 raycaster_gtest(program_cache_test program_cache_test.cpp)
+raycaster_gtest(cache_entry_test cache_entry_test.cpp)
 # PoCL's programs are left to PoCL's own cache; with it off they come to the program
 # cache, whose store, load and rebuild this run checks on PoCL too (not in a sanitizer
 # build, as for the other implementations' runs below).

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -198,7 +199,9 @@ TEST_F(RaycasterProgram, TuneOnlyKeepsTheShapeAndWritesNoImage)
 
     const Outcome unkept = run("--tune-only --headless --width 32 --height 24", unusableCache());
     EXPECT_EQ(unkept.status, 1) << unkept.err;
-    EXPECT_NE(unkept.err.find("could not be kept"), std::string::npos) << unkept.err;
+    EXPECT_NE(unkept.err.find("none can be used: cache folder"), std::string::npos) << unkept.err;
+    EXPECT_NE(unkept.err.find("is not writable"), std::string::npos) << unkept.err;
+    EXPECT_EQ(unkept.err.find("launch tuning:"), std::string::npos) << "tuned first";
 }
 
 // Regression: CLI11 read 0512 as octal (330 pixels), 010 frames as 8, and refused 09.
@@ -398,6 +401,88 @@ TEST_F(RaycasterProgram, CacheFolderIsUsedOrNotedOnce)
     EXPECT_EQ(noted.err.find(note, at + 1), std::string::npos) << "noted more than once";
     EXPECT_EQ(test::fileContent(folder_ / "work" / "a.bmp"),
               test::fileContent(folder_ / "work" / "b.bmp"));
+}
+
+// The cache folder is trusted as ssh trusts its files (host/opencl/cache_folder.h): a
+// linked one is not used, nothing is written where the link points, and the run says so.
+TEST_F(RaycasterProgram, LinkedOrSharedCacheFolderIsNotUsed)
+{
+    const fs::path cache = folder_ / "cache", elsewhere = folder_ / "elsewhere";
+    fs::create_directories(cache);
+    fs::create_directories(elsewhere);
+    fs::create_directory_symlink(elsewhere, cache / "raycaster");
+    const std::string env = cacheIn(cache) + " POCL_KERNEL_CACHE=0";
+    const Outcome linked = run("--headless --width 8 --height 8 --output a.bmp", env);
+    ASSERT_EQ(linked.status, 0) << linked.err;
+    EXPECT_NE(linked.err.find("/raycaster\" is a symbolic link; kernels are built"),
+              std::string::npos)
+        << linked.err;
+    EXPECT_TRUE(fs::is_empty(elsewhere)) << "wrote through the link";
+
+    fs::remove(cache / "raycaster");
+    fs::create_directories(cache / "raycaster" / "launch");
+    fs::permissions(cache / "raycaster" / "launch", fs::perms::all);
+    const Outcome shared = run("--headless --width 8 --height 8 --output b.bmp", env);
+    ASSERT_EQ(shared.status, 0) << shared.err;
+    EXPECT_NE(shared.err.find("/launch\" is writable by others (mode 0777)"), std::string::npos)
+        << shared.err;
+    EXPECT_FALSE(fs::exists(cache / "raycaster" / "programs")) << "used a shared folder";
+}
+
+// A launch-cache entry that is a FIFO (or a link to /dev/zero) is a miss with a note, not
+// a run that waits forever or reads without end.
+TEST_F(RaycasterProgram, CacheEntryThatIsNoRegularFileIsAMissWithANote)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const fs::path cache = folder_ / "cache";
+    const std::string env = cacheIn(cache);
+    const Outcome tuned = run("--tune-only --width 16 --height 16", env);
+    ASSERT_EQ(tuned.status, 0) << tuned.err;
+    std::vector<fs::path> entries;
+    for (const auto& file : fs::directory_iterator(cache / "raycaster" / "launch"))
+        entries.push_back(file.path());
+    ASSERT_EQ(entries.size(), 1u);
+    fs::remove(entries[0]);
+    ASSERT_EQ(::mkfifo(entries[0].c_str(), 0600), 0);
+    const Outcome fifo = run("--headless --width 16 --height 16 --output a.bmp", env);
+    ASSERT_EQ(fifo.status, 0) << fifo.err; // run() gives up after 120 s: a hang fails here
+    EXPECT_NE(fifo.err.find("is not used (it is not a regular file)"), std::string::npos)
+        << fifo.err;
+    EXPECT_NE(fifo.err.find("lanes: 16 (a guess; --tune measures)"), std::string::npos) << fifo.err;
+    fs::remove(entries[0]);
+    fs::create_symlink("/dev/zero", entries[0]);
+    const Outcome zero = run("--headless --width 16 --height 16 --output b.bmp", env);
+    ASSERT_EQ(zero.status, 0) << zero.err;
+    EXPECT_NE(zero.err.find("is not used (it is a symbolic link)"), std::string::npos) << zero.err;
+}
+
+// --tune-only finds that nothing could keep its choice before it spends seconds tuning.
+TEST_F(RaycasterProgram, TuneOnlyWithoutACacheFolderSaysWhyBeforeTuning)
+{
+    const Outcome no_home = run("--tune-only", "env -u HOME -u XDG_CACHE_HOME");
+    EXPECT_EQ(no_home.status, 1) << no_home.err;
+    EXPECT_NE(no_home.err.find("neither XDG_CACHE_HOME nor HOME is set to an absolute path"),
+              std::string::npos)
+        << no_home.err;
+    EXPECT_EQ(no_home.err.find("see the note above"), std::string::npos) << no_home.err;
+    const fs::path cache = folder_ / "cache";
+    fs::create_directories(cache / "raycaster");
+    std::ofstream(cache / "raycaster" / "launch") << "x";
+    const Outcome launch_file = run("--tune-only", cacheIn(cache));
+    EXPECT_EQ(launch_file.status, 1) << launch_file.err;
+    EXPECT_NE(launch_file.err.find("/launch\" is not a folder"), std::string::npos)
+        << launch_file.err;
+    EXPECT_EQ(launch_file.err.find("lanes"), std::string::npos) << "tuned first:\n" << launch_file.err;
+}
+
+// PoCL aborts as it loads with POCL_CACHE_DIR set but empty; the program says so first.
+TEST_F(RaycasterProgram, EmptyPoclCacheDirIsARuntimeFailureNotAnAbort)
+{
+    const Outcome o = run("--headless --width 8 --height 8 --output a.bmp", "POCL_CACHE_DIR=");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("POCL_CACHE_DIR is set but empty"), std::string::npos) << o.err;
+    EXPECT_TRUE(workFiles().empty());
 }
 
 // --tune times every lane count, then work-group shapes, and keeps the choice; the next run

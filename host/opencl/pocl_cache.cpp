@@ -55,6 +55,15 @@ std::optional<std::string> folderWriteProblem(const fs::path& folder)
     return std::nullopt;
 }
 
+std::optional<std::string> poclCacheVariableProblem(const EnvironmentLookup& environment)
+{
+    const char* folder = environment("POCL_CACHE_DIR");
+    if (!folder || folder[0] != '\0')
+        return std::nullopt;
+    return "POCL_CACHE_DIR is set but empty; set it to a writable folder, or unset it for "
+           "PoCL's default";
+}
+
 std::optional<std::string> poclCacheProblem()
 {
     const fs::path folder = poclCacheFolder(processEnvironment());

@@ -24,6 +24,10 @@ using EnvironmentLookup = std::function<const char*(const char*)>;
 // This process's environment, read when asked.
 EnvironmentLookup processEnvironment();
 
+// "POCL_CACHE_DIR is set but empty; ..." where it is, which PoCL (3.1) answers by aborting
+// the process as it loads; nullopt otherwise. Checked before any OpenCL call.
+std::optional<std::string> poclCacheVariableProblem(const EnvironmentLookup& environment);
+
 // Whether PoCL keeps the kernels it builds: unless POCL_KERNEL_CACHE is set to a value
 // not starting with "1".
 bool poclKeepsKernels(const EnvironmentLookup& environment);

@@ -177,9 +177,9 @@ namespace {
 // driver update the version string did not show, a damaged file).
 std::optional<cl::Program> programFromCache(const cl::Context& context, const cl::Device& device,
                                             const std::string& options, const ProgramCache& cache,
-                                            const std::string& key)
+                                            const std::string& key, std::string& note)
 {
-    auto binary = cache.load(key);
+    auto binary = cache.load(key, &note);
     if (!binary)
         return std::nullopt;
     try {
@@ -235,10 +235,11 @@ BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
 {
     const std::string options = buildOptions(config);
     if (!cache.enabled() || !programCacheKeeps(device))
-        return {programFromSource(context, device, options), false};
+        return {programFromSource(context, device, options), false, ""};
     const std::string key = programCacheKey(device, options);
-    if (auto cached = programFromCache(context, device, options, cache, key))
-        return {std::move(*cached), true};
+    std::string note;
+    if (auto cached = programFromCache(context, device, options, cache, key, note))
+        return {std::move(*cached), true, note};
     cl::Program program = programFromSource(context, device, options);
     try { // keeping the binary is optional: a driver that cannot hand it back still renders
         const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
@@ -246,7 +247,7 @@ BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
             cache.store(key, binaries.front());
     } catch (const cl::Error&) {
     }
-    return {program, false};
+    return {program, false, note};
 }
 
 } // namespace rc

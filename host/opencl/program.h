@@ -90,6 +90,7 @@ bool programCacheKeeps(const cl::Device& device);
 struct BuiltProgram {
     cl::Program program;
     bool from_cache = false; // loaded from `cache`'s binary rather than compiled
+    std::string cache_note;  // an entry that was there but not used, and why (or empty)
 };
 BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
                           const ProgramConfig& config, const ProgramCache& cache = {});

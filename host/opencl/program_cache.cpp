@@ -1,13 +1,11 @@
 #include "host/opencl/program_cache.h"
 
+#include "host/opencl/cache_entry.h"
 #include "host/opencl/cache_folder.h"
 #include "host/opencl/stable_hash.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
 
 namespace fs = std::filesystem;
 
@@ -17,22 +15,6 @@ namespace {
 
 constexpr const char* kEntrySuffix = ".clbin";
 constexpr const char* kMagic = "raycaster-program-1\n";
-// A partial file this old belongs to a run that was killed while writing it.
-constexpr std::chrono::hours kAbandonedPartialAge{1};
-
-// The file's bytes, or nullopt when it is missing, unreadable or larger than `limit`.
-std::optional<std::string> readSmallFile(const fs::path& path, std::size_t limit)
-{
-    std::error_code error;
-    const auto size = fs::file_size(path, error);
-    if (error || size > limit)
-        return std::nullopt;
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes(size, '\0');
-    if (!in.read(bytes.data(), std::streamsize(size)))
-        return std::nullopt;
-    return bytes;
-}
 
 // The first lines of an entry: the format, the key and the binary's own hash, so that a
 // damaged or truncated file is a miss before any driver sees it (rusticl aborts the
@@ -45,7 +27,7 @@ std::string entryHeader(const std::string& key, std::string_view binary)
 } // namespace
 
 ProgramCache::ProgramCache(fs::path folder)
-    : folder_(folder.empty() ? fs::path() : folder / "programs")
+    : folder_(folder.empty() ? fs::path() : folder / kProgramsSubfolder)
 {
 }
 
@@ -54,13 +36,16 @@ fs::path ProgramCache::entryPath(const std::string& key) const
     return folder_ / (stableHashHex(key) + kEntrySuffix);
 }
 
-std::optional<ProgramBinary> ProgramCache::load(const std::string& key) const
+std::optional<ProgramBinary> ProgramCache::load(const std::string& key, std::string* note) const
 {
     if (!enabled())
         return std::nullopt;
     const fs::path entry = entryPath(key);
     const std::size_t header_size = entryHeader(key, {}).size();
-    const auto bytes = readSmallFile(entry, header_size + kMaxProgramBytes);
+    const CacheEntryRead read = readCacheEntry(entry, header_size + kMaxProgramBytes);
+    if (!read.problem.empty() && note)
+        *note = cacheEntryNote(entry, read.problem);
+    const auto& bytes = read.bytes;
     if (!bytes || bytes->size() <= header_size)
         return std::nullopt;
     const std::string_view binary = std::string_view(*bytes).substr(header_size);
@@ -84,20 +69,16 @@ bool ProgramCache::store(const std::string& key, const ProgramBinary& binary) co
 
 void ProgramCache::evictOldest() const
 {
+    sweepAbandonedPartials(folder_);
     std::vector<std::pair<fs::file_time_type, fs::path>> entries;
     std::error_code error;
-    const auto now = fs::file_time_type::clock::now();
     // increment(error), not a range-for, whose ++ throws on a failed readdir
     for (fs::directory_iterator file(folder_, error), end; !error && file != end;
          file.increment(error)) {
         std::error_code ignored;
-        const auto written = file->last_write_time(ignored);
         const fs::path path = file->path();
         if (path.extension() == kEntrySuffix)
-            entries.emplace_back(written, path);
-        else if (path.filename().string().find(kPartialEntryMark) != std::string::npos &&
-                 now - written > kAbandonedPartialAge)
-            fs::remove(path, ignored);
+            entries.emplace_back(file->last_write_time(ignored), path);
     }
     if (entries.size() <= kMaxCachedPrograms)
         return;

@@ -29,8 +29,9 @@ public:
 
     bool enabled() const { return !folder_.empty(); }
 
-    // The binary stored under exactly `key`, or nullopt.
-    std::optional<ProgramBinary> load(const std::string& key) const;
+    // The binary stored under exactly `key`, or nullopt. Where an entry is there but is no
+    // small regular file (host/opencl/cache_entry.h), `note` (if given) says so.
+    std::optional<ProgramBinary> load(const std::string& key, std::string* note = nullptr) const;
 
     // Stores `binary` under `key`; false (and nothing left behind) where it cannot.
     bool store(const std::string& key, const ProgramBinary& binary) const;

@@ -1,10 +1,11 @@
 #include "host/render/launch_cache.h"
 
+#include "host/opencl/cache_entry.h"
 #include "host/opencl/cache_folder.h"
 #include "host/opencl/stable_hash.h"
 
 #include <charconv>
-#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -19,6 +20,9 @@ constexpr const char* kDriverWord = "driver";
 // Larger than any device's work-group (the largest known is 1024 work-items): a stored
 // shape beyond it is a damaged entry, not a measurement.
 constexpr unsigned kMaxGroupSide = 4096;
+// Far more than an entry holds (its key is the device, the driver and the build options,
+// well under 1 KiB): anything larger is not an entry this program wrote.
+constexpr std::size_t kMaxEntryBytes = 64 * 1024;
 
 // Up to `most` whitespace-separated words of what is left of `in`, and one more if there is one,
 // so that a damaged entry is read no further than that.
@@ -66,7 +70,8 @@ bool readGroup(std::istream& in, std::optional<GroupShape>& group)
 
 } // namespace
 
-LaunchCache::LaunchCache(fs::path folder) : folder_(folder.empty() ? fs::path() : folder / "launch")
+LaunchCache::LaunchCache(fs::path folder)
+    : folder_(folder.empty() ? fs::path() : folder / kLaunchSubfolder)
 {
 }
 
@@ -82,11 +87,17 @@ fs::path LaunchCache::entryPath(const std::string& key) const
     return folder_ / (stableHashHex(key) + ".txt");
 }
 
-std::optional<LaunchShape> LaunchCache::shape(const std::string& key) const
+std::optional<LaunchShape> LaunchCache::shape(const std::string& key, std::string* note) const
 {
     if (folder_.empty())
         return std::nullopt;
-    std::ifstream in(entryPath(key));
+    const fs::path entry = entryPath(key);
+    const CacheEntryRead read = readCacheEntry(entry, kMaxEntryBytes);
+    if (!read.problem.empty() && note)
+        *note = cacheEntryNote(entry, read.problem);
+    if (!read.bytes)
+        return std::nullopt;
+    std::istringstream in(*read.bytes);
     std::string stored_key, word;
     LaunchShape shape;
     if (!std::getline(in, stored_key) || stored_key != key || !(in >> word >> shape.lanes) ||
@@ -106,6 +117,7 @@ bool LaunchCache::store(const std::string& key, const LaunchShape& shape) const
                                          : std::to_string(shape.group->width) + ' ' +
                                                std::to_string(shape.group->height)) +
                 '\n';
+    sweepAbandonedPartials(folder_);
     return writeCacheEntry(entryPath(key), {text});
 }
 

@@ -25,7 +25,9 @@ public:
     // The key of `config` on `device`, whatever its lanes.
     static std::string keyFor(const cl::Device& device, const ProgramConfig& config);
 
-    std::optional<LaunchShape> shape(const std::string& key) const;
+    // The shape kept under `key`, or nullopt. Where an entry is there but is no small
+    // regular file (host/opencl/cache_entry.h), `note` (if given) says so.
+    std::optional<LaunchShape> shape(const std::string& key, std::string* note = nullptr) const;
     bool store(const std::string& key, const LaunchShape& shape) const;
 
 private:

@@ -112,11 +112,13 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     config_ = configureProgram(scene, device,
                                {options.arithmetic, options.lanes, options.constant_memory_limit,
                                 options.extended, options.tile_size, options.avx512});
+    std::string launch_note;
     if (options.lanes == 0) {
         const auto measured =
             options.measured_launch
                 ? options.measured_launch
-                : LaunchCache(options.cache_folder).shape(LaunchCache::keyFor(device, config_));
+                : LaunchCache(options.cache_folder)
+                      .shape(LaunchCache::keyFor(device, config_), &launch_note);
         lane_source_ = measured ? LaneSource::Measured : LaneSource::Guessed;
         if (measured) {
             config_.lanes = measured->lanes;
@@ -130,6 +132,9 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     program_ = std::move(built.program);
     program_from_cache_ = built.from_cache;
     kernel_path_ = kernelPathOf(program_);
+    for (const std::string& note : {launch_note, built.cache_note})
+        if (!note.empty())
+            cache_notes_.push_back(note);
     frame_kernel_ = cl::Kernel(program_, RC_KERNEL_NAME);
     tile_kernel_ = cl::Kernel(program_, RC_TILE_KERNEL_NAME);
     subset_kernel_ = cl::Kernel(program_, RC_TILE_SUBSET_KERNEL_NAME);

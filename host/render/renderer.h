@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rc {
 
@@ -106,6 +107,8 @@ public:
     const std::filesystem::path& cacheFolder() const { return options_.cache_folder; }
     bool programFromCache() const { return program_from_cache_; } // not compiled this time
     KernelPath kernelPath() const { return kernel_path_; }
+    // cache entries this renderer found but did not use, a line each (host/opencl/cache_entry.h)
+    const std::vector<std::string>& cacheNotes() const { return cache_notes_; }
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
     // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)
@@ -144,6 +147,7 @@ private:
     bool program_from_cache_ = false;
     cl::Program program_;
     KernelPath kernel_path_ = KernelPath::Portable;
+    std::vector<std::string> cache_notes_;
     cl::Kernel frame_kernel_;  // every sphere
     cl::Kernel tile_kernel_;   // the tile lists
     cl::Kernel subset_kernel_; // the tile lists, over the tiles named in changed_tiles_
