@@ -1,12 +1,14 @@
 #include "app/command_line.h"
 
 #include "host/errors.h"
+#include "host/message_text.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -20,17 +22,37 @@ namespace {
 constexpr int kDecimal = 10;
 constexpr long kMaxDeviceIndex = 1000;
 
+// `text` as a decimal number: an optional sign, digits with an optional point and
+// exponent, nothing before or after (no spaces, no hex floats such as 0x1p4, which
+// CLI11's strtod-based conversion took). "inf", "nan" and numbers beyond double's range
+// (as infinity) read, for the range check to refuse.
+std::optional<double> decimalNumber(const std::string& text)
+{
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+')
+        ++first; // from_chars takes '-' but not '+'
+    double value = 0;
+    const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
+    if (first == last || end != last || (error != std::errc() && error != std::errc::result_out_of_range))
+        return std::nullopt;
+    if (error == std::errc::result_out_of_range)
+        return std::numeric_limits<double>::infinity();
+    return value;
+}
+
 // CLI11's Range lets NaN through (every comparison with NaN is false), so finite
-// numbers get a validator of their own.
+// numbers get a validator of their own, with the one decimal grammar for every number.
 CLI::Validator finiteWithin(double low, double high, const std::string& allowed)
 {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
-            double value = 0;
-            if (!CLI::detail::lexical_cast(text, value))
-                return "value " + text + " is not a number; allowed: " + allowed;
+            const std::optional<double> parsed = decimalNumber(text);
+            if (!parsed)
+                return "value " + quotedEscaped(text) + " is not a number; allowed: " + allowed;
+            const double value = *parsed;
             if (!std::isfinite(value) || value < low || value > high)
-                return "value " + text + " is out of range; allowed: " + allowed;
+                return "value " + quotedEscaped(text) + " is out of range; allowed: " + allowed;
             return {};
         },
         allowed);
@@ -60,7 +82,7 @@ CLI::Validator intWithin(long low, long high)
         [=](std::string& text) -> std::string {
             const std::optional<long long> value = decimalInteger(text);
             if (!value || *value < low || *value > high)
-                return "value " + text + " is not allowed; allowed: " + allowed;
+                return "value " + quotedEscaped(text) + " is not allowed; allowed: " + allowed;
             text = std::to_string(*value);
             return {};
         },
@@ -74,7 +96,7 @@ CLI::Validator decimalMemberOf(const std::set<long long>& members, const std::st
         [=](std::string& text) -> std::string {
             const std::optional<long long> value = decimalInteger(text);
             if (!value || members.count(*value) == 0)
-                return "value " + text + " is not allowed; allowed: " + allowed;
+                return "value " + quotedEscaped(text) + " is not allowed; allowed: " + allowed;
             text = std::to_string(*value);
             return {};
         },
@@ -90,9 +112,20 @@ void refuseEmptyValues(int argc, const char* const* argv)
             return;
         const auto equals = word.find('=');
         if (word.rfind("--", 0) == 0 && equals == word.size() - 1)
-            throw UsageError(word + " has an empty value; allowed: " + word + "VALUE or " +
-                             word.substr(0, equals) + " VALUE");
+            throw UsageError(quotedEscaped(word) + " has an empty value; allowed: " +
+                             quotedEscaped(word + "VALUE") + " or " +
+                             quotedEscaped(word.substr(0, equals) + " VALUE"));
     }
+}
+
+// "unexpected argument(s): "a", "b"", in the order given, each quoted and escaped (CLI11's
+// own message lists them last first, raw).
+std::string unexpectedArguments(const std::vector<std::string>& words)
+{
+    std::string message = words.size() == 1 ? "unexpected argument: " : "unexpected arguments: ";
+    for (std::size_t i = 0; i < words.size(); ++i)
+        message += (i ? ", " : "") + quotedEscaped(words[i]);
+    return message;
 }
 
 // A word from `names` (any case); the message lists them all.
@@ -105,7 +138,7 @@ template <class T> CLI::Validator oneOf(const std::map<std::string, T>& names)
         [=](std::string& text) -> std::string {
             std::string lower = CLI::detail::to_lower(text);
             if (names.count(lower) == 0)
-                return "value " + text + " is not allowed; allowed: " + allowed;
+                return "value " + quotedEscaped(text) + " is not allowed; allowed: " + allowed;
             text = lower;
             return {};
         },
@@ -212,8 +245,10 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
         std::ostringstream err;
         parsed.exit_now = app.exit(e, out, err);
         return parsed;
+    } catch (const CLI::ExtrasError&) {
+        throw UsageError(unexpectedArguments(app.remaining()));
     } catch (const CLI::ParseError& e) {
-        throw UsageError(e.what());
+        throw UsageError(withControlsEscaped(e.what()));
     }
     o.device.platform = raw.platform;
     o.device.device = raw.device;

@@ -3,6 +3,8 @@
 #include "app/render_setup.h"
 #include "host/errors.h"
 #include "host/image/image.h"
+#include "host/message_text.h"
+#include "host/opencl/pocl_cache.h"
 #include "host/render/frame_timer.h"
 #include "host/render/renderer.h"
 
@@ -33,16 +35,18 @@ std::filesystem::path deepestExisting(std::filesystem::path folder)
 void checkWritableFolder(const std::filesystem::path& file)
 {
     const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
-    const std::string cannot = "cannot write " + file.string() + ": ";
+    const std::string cannot = "cannot write " + shownPath(file.string()) + ": ";
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
         const std::filesystem::path existing = deepestExisting(folder);
         if (!existing.empty() && !std::filesystem::is_directory(existing, ec))
-            throw RuntimeFailure(cannot + existing.string() + " is not a folder");
-        throw RuntimeFailure(cannot + "folder " + folder.string() + " does not exist");
+            throw RuntimeFailure(cannot + shownPath(existing.string()) + " is not a folder");
+        throw RuntimeFailure(cannot + "folder " + shownPath(folder.string()) + " does not exist");
     }
-    if (::access(folder.c_str(), W_OK) != 0)
-        throw RuntimeFailure(cannot + "folder " + folder.string() + " is not writable");
+    // by making a file there: access(W_OK) passes root for folders no one can write (/proc)
+    if (const auto problem = folderWriteProblem(folder))
+        throw RuntimeFailure(cannot + "folder " + shownPath(folder.string()) +
+                             " is not writable (" + *problem + ")");
     if (std::filesystem::is_directory(file, ec))
         throw RuntimeFailure(cannot + "it is a folder");
     const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
@@ -50,16 +54,18 @@ void checkWritableFolder(const std::filesystem::path& file)
     if (name_max > 0 && name_bytes > std::size_t(name_max))
         throw RuntimeFailure(cannot + "its name is " + std::to_string(name_bytes) +
                              " bytes; allowed: at most " + std::to_string(name_max) +
-                             " in folder " + folder.string());
+                             " in folder " + shownPath(folder.string()));
 }
 
 // Without --output the image goes into the current folder, which the message names.
 void checkWritableCurrentFolder()
 {
-    if (::access(".", W_OK) != 0)
+    if (const auto problem = folderWriteProblem("."))
         throw RuntimeFailure(std::string("cannot write ") + kFramePrefix +
                              "-NNNN.bmp into the current folder " +
-                             std::filesystem::current_path().string() + ": it is not writable");
+                             shownPath(std::filesystem::current_path().string()) +
+                             ": it is not writable (" + *problem + ")");
+    checkFreeNumberedName(".", kFramePrefix);
 }
 
 // What the frames walked: the tile lists (and what they cost) or every sphere.
@@ -120,7 +126,7 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
         const double mrays = double(width) * height / (ms * 1e3);
         log << "raycaster: " << width << "x" << height << ", " << options.frames
             << " frames, median " << std::fixed << std::setprecision(3) << ms << " ms/frame ("
-            << std::setprecision(1) << mrays << " Mrays/s)\n";
+            << std::setprecision(mrays < 1 ? 4 : 1) << mrays << " Mrays/s)\n"; // a slow frame not 0.0
         logTiling(renderer.tiling(), log);
     }
 
@@ -131,7 +137,10 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
     } else {
         written = writeNumberedImage(".", kFramePrefix, image);
     }
-    out << written.string() << "\n";
+    out << shownPath(written.string()) << "\n" << std::flush;
+    if (!out) // a full disk, a closed pipe (SIGPIPE is ignored: app/main.cpp): say so, exit 1
+        throw RuntimeFailure("standard output could not be written; the image is " +
+                             shownPath(written.string()));
 }
 
 } // namespace rc

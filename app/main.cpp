@@ -10,12 +10,16 @@
 #include "host/opencl/pocl_threads.h"
 #include "viewer/viewer.h"
 
+#include <csignal>
 #include <iostream>
 #include <new>
 
 int main(int argc, char** argv)
 {
     rc::installSignalCleanup();       // Ctrl-C during a write must not leave its temporary file
+    // A closed pipe on stdout is a failed write with a message (app/headless_run.cpp), not a
+    // silent death after the image is written.
+    std::signal(SIGPIPE, SIG_IGN);
     rc::pinPoclThreadsUnlessChosen(); // before any OpenCL call
     try {
         const rc::ParsedCommandLine parsed = rc::parseCommandLine(argc, argv, std::cout);

@@ -40,16 +40,15 @@ std::string unicodeEscape(unsigned code)
     return buffer;
 }
 
-} // namespace
-
-std::string quotedEscaped(const std::string& text, std::size_t limit)
+// The first `cut` bytes of `text` with control characters (C0, DEL, C1) escaped, and ",
+// \ too where `quotes`.
+std::string escaped(const std::string& text, std::size_t cut, bool quotes)
 {
-    const std::size_t cut = cutPoint(text, limit);
-    std::string out = "\"";
+    std::string out;
     for (std::size_t i = 0; i < cut; ++i) {
         const auto c = static_cast<unsigned char>(text[i]);
         const auto next = i + 1 < cut ? static_cast<unsigned char>(text[i + 1]) : 0;
-        if (c == '"' || c == '\\')
+        if (quotes && (c == '"' || c == '\\'))
             out += {'\\', char(c)};
         else if (c == '\n')
             out += "\\n";
@@ -65,12 +64,34 @@ std::string quotedEscaped(const std::string& text, std::size_t limit)
         } else
             out += char(c);
     }
-    return out + "\"" + lengthNote(text, cut);
+    return out;
+}
+
+} // namespace
+
+std::string quotedEscaped(const std::string& text, std::size_t limit)
+{
+    const std::size_t cut = cutPoint(text, limit);
+    return '"' + escaped(text, cut, true) + '"' + lengthNote(text, cut);
+}
+
+std::string withControlsEscaped(const std::string& text)
+{
+    const std::size_t cut = cutPoint(text, kMaxLibraryMessageBytes);
+    return escaped(text, cut, false) + lengthNote(text, cut);
 }
 
 std::string quotedPath(const std::string& path)
 {
     return quotedEscaped(path, kMaxEchoedPathBytes);
+}
+
+std::string shownPath(const std::string& path)
+{
+    const std::string quoted = quotedPath(path);
+    const bool plain = quoted == '"' + path + '"' && !path.empty() && path.front() != ' ' &&
+                       path.back() != ' ';
+    return plain ? path : quoted;
 }
 
 std::string shortened(const std::string& text)

@@ -20,6 +20,20 @@ std::string quotedEscaped(const std::string& text, std::size_t limit = kMaxEchoe
 // quotedEscaped for a path: "/a/b\nc".
 std::string quotedPath(const std::string& path);
 
+// A library's message that holds what the user wrote somewhere in it (CLI11's) is cut after
+// this many bytes.
+inline constexpr std::size_t kMaxLibraryMessageBytes = 240;
+
+// `text` with control characters escaped as quotedEscaped escapes them, unquoted, cut after
+// kMaxLibraryMessageBytes: for such a message, whose user text cannot be told apart.
+std::string withControlsEscaped(const std::string& text);
+
+// A path as messages and standard output show it: as it is where quotedPath would change
+// nothing but add the quotes and it neither starts nor ends with a space, else quotedPath.
+// Unambiguous: a name shown as it is never starts with a double quote, and no name reaches
+// the terminal with a control character in it.
+std::string shownPath(const std::string& path);
+
 // `text` (already printable, e.g. a JSON dump) cut after kMaxEchoedBytes with
 // "... (N bytes)" appended.
 std::string shortened(const std::string& text);

@@ -181,6 +181,102 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
     expectUsageError("--no-tune --tune-only", {"--no-tune", "--tune-only"});
 }
 
+// Whatever the user typed comes back quoted, with control characters escaped and long
+// values cut, in every message: flag values, unknown flags (in the order given), paths.
+TEST_F(RaycasterProgram, EchoedTextIsEscapedAndCut)
+{
+    const std::string escape = "\x1b[31m";
+    for (const char* flag : {"--ksp", "--ksm", "--width", "--precision", "--tiles", "-t"}) {
+        const Outcome o = run(std::string("--headless --output a.bmp ") + flag + " '" + escape + "'");
+        EXPECT_EQ(o.status, 2) << flag << "\n" << o.err;
+        EXPECT_EQ(o.err.find('\x1b'), std::string::npos) << flag << " echoed raw: " << o.err;
+        EXPECT_NE(o.err.find("\"\\u001b[31m\""), std::string::npos) << flag << ": " << o.err;
+    }
+    const Outcome long_value = run("--headless --output a.bmp --width " + std::string(300, '7'));
+    EXPECT_EQ(long_value.status, 2) << long_value.err;
+    EXPECT_NE(long_value.err.find("... (300 bytes)"), std::string::npos) << long_value.err;
+    EXPECT_LT(long_value.err.size(), 300u) << long_value.err;
+
+    const Outcome extras = run("--headless --output a.bmp first '" + escape + "' third");
+    EXPECT_EQ(extras.status, 2) << extras.err;
+    EXPECT_NE(extras.err.find("unexpected arguments: \"first\", \"\\u001b[31m\", \"third\""),
+              std::string::npos)
+        << extras.err;
+
+    const Outcome scene = run("--headless --output a.bmp --scene 'no\nsuch.json'");
+    EXPECT_EQ(scene.status, 2) << scene.err;
+    EXPECT_NE(scene.err.find("--scene \"no\\nsuch.json\" cannot be read"), std::string::npos)
+        << scene.err;
+    const Outcome folder = run("--headless --output 'no" + escape + "/a.bmp'");
+    EXPECT_EQ(folder.status, 1) << folder.err;
+    EXPECT_EQ(folder.err.find('\x1b'), std::string::npos) << folder.err;
+    EXPECT_TRUE(workFiles().empty());
+}
+
+// The image's name is the run's result: where standard output cannot take it (a full
+// device, a closed pipe) the run fails and says so, with the image kept.
+TEST_F(RaycasterProgram, FailedStandardOutputIsAFailure)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const std::string args = "--headless --width 4 --height 4 --output a.bmp";
+    const fs::path err = folder_ / "full.err";
+    const std::string work = "cd '" + (folder_ / "work").string() + "' && ";
+    const int full = std::system((work + "'" RAYCASTER_EXE "' " + args + " >/dev/full 2>'" +
+                                  err.string() + "'").c_str());
+    EXPECT_EQ(WEXITSTATUS(full), 1);
+    EXPECT_NE(test::fileContent(err).find("standard output could not be written; the image is a.bmp"),
+              std::string::npos)
+        << test::fileContent(err);
+    // bash, for PIPESTATUS: the program's own status, not the reader's
+    const int closed = std::system(("bash -c \"" + work + "'" RAYCASTER_EXE "' " + args +
+                                    " 2>'" + err.string() + "' | true; exit \\${PIPESTATUS[0]}\"")
+                                       .c_str());
+    EXPECT_TRUE(WIFEXITED(closed)) << "killed by a signal";
+    EXPECT_EQ(WEXITSTATUS(closed), 1) << test::fileContent(err);
+    EXPECT_TRUE(fs::exists(folder_ / "work" / "a.bmp"));
+}
+
+// A cold build (every cache empty) prints only the program's own lines: on a CPU without
+// AVX-512 PoCL's compiler printed "110 warnings generated." (kernels/lanes.cl says why).
+TEST_F(RaycasterProgram, ColdBuildPrintsNoCompilerWarnings)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const std::string env = cacheIn(folder_ / "cache") + " POCL_CACHE_DIR='" +
+                            (folder_ / "pocl").string() + "'";
+    const Outcome o = run("--headless --width 16 --height 16 --output a.bmp", env);
+    ASSERT_EQ(o.status, 0) << o.err;
+    std::istringstream lines(o.err);
+    for (std::string line; std::getline(lines, line);)
+        EXPECT_EQ(line.rfind("raycaster: ", 0), 0u) << "not the program's: " << line;
+}
+
+// Every number is decimal, as integers are: no hex floats, no spaces before or after.
+TEST_F(RaycasterProgram, NumbersHaveOneDecimalGrammar)
+{
+    for (const char* bad : {"0x1p4", "' 16'", "'16 '", "1e999", "nan", "16x"})
+        expectUsageError(std::string("--headless --output a.bmp --ksp ") + bad, {"--ksp"});
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    for (const char* good : {"16", "+16", "1.6e1", "16.", "0.5e+2"}) {
+        const Outcome o = run(std::string("--headless --width 4 --height 4 --output a.bmp --ksp ") + good);
+        EXPECT_EQ(o.status, 0) << good << "\n" << o.err;
+    }
+}
+
+// The written file's name on standard output is as it is when plain, else quoted and
+// escaped, so a name with a newline in it is still one line.
+TEST_F(RaycasterProgram, OutputNameWithANewlineIsPrintedOnOneLine)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    const Outcome o = run("--headless --width 4 --height 4 --output 'a\nb.bmp'");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(o.out, "\"a\\nb.bmp\"\n");
+    EXPECT_TRUE(fs::exists(folder_ / "work" / "a\nb.bmp"));
+}
+
 // --tune-only measures and keeps the launch shape, renders and writes nothing else, and a
 // later run launches with it. Where the choice cannot be kept it fails, saying why.
 TEST_F(RaycasterProgram, TuneOnlyKeepsTheShapeAndWritesNoImage)
@@ -227,8 +323,9 @@ TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
 TEST_F(RaycasterProgram, EmptyValuesAfterAnEqualsSignAreRefused)
 {
     expectUsageError("--precision= --headless --output a.bmp",
-                     {"--precision= has an empty value", "--precision=VALUE"});
-    expectUsageError("--headless --scene= --output a.bmp", {"--scene= has an empty value"});
+                     {"\"--precision=\" has an empty value", "\"--precision=VALUE\""});
+    expectUsageError("--headless --scene= --output a.bmp", {"\"--scene=\" has an empty value"});
+    expectUsageError("--headless --\x1b[2J= --output a.bmp", {"\"--\\u001b[2J=\" has an empty value"});
 }
 
 TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
@@ -252,6 +349,8 @@ TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
         const Outcome o = run(std::string("--headless --output ") + target);
         EXPECT_EQ(o.status, 1) << target << "\n" << o.err;
         EXPECT_NE(o.err.find(target), std::string::npos) << o.err;
+        // found before a device is even chosen: as root too, which access(W_OK) let through
+        EXPECT_EQ(o.err.find("raycaster: device:"), std::string::npos) << target << "\n" << o.err;
     }
     EXPECT_EQ(workFiles(), std::vector<fs::path>{"file"});
 }
@@ -279,12 +378,12 @@ TEST_F(RaycasterProgram, OutputPathMessagesSayWhatIsWrong)
 // or not at all ("cannot write ./raycaster-0001.bmp: No such file or directory").
 TEST_F(RaycasterProgram, UnwritableCurrentFolderIsNamed)
 {
-    RC_REQUIRE_DEVICE(device); // as root, /proc passes the access() check and fails later
-    (void)device;
     const Outcome o = run("--width 4 --height 4 --headless", "cd /proc &&");
     EXPECT_EQ(o.status, 1) << o.err;
     EXPECT_NE(o.err.find("/proc"), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("raycaster-"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("it is not writable ("), std::string::npos) << o.err;
+    EXPECT_EQ(o.err.find("raycaster: device:"), std::string::npos) << "rendered first:\n" << o.err;
 }
 
 // A name over the folder's limit (255 bytes here) fails before rendering, not after it;
@@ -297,6 +396,22 @@ TEST_F(RaycasterProgram, OverlongOutputNameFailsBeforeRendering)
     EXPECT_NE(o.err.find("its name is 256 bytes; allowed: at most 255"), std::string::npos)
         << o.err;
     EXPECT_TRUE(workFiles().empty());
+}
+
+// With every numbered name taken the run is refused before it renders (here: before it
+// even looks for a device, which does not exist).
+TEST_F(RaycasterProgram, NoFreeNumberedNameFailsBeforeRendering)
+{
+    for (int n = 1; n <= 9999; ++n) {
+        char name[32];
+        std::snprintf(name, sizeof name, "raycaster-%04d.bmp", n);
+        std::ofstream(folder_ / "work" / name);
+    }
+    const Outcome o = run("--headless --width 4 --height 4", "OCL_ICD_VENDORS=/nonexistent");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("no free file name raycaster-0001.bmp .. raycaster-9999.bmp"),
+              std::string::npos)
+        << o.err;
 }
 
 TEST_F(RaycasterProgram, DeviceIndicesOutOfRangeAreRuntimeFailures)

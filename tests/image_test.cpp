@@ -187,6 +187,28 @@ TEST_F(ImageFiles, ReplacedFileKeepsItsMode)
     EXPECT_EQ(readImage(path).width, 3);
 }
 
+// A replaced file never keeps setuid, setgid or sticky; a replaced link takes a new file's
+// mode (the umask's), not its target's, and its target is left as it was.
+TEST_F(ImageFiles, ReplacedFileOrLinkCarriesNoSpecialBits)
+{
+    const ScopedUmask mask(022);
+    const fs::path path = folder_ / "frame.bmp";
+    writeImage(path, randomImage(2, 2, 1));
+    ASSERT_EQ(::chmod(path.c_str(), 04755), 0);
+    writeImage(path, randomImage(2, 2, 2));
+    EXPECT_EQ(permissionsOf(path), 0755u);
+
+    const fs::path target = folder_ / "program";
+    std::ofstream(target) << "x";
+    ASSERT_EQ(::chmod(target.c_str(), 06711), 0);
+    const fs::path link = folder_ / "link.bmp";
+    fs::create_symlink(target, link);
+    writeImage(link, randomImage(2, 2, 3));
+    EXPECT_FALSE(fs::is_symlink(link));
+    EXPECT_EQ(permissionsOf(link), 0644u);
+    EXPECT_EQ(permissionsOf(target), 06711u);
+}
+
 // Regression: the temporary name was the target's plus 8 bytes, so a legal name of
 // 249-255 bytes failed (after the render).
 TEST_F(ImageFiles, LongestLegalFileNameWorks)

@@ -285,6 +285,15 @@ TEST(SceneFile, FifosAndDevicesAreRefusedAtOnce)
     std::filesystem::remove_all(folder);
 }
 
+// A procfs file reports 0 bytes and has content: it is read to its end, so the refusal is
+// about what it holds, not an empty document.
+TEST(SceneFile, ProcfsFilesAreReadToTheirEnd)
+{
+    const std::string message = loadRefusal("/proc/self/status").first;
+    EXPECT_NE(message.find("not valid JSON"), std::string::npos) << message;
+    EXPECT_EQ(message.find("end of input"), std::string::npos) << message;
+}
+
 TEST(SceneFile, FilesOverTheSizeLimitAreRefusedUnread)
 {
     const auto folder = test::freshTestFolder("scene-file-test");

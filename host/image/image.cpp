@@ -30,7 +30,9 @@ namespace {
 
 constexpr int kRgbChannels = 3;
 constexpr mode_t kNewFileMode = 0666;     // less the umask, like any file the user creates
-constexpr mode_t kPermissionBits = 07777; // what a replaced file keeps
+// What a replaced file keeps: read, write and execute bits, never setuid, setgid or sticky
+// (an image is no program, and the run may be root's).
+constexpr mode_t kPermissionBits = 0777;
 constexpr int kTemporaryRandomChars = 8;
 constexpr int kTemporaryNameAttempts = 100;
 
@@ -74,7 +76,7 @@ std::string folderNote(const std::filesystem::path& target)
         return "";
     std::error_code ec;
     const auto folder = std::filesystem::absolute(target, ec).lexically_normal().parent_path();
-    return ec ? "" : " (in folder " + folder.string() + ")";
+    return ec ? "" : " (in folder " + shownPath(folder.string()) + ")";
 }
 
 // A file descriptor that is closed (and its file removed) unless committed. While it
@@ -101,7 +103,7 @@ public:
         }
         if (fd_ < 0) {
             const int error = errno;
-            throw RuntimeFailure("cannot write " + target.string() + folderNote(target) + ": " +
+            throw RuntimeFailure("cannot write " + shownPath(target.string()) + folderNote(target) + ": " +
                                  std::strerror(error));
         }
     }
@@ -139,17 +141,17 @@ public:
     bool commit(const std::filesystem::path& target, bool overwrite)
     {
         if (failed_)
-            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(error_));
+            throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(error_));
         if (overwrite)
             keepModeOf(target);
         const bool flushed = ::fsync(fd_) == 0;
         const bool closed = ::close(fd_) == 0;
         fd_ = -1;
         if (!flushed || !closed)
-            throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
+            throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(errno));
         if (overwrite) {
             if (::rename(path_.c_str(), target.c_str()) != 0)
-                throw RuntimeFailure("cannot write " + target.string() + ": " +
+                throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " +
                                      std::strerror(errno));
             committed_ = true; // renamed: nothing left to remove
             unregisterTemporaryFile();
@@ -160,14 +162,16 @@ public:
             return true;
         if (errno == EEXIST)
             return false;
-        throw RuntimeFailure("cannot write " + target.string() + ": " + std::strerror(errno));
+        throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(errno));
     }
 
 private:
     void keepModeOf(const std::filesystem::path& target)
     {
+        // lstat: a link is replaced, not written through, so its target's mode is not this
+        // file's; the new file takes the umask's, as a new one does
         struct stat existing {};
-        if (::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
+        if (::lstat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
             ::fchmod(fd_, existing.st_mode & kPermissionBits);
     }
 
@@ -195,7 +199,7 @@ bool writeImageFile(const std::filesystem::path& path, const Image& image, bool 
                        : stbi_write_png_to_func(appendToFile, &file, image.width, image.height,
                                                 kRgbChannels, rgb.data(), stride);
     if (!ok)
-        throw RuntimeFailure("cannot encode " + path.string());
+        throw RuntimeFailure("cannot encode " + shownPath(path.string()));
     return file.commit(path, overwrite);
 }
 
@@ -228,21 +232,47 @@ bool writeImageIfAbsent(const std::filesystem::path& path, const Image& image)
     return writeImageFile(path, image, false);
 }
 
+namespace {
+
+constexpr int kMaxNumber = 9999;
+
+std::filesystem::path numberedName(const std::filesystem::path& folder, const std::string& prefix,
+                                   int n)
+{
+    char name[32];
+    std::snprintf(name, sizeof name, "-%04d.bmp", n);
+    return folder / (prefix + name);
+}
+
+RuntimeFailure noFreeNumberedName(const std::filesystem::path& folder, const std::string& prefix)
+{
+    return RuntimeFailure("no free file name " + prefix + "-0001.bmp .. " + prefix +
+                          "-9999.bmp in " + shownPath(folder.string()));
+}
+
+} // namespace
+
+void checkFreeNumberedName(const std::filesystem::path& folder, const std::string& prefix)
+{
+    for (int n = 1; n <= kMaxNumber; ++n) {
+        std::error_code error;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(numberedName(folder, prefix, n), error)))
+            return;
+    }
+    throw noFreeNumberedName(folder, prefix);
+}
+
 std::filesystem::path writeNumberedImage(const std::filesystem::path& folder,
                                          const std::string& prefix, const Image& image)
 {
-    constexpr int kMaxNumber = 9999;
     for (int n = 1; n <= kMaxNumber; ++n) {
-        char name[32];
-        std::snprintf(name, sizeof name, "-%04d.bmp", n);
-        const std::filesystem::path path = folder / (prefix + name);
+        const std::filesystem::path path = numberedName(folder, prefix, n);
         if (std::filesystem::exists(path))
             continue; // cheap skip; writeImageIfAbsent is what guarantees no overwrite
         if (writeImageIfAbsent(path, image))
             return path;
     }
-    throw RuntimeFailure("no free file name " + prefix + "-0001.bmp .. " + prefix +
-                         "-9999.bmp in " + folder.string());
+    throw noFreeNumberedName(folder, prefix);
 }
 
 Image readImage(const std::filesystem::path& path)
@@ -250,7 +280,7 @@ Image readImage(const std::filesystem::path& path)
     int w = 0, h = 0, channels = 0;
     stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, kBytesPerPixel);
     if (!data)
-        throw RuntimeFailure("cannot read image " + path.string() + ": " + stbi_failure_reason());
+        throw RuntimeFailure("cannot read image " + shownPath(path.string()) + ": " + stbi_failure_reason());
     Image image(w, h);
     const std::size_t row_bytes = std::size_t(w) * kBytesPerPixel;
     for (int j = 0; j < h; ++j) // stb gives the top row first

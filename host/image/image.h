@@ -53,6 +53,10 @@ void writeImage(const std::filesystem::path& path, const Image& image);
 // exists.
 bool writeImageIfAbsent(const std::filesystem::path& path, const Image& image);
 
+// Throws RuntimeFailure, as writeNumberedImage would, where every PREFIX-NNNN.bmp in
+// `folder` is taken: found before a render, not after it.
+void checkFreeNumberedName(const std::filesystem::path& folder, const std::string& prefix);
+
 // Writes a BMP named PREFIX-0001.bmp, -0002 ... (the first free number) into `folder`,
 // never overwriting; returns its path.
 std::filesystem::path writeNumberedImage(const std::filesystem::path& folder,

@@ -1,9 +1,11 @@
 #include "host/scene/scene_file.h"
 
 #include "host/errors.h"
+#include "host/message_text.h"
 #include "host/scene/checked_scene_reader.h"
 #include "host/scene/fast_scene_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -31,7 +33,7 @@ struct FileDescriptor {
 // kMaxSceneFileBytes.
 std::string readSceneText(const std::filesystem::path& path)
 {
-    const std::string name = "--scene " + path.string();
+    const std::string name = "--scene " + shownPath(path.string());
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0)
         throw UsageError(name + " cannot be read: " + std::strerror(errno));
@@ -47,17 +49,25 @@ std::string readSceneText(const std::filesystem::path& path)
     if (std::uintmax_t(st.st_size) > kMaxSceneFileBytes)
         throw UsageError(name + " is " + std::to_string(st.st_size) + " bytes; allowed: at most " +
                          std::to_string(kMaxSceneFileBytes) + " (64 MiB)");
-    std::string text(std::size_t(st.st_size), '\0');
+    // To the end, not to st_size: a procfs file says 0 bytes and has content. One byte past
+    // the bound tells a file that grew beyond it while read.
+    constexpr std::size_t kChunk = 64 * 1024;
+    std::string text;
     std::size_t have = 0;
-    while (have < text.size()) {
+    while (true) {
+        text.resize(std::min(have + kChunk, kMaxSceneFileBytes + 1));
         const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0)
             throw UsageError(name + " cannot be read: " + std::strerror(errno));
         if (n == 0)
-            break; // it shrank while being read: parse what is there
+            break;
         have += std::size_t(n);
+        if (have > kMaxSceneFileBytes)
+            throw UsageError(name + " is over " + std::to_string(kMaxSceneFileBytes) +
+                             " bytes; allowed: at most " + std::to_string(kMaxSceneFileBytes) +
+                             " (64 MiB)");
     }
     text.resize(have);
     return text;
@@ -76,7 +86,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 
 SceneFile loadSceneFile(const std::filesystem::path& path)
 {
-    return parseSceneFile(readSceneText(path), path.string());
+    return parseSceneFile(readSceneText(path), shownPath(path.string()));
 }
 
 } // namespace rc
