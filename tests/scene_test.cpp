@@ -78,6 +78,35 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
               std::string::npos);
 }
 
+// Regression: viewports with edges of 1e-100 to about 1.5e-81 were refused as degenerate
+// though the range allows them: their area underflowed. Every scale in the range is taken.
+TEST(SceneValidation, TinyAndHugeViewportsWithinTheRangeAreAccepted)
+{
+    for (double scale : {1.5e-81, 1e-90, 1e-99, 1e90, 1e99}) {
+        EXPECT_EQ(validationMessage([&](Scene& s) {
+                      Camera& c = s.camera;
+                      for (Vec3* corner :
+                           {&c.lower_left, &c.upper_left, &c.lower_right, &c.upper_right})
+                          *corner = c.eye + scale * (*corner - c.eye);
+                  }),
+                  "(accepted)")
+            << scale;
+    }
+}
+
+// An eye on the viewport's plane would render a blank image silently: refused, as a flat
+// viewport is.
+TEST(SceneValidation, EyeOnTheViewportsPlaneIsRefused)
+{
+    EXPECT_EQ(validationMessage([](Scene& s) {
+                  Camera& c = s.camera;
+                  c.eye = c.lower_left + 0.5 * (c.upper_left - c.lower_left) +
+                          3.0 * (c.lower_right - c.lower_left);
+              }),
+              "scene.json: camera.eye lies on the viewport's plane, so every ray runs along it; "
+              "allowed: an eye off that plane");
+}
+
 // Regression: [1e-320, 0, 0] was reported as "is [0, 0, 0]", and numbers were printed at
 // 17 digits ("0.10000000000000001") or too few.
 TEST(SceneValidation, PrintsValuesAtFullPrecision)

@@ -149,18 +149,30 @@ void checkCamera(const SceneChecker& check, const Camera& c)
 
     // The sampler is bilinear over any quadrilateral, but a viewport that is not a
     // parallelogram is almost always a typo, and a flat one samples nothing.
-    const Vec3 across = c.lower_right - c.lower_left;
-    const Vec3 up = c.upper_left - c.lower_left;
-    const Vec3 skew = c.upper_right - c.upper_left - across;
-    checkViewportRange(check, across, up);
-    const double scale = std::max(length(across), length(up));
+    checkViewportRange(check, c.lower_right - c.lower_left, c.upper_left - c.lower_left);
+    // Measured in units of the longest edge's largest component, so that the products
+    // below neither underflow (edges of 1e-100 have areas of 1e-200, whose own products
+    // vanish) nor overflow.
+    const double unit = std::max(extent(c.lower_right - c.lower_left),
+                                 extent(c.upper_left - c.lower_left));
+    const double inverse = unit > 0 ? 1 / unit : 0;
+    const Vec3 across = inverse * (c.lower_right - c.lower_left);
+    const Vec3 up = inverse * (c.upper_left - c.lower_left);
+    const Vec3 skew = inverse * (c.upper_right - c.upper_left - (c.lower_right - c.lower_left));
+    const double scale = std::max(length(across), length(up)); // in [1, sqrt(3)], or 0
     constexpr double kRelativeTolerance = 1e-9;
-    if (length(cross(across, up)) <= kRelativeTolerance * scale * scale)
+    const Vec3 normal = cross(across, up);
+    if (unit == 0 || length(normal) <= kRelativeTolerance * scale * scale)
         check.fail("camera.viewport", "is degenerate (its corners lie on one line); allowed: a "
                                       "parallelogram with non-zero area");
     if (length(skew) > kRelativeTolerance * scale)
         check.fail("camera.viewport", "is not a parallelogram (ur - ul != lr - ll); allowed: "
                                       "corners with ur = ul + lr - ll");
+    // An eye on the viewport's plane sees it edge-on: every ray would run along it.
+    const Vec3 to_eye = inverse * (c.eye - c.lower_left);
+    if (std::abs(dot(to_eye, normalize(normal))) <= kRelativeTolerance * scale)
+        check.fail("camera.eye", "lies on the viewport's plane, so every ray runs along it; "
+                                 "allowed: an eye off that plane");
 }
 
 void checkSphere(const SceneChecker& check, const FieldPath& path, const Sphere& s)
