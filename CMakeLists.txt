@@ -62,6 +62,7 @@ add_library(raycaster_host STATIC
   host/message_text.cpp
   host/image/image.cpp
   host/image/signal_cleanup.cpp
+  host/image/temporary_file.cpp
   host/opencl/device.cpp
   host/opencl/kernel_path.cpp
   host/opencl/cache_entry.cpp

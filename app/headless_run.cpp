@@ -3,8 +3,8 @@
 #include "app/render_setup.h"
 #include "host/errors.h"
 #include "host/image/image.h"
+#include "host/image/temporary_file.h"
 #include "host/message_text.h"
-#include "host/opencl/pocl_cache.h"
 #include "host/render/frame_timer.h"
 #include "host/render/renderer.h"
 
@@ -44,7 +44,7 @@ void checkWritableFolder(const std::filesystem::path& file)
         throw RuntimeFailure(cannot + "folder " + shownPath(folder.string()) + " does not exist");
     }
     // by making a file there: access(W_OK) passes root for folders no one can write (/proc)
-    if (const auto problem = folderWriteProblem(folder))
+    if (const auto problem = TemporaryFile::creationProblem(file))
         throw RuntimeFailure(cannot + "folder " + shownPath(folder.string()) +
                              " is not writable (" + *problem + ")");
     if (std::filesystem::is_directory(file, ec))
@@ -60,7 +60,7 @@ void checkWritableFolder(const std::filesystem::path& file)
 // Without --output the image goes into the current folder, which the message names.
 void checkWritableCurrentFolder()
 {
-    if (const auto problem = folderWriteProblem("."))
+    if (const auto problem = TemporaryFile::creationProblem(kFramePrefix))
         throw RuntimeFailure(std::string("cannot write ") + kFramePrefix +
                              "-NNNN.bmp into the current folder " +
                              shownPath(std::filesystem::current_path().string()) +

@@ -950,26 +950,64 @@ TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
 
 // Regression: Ctrl-C or SIGTERM while the image was being written left its temporary
 // file behind. A 8192x8192 PNG takes seconds to encode, with the temporary file open.
+// Whether `child` has an unnamed file (O_TMPFILE, host/image/temporary_file.h) open in
+// folder_/work: its /proc entry reads "FOLDER/#INODE (deleted)".
+bool writesUnnamedFile(pid_t child, const fs::path& folder)
+{
+    std::error_code error;
+    const fs::path fds = "/proc/" + std::to_string(child) + "/fd";
+    for (fs::directory_iterator fd(fds, error), end; !error && fd != end; fd.increment(error)) {
+        std::error_code ignored;
+        const std::string target = fs::read_symlink(fd->path(), ignored).string();
+        if (target.rfind((folder / "#").string(), 0) == 0)
+            return true;
+    }
+    return false;
+}
+
+// A signal at any moment of the write leaves nothing: the image is an unnamed file until
+// it is complete (or, where the file system has no O_TMPFILE, a named one the handler
+// removes), on every OpenCL implementation, whose libraries install signal handlers of
+// their own (LLVM's). Each run is signalled once the write has begun, at once or later.
 TEST_F(RaycasterProgram, SignalDuringTheWriteLeavesNothing)
 {
     RC_REQUIRE_DEVICE(device);
     (void)device;
-    for (int signal_number : {SIGINT, SIGTERM}) {
-        const pid_t child =
-            start({"--headless", "--width", "8192", "--height", "8192", "-o", "big.png"});
-        ASSERT_GT(child, 0);
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-        while (!hasHiddenFile() && std::chrono::steady_clock::now() < deadline &&
-               ::waitpid(child, nullptr, WNOHANG) == 0)
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        ASSERT_TRUE(hasHiddenFile()) << "the write never started";
-        ::kill(child, signal_number);
-        int status = 0;
-        ASSERT_EQ(::waitpid(child, &status, 0), child);
-        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
-        EXPECT_TRUE(workFiles().empty())
-            << "signal " << signal_number << " left " << workFiles().front();
-    }
+    std::vector<std::pair<std::string, std::string>> implementations{{"default", ""}};
+    if (fs::is_directory(RAYCASTER_OPENCL_VENDOR_FOLDERS))
+        for (const auto& folder : fs::directory_iterator(RAYCASTER_OPENCL_VENDOR_FOLDERS))
+            implementations.emplace_back(folder.path().filename().string(), folder.path().string());
+    const fs::path work = folder_ / "work";
+    for (const auto& [name, vendors] : implementations)
+        for (int signal_number : {SIGINT, SIGTERM})
+            for (const int later_ms : {0, 300}) {
+                SCOPED_TRACE(name + ", signal " + std::to_string(signal_number) + ", " +
+                             std::to_string(later_ms) + " ms into the write");
+                if (!vendors.empty()) {
+                    ::setenv("OCL_ICD_VENDORS", vendors.c_str(), 1);
+                    ::setenv("RUSTICL_ENABLE", "llvmpipe", 1);
+                }
+                const pid_t child =
+                    start({"--headless", "--width", "8192", "--height", "8192", "-o", "big.png"});
+                ::unsetenv("OCL_ICD_VENDORS");
+                ::unsetenv("RUSTICL_ENABLE");
+                ASSERT_GT(child, 0);
+                const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+                while (!hasHiddenFile() && !writesUnnamedFile(child, work) &&
+                       std::chrono::steady_clock::now() < deadline &&
+                       ::waitpid(child, nullptr, WNOHANG) == 0)
+                    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                ASSERT_TRUE(hasHiddenFile() || writesUnnamedFile(child, work))
+                    << "the write never started";
+                std::this_thread::sleep_for(std::chrono::milliseconds(later_ms));
+                ::kill(child, signal_number);
+                int status = 0;
+                ASSERT_EQ(::waitpid(child, &status, 0), child);
+                EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+                EXPECT_TRUE(workFiles().empty()) << "left " << workFiles().front();
+                fs::remove_all(work);
+                fs::create_directories(work);
+            }
 }
 
 } // namespace

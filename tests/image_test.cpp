@@ -2,11 +2,15 @@
 #include "host/errors.h"
 #include "host/image/image.h"
 #include "host/image/signal_cleanup.h"
+#include "host/image/temporary_file.h"
 #include "test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -216,6 +220,29 @@ TEST_F(ImageFiles, LongestLegalFileNameWorks)
     const std::string name = std::string(255 - 4, 'n') + ".bmp"; // NAME_MAX on Linux
     writeImage(folder_ / name, randomImage(2, 2, 1));
     EXPECT_EQ(entries(), std::vector<fs::path>{name});
+}
+
+// Where the folder's file system has O_TMPFILE the image is written unnamed: nothing of it
+// is visible, or left by a killed run, until it is complete (host/image/temporary_file.h).
+TEST_F(ImageFiles, TheImageIsUnnamedUntilCommittedWhereTheFileSystemAllows)
+{
+    const int probe = ::open(folder_.c_str(), O_TMPFILE | O_WRONLY, 0600);
+    if (probe < 0)
+        GTEST_SKIP() << "no O_TMPFILE in " << folder_ << ": " << std::strerror(errno);
+    ::close(probe);
+    {
+        TemporaryFile file(folder_ / "frame.bmp");
+        EXPECT_TRUE(file.unnamed());
+        file.append("bytes", 5);
+        EXPECT_TRUE(entries().empty()) << "visible before the commit";
+    } // not committed: nothing at all
+    EXPECT_TRUE(entries().empty());
+    TemporaryFile file(folder_ / "frame.bmp");
+    file.append("bytes", 5);
+    ASSERT_TRUE(file.commit(false));
+    EXPECT_EQ(entries(), std::vector<fs::path>{"frame.bmp"});
+    TemporaryFile second(folder_ / "frame.bmp");
+    EXPECT_FALSE(second.commit(false)) << "replaced an existing file";
 }
 
 // A fatal signal while a temporary file is registered removes it, and the process still

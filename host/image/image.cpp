@@ -1,7 +1,7 @@
 #include "host/image/image.h"
 
 #include "host/errors.h"
-#include "host/image/signal_cleanup.h"
+#include "host/image/temporary_file.h"
 #include "host/message_text.h"
 
 #include <algorithm>
@@ -29,12 +29,6 @@ namespace rc {
 namespace {
 
 constexpr int kRgbChannels = 3;
-constexpr mode_t kNewFileMode = 0666;     // less the umask, like any file the user creates
-// What a replaced file keeps: read, write and execute bits, never setuid, setgid or sticky
-// (an image is no program, and the run may be root's).
-constexpr mode_t kPermissionBits = 0777;
-constexpr int kTemporaryRandomChars = 8;
-constexpr int kTemporaryNameAttempts = 100;
 
 std::string lowercase(std::string s)
 {
@@ -57,131 +51,6 @@ std::vector<std::uint8_t> topDownRgb(const Image& image)
     return rgb;
 }
 
-// A short name beside `target` that no other file has yet: ".raycaster-XXXXXXXX.tmp",
-// whatever the target's length, so a target name of up to NAME_MAX bytes still works.
-std::filesystem::path temporaryNameBeside(const std::filesystem::path& target)
-{
-    static const char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-    static std::mt19937_64 generator{std::random_device{}()};
-    std::string name = ".raycaster-";
-    for (int i = 0; i < kTemporaryRandomChars; ++i)
-        name += kAlphabet[generator() % (sizeof kAlphabet - 1)];
-    return target.parent_path() / (name + ".tmp");
-}
-
-// " (in folder /abs/path)" for a relative target, so a message names where it was.
-std::string folderNote(const std::filesystem::path& target)
-{
-    if (target.is_absolute())
-        return "";
-    std::error_code ec;
-    const auto folder = std::filesystem::absolute(target, ec).lexically_normal().parent_path();
-    return ec ? "" : " (in folder " + shownPath(folder.string()) + ")";
-}
-
-// A file descriptor that is closed (and its file removed) unless committed. While it
-// exists, a fatal signal removes the file too (host/image/signal_cleanup.h).
-class TemporaryFile {
-public:
-    explicit TemporaryFile(const std::filesystem::path& target)
-    {
-        for (int attempt = 0; fd_ < 0 && attempt < kTemporaryNameAttempts; ++attempt) {
-            path_ = temporaryNameBeside(target);
-            // Registered before it exists: a signal between open() creating the file and a
-            // later registration left it behind. A name that turns out to be taken
-            // (EEXIST: one in 36^8) is someone else's, and is unregistered at once.
-            registerTemporaryFile(path_);
-            // the umask applies to kNewFileMode, as for any file the user creates
-            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
-            if (fd_ < 0) {
-                const int error = errno;
-                unregisterTemporaryFile();
-                errno = error;
-                if (error != EEXIST)
-                    break;
-            }
-        }
-        if (fd_ < 0) {
-            const int error = errno;
-            throw RuntimeFailure("cannot write " + shownPath(target.string()) + folderNote(target) + ": " +
-                                 std::strerror(error));
-        }
-    }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    ~TemporaryFile()
-    {
-        if (fd_ >= 0)
-            ::close(fd_);
-        if (!committed_)
-            ::unlink(path_.c_str());
-        unregisterTemporaryFile();
-    }
-
-    void append(const void* data, int size)
-    {
-        const auto* bytes = static_cast<const char*>(data);
-        while (size > 0 && !failed_) {
-            const ssize_t n = ::write(fd_, bytes, std::size_t(size));
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0) {
-                failed_ = true;
-                error_ = errno;
-                break;
-            }
-            bytes += n;
-            size -= int(n);
-        }
-    }
-
-    // Flushes and moves the file to `target`. With `overwrite` false an existing target
-    // is left alone and false returned (link() refuses to replace, so no check can race).
-    // A replaced file's permission bits are kept.
-    bool commit(const std::filesystem::path& target, bool overwrite)
-    {
-        if (failed_)
-            throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(error_));
-        if (overwrite)
-            keepModeOf(target);
-        const bool flushed = ::fsync(fd_) == 0;
-        const bool closed = ::close(fd_) == 0;
-        fd_ = -1;
-        if (!flushed || !closed)
-            throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(errno));
-        if (overwrite) {
-            if (::rename(path_.c_str(), target.c_str()) != 0)
-                throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " +
-                                     std::strerror(errno));
-            committed_ = true; // renamed: nothing left to remove
-            unregisterTemporaryFile();
-            return true;
-        }
-        // linked: the destructor removes the temporary name, the target keeps the data
-        if (::link(path_.c_str(), target.c_str()) == 0)
-            return true;
-        if (errno == EEXIST)
-            return false;
-        throw RuntimeFailure("cannot write " + shownPath(target.string()) + ": " + std::strerror(errno));
-    }
-
-private:
-    void keepModeOf(const std::filesystem::path& target)
-    {
-        // lstat: a link is replaced, not written through, so its target's mode is not this
-        // file's; the new file takes the umask's, as a new one does
-        struct stat existing {};
-        if (::lstat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
-            ::fchmod(fd_, existing.st_mode & kPermissionBits);
-    }
-
-    std::filesystem::path path_;
-    int fd_ = -1;
-    bool committed_ = false;
-    bool failed_ = false;
-    int error_ = 0;
-};
-
 void appendToFile(void* context, void* data, int size)
 {
     static_cast<TemporaryFile*>(context)->append(data, size);
@@ -200,7 +69,7 @@ bool writeImageFile(const std::filesystem::path& path, const Image& image, bool 
                                                 kRgbChannels, rgb.data(), stride);
     if (!ok)
         throw RuntimeFailure("cannot encode " + shownPath(path.string()));
-    return file.commit(path, overwrite);
+    return file.commit(overwrite);
 }
 
 } // namespace
