@@ -111,6 +111,15 @@ endforeach()
 if(TARGET tile_kernel_scenes_test)
   raycaster_on_every_implementation(tile_kernel_scenes_test)
 endif()
+# The AVX-512 path compiled for an AVX-512 CPU by clang, on any machine (it runs only on
+# one that has it): ci/avx512_compile_check.sh.
+find_program(RAYCASTER_OPENCL_CLANG NAMES clang-14 clang)
+if(RAYCASTER_OPENCL_CLANG AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME avx512_path_compiles
+           COMMAND bash ${CMAKE_SOURCE_DIR}/ci/avx512_compile_check.sh ${RAYCASTER_OPENCL_CLANG}
+                   ${KERNEL_EMBEDDED})
+  set_tests_properties(avx512_path_compiles PROPERTIES TIMEOUT 300)
+endif()
 # The kernels' tests again on PoCL with other code generation for this CPU, as
 # "pocl_<generation>.<suite>.<test>" (cmake/pocl_code_generation.cmake). Not the cache
 # and tuning tests: what differs is the compiled kernel, not the host.

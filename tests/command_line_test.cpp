@@ -243,8 +243,11 @@ TEST_F(RaycasterProgram, ColdBuildPrintsNoCompilerWarnings)
 {
     RC_REQUIRE_DEVICE(device);
     (void)device;
+    // (in the sanitizer build, LeakSanitizer's table of the suppressions it used is not ours
+    // to judge either)
     const std::string env = cacheIn(folder_ / "cache") + " POCL_CACHE_DIR='" +
-                            (folder_ / "pocl").string() + "'";
+                            (folder_ / "pocl").string() +
+                            "' LSAN_OPTIONS=\"$LSAN_OPTIONS:print_suppressions=0\"";
     const Outcome o = run("--headless --width 16 --height 16 --output a.bmp", env);
     ASSERT_EQ(o.status, 0) << o.err;
     std::istringstream lines(o.err);
