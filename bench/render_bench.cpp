@@ -144,14 +144,15 @@ void registerKernels()
                 {"fast", {KernelArithmetic::FastFloat, 0}}};
             if (deviceSupportsDouble(devices[d]))
                 variants.push_back({"double", {KernelArithmetic::Double, 0}});
-            // "precise_portable": the portable code where "precise" takes AVX-512's
-            // instructions (host/opencl/kernel_path.h), to time the two in one run
             RendererOptions portable;
             portable.avx512 = false;
-            if (Renderer(devices[d], as4Scene()).kernelPath() == KernelPath::Avx512)
-                variants.push_back({"precise_portable", portable});
-            for (const auto& v : variants) {
+            for (std::size_t i = 0; i < variants.size(); ++i) {
+                const Variant v = variants[i]; // a copy: one more variant may be appended
                 auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
+                // "precise_portable": the portable code where "precise" took AVX-512's
+                // instructions (host/opencl/kernel_path.h), to time the two in one run
+                if (v.name == "precise" && renderer->kernelPath() == KernelPath::Avx512)
+                    variants.push_back({"precise_portable", portable});
                 for (const FrameSize& s : kSizes)
                     benchmark::RegisterBenchmark(
                         ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),

@@ -64,12 +64,11 @@ void TemporaryFile::open()
         openNamed();
 }
 
-bool TemporaryFile::openFailed(int error)
+void TemporaryFile::openFailed(int error)
 {
     if (throwing_)
         fail(error);
     open_error_ = error;
-    return false;
 }
 
 void TemporaryFile::openNamed()

@@ -43,7 +43,7 @@ private:
     TemporaryFile(const std::filesystem::path& target, bool throwing);
     void open();
     void openNamed();
-    bool openFailed(int error); // throws where throwing_, else records it; false
+    void openFailed(int error); // throws where throwing_, else records it
     bool giveName(const std::string& name); // links the open file as `name`; false with errno
     std::string freshName() const;
     void keepModeOfTarget();
