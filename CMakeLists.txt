@@ -59,6 +59,7 @@ add_custom_command(
 
 # ---- host library -----------------------------------------------------------------
 add_library(raycaster_host STATIC
+  host/bounded_file.cpp
   host/message_text.cpp
   host/image/image.cpp
   host/image/signal_cleanup.cpp
