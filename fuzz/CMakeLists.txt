@@ -11,6 +11,7 @@ add_executable(scene_file_fuzzer
   ${PROJECT_SOURCE_DIR}/host/scene/fast_scene_reader.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/scene_file.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/strict_json.cpp
+  ${PROJECT_SOURCE_DIR}/host/bounded_file.cpp
   ${PROJECT_SOURCE_DIR}/host/message_text.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/scene.cpp)
 target_include_directories(scene_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
