@@ -47,9 +47,10 @@ TEST(HighlightFloor, WhatIsDroppedStaysUnderTwoToTheMinus24)
         const double largest_ks_s = 0.5; // AS4's spheres
         const double dropped = largest_ks_s * intensity * std::exp2(highlightFloorLog2(scene));
         EXPECT_LE(dropped, std::exp2(kHighlightDroppedLog2)) << intensity;
-        if (largest_ks_s * intensity > 1) // else the floor is kHighlightDroppedLog2 itself
+        if (largest_ks_s * intensity > 1) { // else the floor is kHighlightDroppedLog2 itself
             EXPECT_GT(dropped * 2, std::exp2(kHighlightDroppedLog2))
                 << intensity << ": the floor is no lower than it needs to be";
+        }
     }
 }
 

@@ -154,6 +154,37 @@ TEST(SceneFile, NonFiniteNumbersAreRefused)
     EXPECT_THROW(parseSceneFile(R"({"spheres": [NaN]})", "nan.json"), UsageError);
 }
 
+// A literal too small for a double reads as 0. Where that 0 is refused, the message
+// names the literal and its underflow, as an overflow names its literal; where 0 is
+// allowed (a centre), the literal is taken.
+TEST(SceneFile, RefusedUnderflowsNameTheirLiteral)
+{
+    const auto refusalOf = [](const std::string& from, const std::string& to) {
+        std::string text = kMinimal;
+        text.replace(text.find(from), from.size(), to);
+        try {
+            parseSceneFile(text, "tiny.json");
+        } catch (const UsageError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(refusalOf("\"radius\": 1", "\"radius\": 1e-400"),
+              "tiny.json: spheres[0].radius is 1e-400, which underflows to 0 in double; "
+              "allowed: > 0");
+    EXPECT_EQ(refusalOf("\"radius\": 1", "\"radius\": -0.5E-999"),
+              "tiny.json: spheres[0].radius is -0.5E-999, which underflows to 0 in double; "
+              "allowed: > 0");
+    EXPECT_EQ(refusalOf("\"direction\": [0,0,-1]", "\"direction\": [0,2e-400,0.0]"),
+              "tiny.json: lights[0].direction is [0, 2e-400, 0], which underflows to [0, 0, 0] "
+              "in double; allowed: a non-zero vector");
+    // A zero written as zero is named as before, even beside an underflowed centre.
+    EXPECT_EQ(refusalOf("\"center\": [0,0,-10], \"radius\": 1",
+                        "\"center\": [1e-400,0,-10], \"radius\": 0e7"),
+              "tiny.json: spheres[0].radius is 0; allowed: > 0");
+    EXPECT_EQ(refusalOf("\"center\": [0,0,-10]", "\"center\": [1e-400,0,-10]"), "accepted");
+}
+
 TEST(SceneFile, SyntaxErrorsGiveLineAndColumn)
 {
     try {

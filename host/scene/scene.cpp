@@ -39,7 +39,10 @@ constexpr double kMaxViewportEdge = 1e100;
 
 class SceneChecker {
 public:
-    explicit SceneChecker(const std::string& origin) : origin_(origin) {}
+    SceneChecker(const std::string& origin, const UnderflowedLiterals* underflowed)
+        : origin_(origin), underflowed_(underflowed)
+    {
+    }
 
     void finite(const FieldPath& path, double value) const
     {
@@ -87,7 +90,7 @@ public:
     {
         finite(path, v);
         if (v.x == 0 && v.y == 0 && v.z == 0)
-            fail(path, "is [0, 0, 0]; allowed: a non-zero vector");
+            fail(path, "is " + writtenVector(path) + "; allowed: a non-zero vector");
         const double len = length(v);
         if (!(len >= kMinVectorLength && len <= kMaxVectorLength))
             fail(path, "is " + vectorText(v) +
@@ -98,7 +101,7 @@ public:
 
     [[noreturn]] void fail(const FieldPath& path, double value, const std::string& allowed) const
     {
-        throw UsageError(origin_ + ": " + path.text() + " is " + number(value) +
+        throw UsageError(origin_ + ": " + path.text() + " is " + written(path.text(), value) +
                          "; allowed: " + allowed);
     }
 
@@ -115,7 +118,40 @@ public:
     }
 
 private:
+    // How the file wrote the number at `path`, where that underflowed to 0.
+    const std::string* underflowedAt(const std::string& path) const
+    {
+        if (!underflowed_)
+            return nullptr;
+        const auto found = underflowed_->find(path);
+        return found == underflowed_->end() ? nullptr : &found->second;
+    }
+
+    // The value as its file wrote it where that underflowed to 0, else as a number.
+    std::string written(const std::string& path, double value) const
+    {
+        if (const std::string* literal = underflowedAt(path))
+            return *literal + ", which underflows to 0 in double";
+        return number(value);
+    }
+
+    // A zero vector, each component as written: "[1e-400, 0, 0], which underflows to
+    // [0, 0, 0] in double".
+    std::string writtenVector(const FieldPath& path) const
+    {
+        std::string text = "[";
+        bool underflows = false;
+        for (int i = 0; i < 3; ++i) {
+            const std::string* literal =
+                underflowedAt(path.text() + "[" + std::to_string(i) + "]");
+            underflows = underflows || literal;
+            text += (i ? ", " : "") + (literal ? *literal : std::string("0"));
+        }
+        return text + "]" + (underflows ? ", which underflows to [0, 0, 0] in double" : "");
+    }
+
     std::string origin_;
+    const UnderflowedLiterals* underflowed_;
 };
 
 // The largest magnitude among v's components: a length that cannot overflow.
@@ -198,9 +234,10 @@ void checkLight(const SceneChecker& check, const FieldPath& path, const Light& l
 
 } // namespace
 
-void validateScene(const Scene& scene, const std::string& origin)
+void validateScene(const Scene& scene, const std::string& origin,
+                   const UnderflowedLiterals* underflowed)
 {
-    const SceneChecker check(origin);
+    const SceneChecker check(origin, underflowed);
     checkCamera(check, scene.camera);
     check.colour("background", scene.background);
     if (scene.spheres.empty())

@@ -3,6 +3,7 @@
 
 #include "host/scene/vec3.h"
 
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -72,8 +73,15 @@ Scene as4Scene();
 
 inline constexpr int kAs4ImageSize = 512;
 
+// A scene file's numbers whose literal is not zero but whose double is: "1e-400" by its
+// JSON path ("spheres[0].radius").
+using UnderflowedLiterals = std::map<std::string, std::string>;
+
 // Throws UsageError naming `origin`, the field and the allowed range for the first
 // value that breaks the model (non-finite numbers, radius <= 0, ksm outside [0,1] ...).
-void validateScene(const Scene& scene, const std::string& origin);
+// A refused value that is a literal in `underflowed` is named as written, with its
+// underflow.
+void validateScene(const Scene& scene, const std::string& origin,
+                   const UnderflowedLiterals* underflowed = nullptr);
 
 } // namespace rc

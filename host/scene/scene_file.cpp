@@ -5,6 +5,7 @@
 #include "host/message_text.h"
 #include "host/scene/checked_scene_reader.h"
 #include "host/scene/fast_scene_reader.h"
+#include "host/scene/strict_json.h"
 
 #include <cstdint>
 #include <cstring>
@@ -51,7 +52,15 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
     std::optional<SceneFile> file = readSceneFast(text);
     if (!file) // refused, or beyond simdjson: the checked reader accepts it or says why
         file = readSceneChecked(text, origin);
-    validateScene(file->scene, origin);
+    try {
+        validateScene(file->scene, origin);
+    } catch (const UsageError&) {
+        // A refused 0 may have been written as 1e-400: read the literals again to say so.
+        const UnderflowedLiterals underflowed = underflowedLiterals(text);
+        if (!underflowed.empty())
+            validateScene(file->scene, origin, &underflowed);
+        throw;
+    }
     return std::move(*file);
 }
 

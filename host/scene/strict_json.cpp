@@ -19,13 +19,22 @@ using Json = nlohmann::json;
 // appended once, so the parse is linear), with the two extra refusals.
 class StrictBuilder {
 public:
-    explicit StrictBuilder(Json& root) : root_(root) {}
+    // Records in `underflowed`, if given, each number whose literal underflows to 0.
+    StrictBuilder(Json& root, UnderflowedLiterals* underflowed)
+        : root_(root), underflowed_(underflowed)
+    {
+    }
 
     bool null() { return add(nullptr); }
     bool boolean(bool b) { return add(b); }
     bool number_integer(Json::number_integer_t n) { return add(n); }
     bool number_unsigned(Json::number_unsigned_t n) { return add(n); }
-    bool number_float(Json::number_float_t x, const std::string&) { return add(x); }
+    bool number_float(Json::number_float_t x, const std::string& literal)
+    {
+        if (underflowed_ && x == 0 && hasNonZeroDigit(literal))
+            (*underflowed_)[pathOfNext()] = literal;
+        return add(x);
+    }
     bool string(std::string& s) { return add(std::move(s)); }
     bool binary(Json::binary_t& b) { return add(std::move(b)); }
 
@@ -85,6 +94,24 @@ private:
         return keySegment(parent.key);
     }
 
+    // A literal's significand, before any exponent, has a digit 1 to 9: "1e-400", not "0e5".
+    static bool hasNonZeroDigit(const std::string& literal)
+    {
+        const auto exponent = literal.find_first_of("eE");
+        const auto significand = literal.substr(0, exponent);
+        return significand.find_first_of("123456789") != std::string::npos;
+    }
+
+    // The JSON path of the value about to be added: "spheres[0].radius".
+    std::string pathOfNext() const
+    {
+        std::string path;
+        for (std::size_t i = 1; i < open_.size(); ++i)
+            path += open_[i].segment;
+        path += segmentForNext();
+        return !path.empty() && path.front() == '.' ? path.substr(1) : path;
+    }
+
     // ".radius", or ["odd key"] for a key that is not a plain word
     static std::string keySegment(const std::string& key)
     {
@@ -133,6 +160,7 @@ private:
     }
 
     Json& root_;
+    UnderflowedLiterals* underflowed_;
     std::vector<Level> open_;
     std::optional<std::string> refusal_;
 };
@@ -142,11 +170,20 @@ private:
 Json parseStrictJson(const std::string& text, const std::string& origin)
 {
     Json root;
-    StrictBuilder builder(root);
+    StrictBuilder builder(root, nullptr);
     const bool complete = Json::sax_parse(text, &builder);
     if (!complete && builder.refusal())
         throw UsageError(origin + ": " + *builder.refusal());
     return root;
+}
+
+UnderflowedLiterals underflowedLiterals(const std::string& text)
+{
+    Json root;
+    UnderflowedLiterals underflowed;
+    StrictBuilder builder(root, &underflowed);
+    Json::sax_parse(text, &builder);
+    return underflowed;
 }
 
 } // namespace rc
