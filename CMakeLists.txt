@@ -81,8 +81,10 @@ add_library(raycaster_host STATIC
   host/render/launch_cache.cpp
   host/render/highlight_floor.cpp
   host/render/launch_shape.cpp
+  host/render/program_config.cpp
   host/render/renderer.cpp
   host/render/scene_layout.cpp
+  host/render/tile_subset.cpp
   host/scene/scene.cpp
   host/scene/checked_scene_reader.cpp
   host/scene/fast_scene_reader.cpp
@@ -92,7 +94,6 @@ add_library(raycaster_host STATIC
   host/tiles/tile_list_split.cpp
   host/tiles/tile_cone_tree.cpp
   host/tiles/tile_grid.cpp
-  host/tiles/tile_subset.cpp
   ${KERNEL_EMBEDDED})
 target_include_directories(raycaster_host PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(raycaster_host PUBLIC OpenCL::OpenCL CLI11::CLI11 Threads::Threads

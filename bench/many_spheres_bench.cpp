@@ -198,7 +198,7 @@ void oursFrame(benchmark::State& state, BenchScene& s, FrameSize size, TileMode 
 void binning(benchmark::State& state, BenchScene& s, FrameSize size)
 {
     const TileGrid grid(size.width, size.height, kDefaultTileSize);
-    const BinningTolerance tolerance = binningToleranceFor(KernelArithmetic::Float);
+    const BinningTolerance tolerance = BinningTolerance::wellConditionedFloat();
     std::size_t entries = 0;
     for (auto _ : state) {
         const TileLists lists = binSpheres(s.scene(), grid, tolerance, kMaxTileEntries);

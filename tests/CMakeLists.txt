@@ -111,6 +111,9 @@ endforeach()
 if(TARGET tile_kernel_scenes_test)
   raycaster_on_every_implementation(tile_kernel_scenes_test)
 endif()
+# host/'s rooms include only lower rooms (ci/check_rooms.sh holds the table).
+add_test(NAME rooms_include_only_lower_rooms
+         COMMAND bash ${CMAKE_SOURCE_DIR}/ci/check_rooms.sh ${CMAKE_SOURCE_DIR})
 # The AVX-512 path compiled for an AVX-512 CPU by clang, on any machine (it runs only on
 # one that has it): ci/avx512_compile_check.sh.
 find_program(RAYCASTER_OPENCL_CLANG NAMES clang-14 clang)

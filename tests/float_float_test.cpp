@@ -7,7 +7,7 @@
 // low parts stay normal floats: values of at least kSmallestFull (2^-78) in magnitude,
 // which is where the checks apply (a sum may take a smaller addend: it only rounds).
 #include "host/opencl/kernel_source.h"
-#include "host/opencl/program.h"
+#include "host/render/program_config.h"
 #include "host/scene/scene.h"
 #include "opencl_test_device.h"
 

@@ -5,7 +5,7 @@
 #include "environment_of.h"
 #include "host/errors.h"
 #include "host/opencl/kernel_path.h"
-#include "host/opencl/program.h"
+#include "host/render/program_config.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"

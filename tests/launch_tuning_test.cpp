@@ -1,7 +1,7 @@
 // Launch shapes chosen by measurement: the launch cache's keys and contents, the starting
 // guess, that a tuning run's choice is what later renderers launch with, that a paused
 // tuning times again, and that every work-group shape gives the same pixels.
-#include "host/opencl/program.h"
+#include "host/render/program_config.h"
 #include "host/render/launch_cache.h"
 #include "host/render/launch_tuning.h"
 #include "image_compare.h"

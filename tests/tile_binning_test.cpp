@@ -21,7 +21,7 @@ namespace rc {
 namespace {
 
 constexpr std::size_t kNoLimit = std::size_t(1) << 30;
-const BinningTolerance kFloatTolerance = binningToleranceFor(KernelArithmetic::Float);
+const BinningTolerance kFloatTolerance = BinningTolerance::wellConditionedFloat();
 
 TileLists bin(const Scene& scene, int width, int height, TileSize tile = {16, 16})
 {
@@ -320,7 +320,7 @@ TEST(TileBinning, FastModeBoundsLeaveRoomForItsCancellingRoots)
     const Scene scene = oneSphere({0, 0, -1e4}, 1);
     const auto precise = bin(scene, 512, 512);
     const auto fast = binSpheres(scene, TileGrid(512, 512, {16, 16}),
-                                 binningToleranceFor(KernelArithmetic::FastFloat), kNoLimit);
+                                 BinningTolerance::textbookFloat(), kNoLimit);
     EXPECT_GE(fast.entries.size(), precise.entries.size());
     EXPECT_LT(fast.entries[0].nearest_t, precise.entries[0].nearest_t);
 }

@@ -56,7 +56,7 @@ TEST_P(TileConeTreeShape, FillsEverySlotOnceAndEveryTileOnce)
     const Scene scene = as4Scene();
     const TileGrid grid(width, height, TileSize{});
     TileConeTree tree(scene.camera, grid,
-                      rayAngularMargin(scene.camera, binningToleranceFor(KernelArithmetic::Float)));
+                      rayAngularMargin(scene.camera, BinningTolerance::wellConditionedFloat()));
     tree.expandAll();
     const std::size_t tiles = grid.tileCount();
     std::vector<int> seen(2 * tiles - 1, 0), tile_hits(tiles, 0);

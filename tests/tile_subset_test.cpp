@@ -1,7 +1,7 @@
 // The pixels of a drag's tiles, and of the lanes the record pass names in them
 // (kernels/drag_terms.cl's spans), as the rectangles the viewer uploads.
 #include "host/errors.h"
-#include "host/tiles/tile_subset.h"
+#include "host/render/tile_subset.h"
 
 #include <gtest/gtest.h>
 

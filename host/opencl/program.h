@@ -1,76 +1,13 @@
-// Turning a scene's structure and a device's abilities into a built OpenCL program.
+// Building an OpenCL program for one device, through the program cache where it keeps
+// that device's programs.
 #pragma once
 
 #include "host/opencl/opencl.h"
 #include "host/opencl/program_cache.h"
-#include "host/render/precision.h"
-#include "host/scene/scene.h"
-#include "host/tiles/tile_grid.h"
 
 #include <string>
 
 namespace rc {
-
-// Everything the program is specialised on. Per-frame values (sphere 1's ksm/ksp, the
-// image size) are kernel arguments instead, so changing them never rebuilds.
-// The sphere count is not among them beyond a handful (the all-spheres loop is unrolled
-// for up to kMaxUnrolledSpheres), so build time does not grow with the scene.
-struct ProgramConfig {
-    unsigned lanes = 1; // pixels per work-item, 1/2/4/8/16
-    KernelArithmetic arithmetic = KernelArithmetic::Float;
-    ExtendedPath extended = ExtendedPath::None; // precise float kernels only
-    bool fused_multiply_add = false; // CL_FP_FMA in hardware: float-float's products use it
-    // clang's vector reductions for the lanes' any/all: PoCL makes them mask tests. Not
-    // for drivers that go through SPIR-V (rusticl), whose translator refuses them.
-    bool mask_reductions = false;
-    unsigned unrolled_spheres = 0; // the all-spheres loop's count at build time; 0: an argument
-    unsigned directional_count = 0;
-    unsigned point_count = 0;
-    bool spheres_in_constant = true; // __constant where it fits the device, else __global
-    bool lights_in_constant = true;
-    // The tiled kernels' tile, a build constant so that a work-item finds its tile with
-    // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
-    TileSize tile{};
-    int highlight_floor_log2 = 0; // host/render/highlight_floor.h
-    // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
-    // false: the portable code everywhere
-    bool avx512_allowed = true;
-
-    bool operator==(const ProgramConfig&) const = default;
-};
-
-inline constexpr unsigned kMaxLanes = 16;
-// Every CPU runtime measured (PoCL, Intel's, rusticl on llvmpipe) is fastest at 16 lanes,
-// though Intel's and rusticl report a preferred float width of 1 (docs/performance.md).
-inline constexpr unsigned kCpuLaneGuess = 16;
-
-bool isSupportedLaneCount(unsigned lanes);
-
-// The lane count to use before any is measured: a GPU's preferred vector width (1 on
-// those seen: scalar work-items), kCpuLaneGuess on a CPU device.
-unsigned startingLaneGuess(const cl::Device& device, KernelArithmetic arithmetic);
-inline constexpr unsigned kMaxUnrolledSpheres = 8;
-
-// What a program is asked for; the rest comes from the scene and the device.
-struct ProgramRequest {
-    KernelArithmetic arithmetic = KernelArithmetic::Float;
-    unsigned lanes = 0;                    // 0: startingLaneGuess()
-    std::size_t constant_memory_limit = 0; // 0: CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE
-    ExtendedPath extended = ExtendedPath::None;
-    TileSize tile{};
-    bool avx512 = true; // false: the portable code even where AVX-512 is there
-};
-
-// The configuration for `scene` on `device`. Double, or an fp64 extended path, throws
-// RuntimeFailure where the device has no fp64; an extended path outside the precise
-// float kernel is a UsageError, and so is a RAYCASTER_AVX512 value other than 0/off/1/on.
-ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
-                               const ProgramRequest& request);
-
-// "-DRC_LANES=16 -DRC_USE_DOUBLE=0 ...". Fast mode is RC_FAST=1 alone, never
-// -cl-fast-relaxed-math: that lets a compiler reassociate each kernel its own way, and
-// Intel's runtime then gives the tiled and the all-spheres kernels different pixels.
-std::string buildOptions(const ProgramConfig& config);
 
 // What identifies a built program in the cache: the platform, the device, its driver,
 // the build options and a hash of the kernel source.
@@ -83,7 +20,7 @@ std::string programCacheKey(const cl::Device& device, const std::string& options
 // first start (docs/performance.md, Start-up).
 bool programCacheKeeps(const cl::Device& device);
 
-// Builds the kernels for `device`, from `cache`'s binary where it holds one that the
+// Builds the kernels for `device` with `options`, from `cache`'s binary where it holds one that the
 // driver builds and makes kernels of, else from source (then stored there, where the
 // driver hands its binary back). Where programCacheKeeps is false `cache` is not used. On failure
 // throws RuntimeFailure whose message holds the options and every device's build log.
@@ -93,6 +30,6 @@ struct BuiltProgram {
     std::string cache_note;  // an entry that was there but not used, and why (or empty)
 };
 BuiltProgram buildProgram(const cl::Context& context, const cl::Device& device,
-                          const ProgramConfig& config, const ProgramCache& cache = {});
+                          const std::string& options, const ProgramCache& cache = {});
 
 } // namespace rc

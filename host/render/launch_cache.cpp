@@ -2,6 +2,7 @@
 
 #include "host/opencl/cache_entry.h"
 #include "host/opencl/cache_folder.h"
+#include "host/opencl/program.h"
 #include "host/opencl/stable_hash.h"
 
 #include <charconv>

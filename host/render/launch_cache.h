@@ -8,7 +8,7 @@
 #pragma once
 
 #include "host/opencl/opencl.h"
-#include "host/opencl/program.h"
+#include "host/render/program_config.h"
 #include "host/render/launch_shape.h"
 
 #include <filesystem>

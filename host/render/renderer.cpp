@@ -1,5 +1,7 @@
 #include "host/render/renderer.h"
 
+#include "host/opencl/program.h"
+
 #include "host/errors.h"
 #include "host/render/launch_cache.h"
 #include "host/render/scene_layout.h"
@@ -128,7 +130,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     if (options.group)
         group_ = options.group;
     BuiltProgram built =
-        buildProgram(context_, device_, config_, ProgramCache(options.cache_folder));
+        buildProgram(context_, device_, buildOptions(config_), ProgramCache(options.cache_folder));
     program_ = std::move(built.program);
     program_from_cache_ = built.from_cache;
     kernel_path_ = kernelPathOf(program_);

@@ -7,7 +7,7 @@
 #include "host/opencl/device.h"
 #include "host/opencl/kernel_path.h"
 #include "host/opencl/opencl.h"
-#include "host/opencl/program.h"
+#include "host/render/program_config.h"
 #include "host/render/conditioning.h"
 #include "host/render/launch_shape.h"
 #include "host/render/pixel_rect.h"
@@ -15,7 +15,7 @@
 #include "host/tiles/tile_binning.h"
 #include "host/tiles/tile_grid.h"
 #include "host/tiles/tile_mode.h"
-#include "host/tiles/tile_subset.h"
+#include "host/render/tile_subset.h"
 
 #include <cstddef>
 #include <filesystem>

@@ -141,15 +141,19 @@ void sortFrontToBack(TileLists& lists)
 
 } // namespace
 
-BinningTolerance binningToleranceFor(KernelArithmetic arithmetic)
+BinningTolerance BinningTolerance::wellConditionedFloat()
 {
     BinningTolerance t;
     t.relative = kPositionRoundings * kFloatUnitRoundoff;
     t.depth_relative = kDepthRoundings * kFloatUnitRoundoff;
-    if (arithmetic == KernelArithmetic::FastFloat) {
-        t.depth_relative = kFastDepthRelative;
-        t.cancelling_roots = true;
-    }
+    return t;
+}
+
+BinningTolerance BinningTolerance::textbookFloat()
+{
+    BinningTolerance t = wellConditionedFloat();
+    t.depth_relative = kFastDepthRelative;
+    t.cancelling_roots = true;
     return t;
 }
 

@@ -4,7 +4,6 @@
 // Computed once per scene, camera and image size; never per frame.
 #pragma once
 
-#include "host/render/precision.h"
 #include "host/scene/scene.h"
 #include "host/tiles/tile_grid.h"
 #include "kernels/raycaster_types.h"
@@ -16,14 +15,15 @@
 namespace rc {
 
 // How far the kernel's float rounding can move what it sees, so the bounds can leave
-// room for it. Derived from the arithmetic the program is built with.
+// room for it. The renderer picks one for the arithmetic its program is built with.
 struct BinningTolerance {
     double relative = 0;           // rounding of positions, relative to the coordinates
     double depth_relative = 0;     // of a hit's t, relative to |e - c| + r
     bool cancelling_roots = false; // the textbook discriminant b^2 - c (fast mode)
-};
 
-BinningTolerance binningToleranceFor(KernelArithmetic arithmetic);
+    static BinningTolerance wellConditionedFloat(); // the precise kernels' (and double's)
+    static BinningTolerance textbookFloat();        // fast mode's: cancelling roots
+};
 
 struct TileLists {
     TileGrid grid;

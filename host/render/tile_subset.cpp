@@ -1,4 +1,4 @@
-#include "host/tiles/tile_subset.h"
+#include "host/render/tile_subset.h"
 
 #include "host/errors.h"
 
