@@ -34,23 +34,31 @@ Json cameraJson(const Camera& c)
 Json sphereJson(const Sphere& s)
 {
     const Material& m = s.material;
-    return {
-        {"center", vector(s.center)},
-        {"radius", s.radius},
-        {"color", vector(s.color)},
-        {"material", {{"ka", m.ka}, {"kd", m.kd}, {"ks", m.ks}, {"ksp", m.ksp}, {"ksm", m.ksm}}}};
+    Json material = {{"ka", m.ka}, {"kd", m.kd}, {"ks", m.ks}, {"ksp", m.ksp}, {"ksm", m.ksm}};
+    if (m.kr.x != 0 || m.kr.y != 0 || m.kr.z != 0) // written only where a scene asks
+        material["kr"] = vector(m.kr);
+    return {{"center", vector(s.center)},
+            {"radius", s.radius},
+            {"color", vector(s.color)},
+            {"material", material}};
 }
 
 Json lightJson(const Light& light)
 {
     if (const auto* a = std::get_if<AmbientLight>(&light))
         return {{"type", "ambient"}, {"color", vector(a->color)}};
-    if (const auto* d = std::get_if<DirectionalLight>(&light))
-        return {{"type", "directional"},
-                {"direction", vector(d->direction)},
-                {"color", vector(d->color)}};
+    Json j;
+    if (const auto* d = std::get_if<DirectionalLight>(&light)) {
+        j = {{"type", "directional"}, {"direction", vector(d->direction)}, {"color", vector(d->color)}};
+        if (d->shadows)
+            j["shadows"] = true;
+        return j;
+    }
     const auto& p = std::get<PointLight>(light);
-    return {{"type", "point"}, {"position", vector(p.position)}, {"color", vector(p.color)}};
+    j = {{"type", "point"}, {"position", vector(p.position)}, {"color", vector(p.color)}};
+    if (p.shadows)
+        j["shadows"] = true;
+    return j;
 }
 
 [[noreturn]] void failWriting(const std::filesystem::path& path)
@@ -74,7 +82,10 @@ std::string sceneFileText(const Scene& scene, int width, int height)
     text += R"( "lights": [)";
     for (std::size_t k = 0; k < scene.lights.size(); ++k)
         text += (k ? ",\n  " : "\n  ") + lightJson(scene.lights[k]).dump();
-    text += "\n ]\n}\n";
+    text += "\n ]";
+    if (scene.max_depth != kDefaultMaxDepth)
+        text += ",\n \"max_depth\": " + std::to_string(scene.max_depth);
+    text += "\n}\n";
     return text;
 }
 

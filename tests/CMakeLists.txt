@@ -32,6 +32,7 @@ endfunction()
 
 raycaster_gtest(kernel_vs_reference_test kernel_vs_reference_test.cpp)
 raycaster_gtest(reference_test reference_test.cpp)
+raycaster_gtest(reference_raytrace_test reference_raytrace_test.cpp)
 raycaster_gtest(tile_binning_test tile_binning_test.cpp)
 raycaster_gtest(tile_cone_tree_test tile_cone_tree_test.cpp)
 raycaster_gtest(tile_subset_test tile_subset_test.cpp)

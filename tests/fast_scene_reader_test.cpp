@@ -88,6 +88,18 @@ const std::vector<std::string> kSpellings = {"0",
                                              "0e999",
                                              "1.00000000000000011102230246251565"};
 
+TEST(FastSceneReader, ShadowsMirrorsAndDepthReadAlike)
+{
+    std::string text = kMinimal;
+    text.replace(text.find("\"ksm\": 0"), 8, "\"ksm\": 0, \"kr\": [0.5, 1e-3, 0]");
+    text.replace(text.find("\"type\": \"point\""), 15, "\"type\": \"point\", \"shadows\": true");
+    text.replace(text.find("\"type\": \"directional\""), 21,
+                 "\"type\": \"directional\", \"shadows\": false");
+    text.replace(text.find("{"), 1, "{\"max_depth\": 16, ");
+    expectReadAlikeFast(text, "mirrors.json");
+    EXPECT_EQ(readSceneFast(text)->scene.max_depth, 16);
+}
+
 TEST(FastSceneReader, EveryNumberSpellingReadsAlike)
 {
     for (const std::string& n : kSpellings)
@@ -170,6 +182,18 @@ TEST(FastSceneReader, RefusesWhatTheCheckedReaderRefuses)
         {"", "not valid JSON"},
         {"[]", "the document is an array"},
         {std::string(100, '[') + std::string(100, ']'), "nests arrays/objects deeper than 64"},
+        {edited("\"ksm\": 0", "\"ksm\": 0, \"kr\": [1,1]"), "kr is [1,1]; allowed: an array of 3"},
+        {edited("\"ksm\": 0", "\"ksm\": 0, \"kr\": [1,1,1], \"kr\": [0,0,0]"),
+         "material has the key \"kr\" twice"},
+        {edited("\"type\": \"point\"", "\"type\": \"point\", \"shadows\": \"yes\""),
+         "lights[2].shadows is a string"},
+        {edited("\"type\": \"point\"", "\"type\": \"point\", \"shadows\": null"),
+         "lights[2].shadows is null"},
+        {edited("\"type\": \"ambient\"", "\"type\": \"ambient\", \"shadows\": false"),
+         "lights[1].shadows is given for an ambient light"},
+        {edited("{" + kCamera, "{\"max_depth\": 1.5, " + kCamera), "max_depth is 1.5"},
+        {edited("{" + kCamera, "{\"max_depth\": 17, " + kCamera), "max_depth is 17"},
+        {edited("{" + kCamera, "{\"max_depth\": -1, " + kCamera), "max_depth is -1"},
     };
     for (const Refused& r : refused) {
         EXPECT_FALSE(readSceneFast(r.text).has_value()) << r.text;

@@ -23,7 +23,8 @@ inline void appendBits(std::vector<std::uint64_t>& out, const Vec3& v)
     appendBits(out, v.z);
 }
 
-// Every number of `file` in a fixed order, with the image size and each light's kind.
+// Every number of `file` in a fixed order, with the image size, each light's kind and
+// shadow flag, and the depth.
 inline std::vector<std::uint64_t> sceneBits(const SceneFile& file)
 {
     constexpr std::uint64_t kNoSize = ~std::uint64_t(0);
@@ -40,6 +41,7 @@ inline std::vector<std::uint64_t> sceneBits(const SceneFile& file)
         const Material& m = sphere.material;
         for (double k : {m.ka, m.kd, m.ks, m.ksp, m.ksm})
             appendBits(out, k);
+        appendBits(out, m.kr);
     }
     for (const Light& light : s.lights) {
         out.push_back(light.index());
@@ -50,10 +52,13 @@ inline std::vector<std::uint64_t> sceneBits(const SceneFile& file)
                     appendBits(out, l.direction);
                 if constexpr (std::is_same_v<Kind, PointLight>)
                     appendBits(out, l.position);
+                if constexpr (!std::is_same_v<Kind, AmbientLight>)
+                    out.push_back(l.shadows);
                 appendBits(out, l.color);
             },
             light);
     }
+    out.push_back(std::uint64_t(s.max_depth));
     return out;
 }
 

@@ -136,6 +136,68 @@ TEST(SceneFile, RefusalsNameFilePathValueAndAllowed)
               std::string::npos);
 }
 
+// Shadows, mirrors and the depth (spec-notes, "Beyond AS4"): defaults that render as AS4,
+// the keys read where given, by the fast reader and the checked one alike.
+TEST(SceneFile, ShadowsMirrorsAndDepthTakeDefaultsAndAreRead)
+{
+    const Scene plain = parseSceneFile(kMinimal, "min.json").scene;
+    EXPECT_EQ(plain.max_depth, kDefaultMaxDepth);
+    EXPECT_TRUE(sameVec(plain.spheres[0].material.kr, {0, 0, 0}));
+    EXPECT_FALSE(std::get<DirectionalLight>(plain.lights[0]).shadows);
+    EXPECT_FALSE(castsShadows(plain));
+    EXPECT_FALSE(reflects(plain));
+
+    Json j = Json::parse(kMinimal);
+    j["spheres"][0]["material"]["kr"] = {0.5, 0.25, 0};
+    j["lights"][0]["shadows"] = true;
+    j["lights"].push_back({{"type", "point"}, {"position", {0, 5, 0}}, {"color", {1, 1, 1}},
+                           {"shadows", false}});
+    j["max_depth"] = 16;
+    for (const std::string& text : {j.dump(), j.dump(2) + " "}) { // fast reader, and with a
+        const Scene s = parseSceneFile(text, "mirror.json").scene;  // space after: the same
+        EXPECT_TRUE(sameVec(s.spheres[0].material.kr, {0.5, 0.25, 0}));
+        EXPECT_TRUE(std::get<DirectionalLight>(s.lights[0]).shadows);
+        EXPECT_FALSE(std::get<PointLight>(s.lights[1]).shadows);
+        EXPECT_EQ(s.max_depth, 16);
+        EXPECT_TRUE(castsShadows(s));
+        EXPECT_TRUE(reflects(s));
+    }
+    j["max_depth"] = 0; // no reflection at all, whatever kr says
+    EXPECT_FALSE(reflects(parseSceneFile(j.dump(), "flat.json").scene));
+}
+
+TEST(SceneFile, BadShadowsMirrorsAndDepthAreRefusedWithPathValueAndAllowed)
+{
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = {0.5, -0.5, 0}; }),
+              "bad.json: spheres[0].material.kr[1] is -0.5; allowed: >= 0");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = {0.5, 0.5}; }),
+              "bad.json: spheres[0].material.kr is [0.5,0.5]; allowed: an array of 3 numbers");
+    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = 0.5; }),
+              "bad.json: spheres[0].material.kr is 0.5; allowed: an array of 3 numbers");
+    EXPECT_EQ(refusal([](Json& j) { j["max_depth"] = -1; }),
+              "bad.json: max_depth is -1; allowed: an integer in [0, 16]");
+    EXPECT_EQ(refusal([](Json& j) { j["max_depth"] = 17; }),
+              "bad.json: max_depth is 17; allowed: an integer in [0, 16]");
+    EXPECT_EQ(refusal([](Json& j) { j["max_depth"] = 1.5; }),
+              "bad.json: max_depth is 1.5; allowed: an integer in [0, 16]");
+    EXPECT_EQ(refusal([](Json& j) { j["max_depth"] = "5"; }),
+              "bad.json: max_depth is \"5\"; allowed: an integer in [0, 16]");
+    EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["shadows"] = "yes"; }),
+              "bad.json: lights[0].shadows is a string (\"yes\"); allowed: true or false");
+    EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["shadows"] = 1; }),
+              "bad.json: lights[0].shadows is a number (1); allowed: true or false");
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["lights"].push_back(
+                      {{"type", "ambient"}, {"color", {1, 1, 1}}, {"shadows", true}});
+              }),
+              "bad.json: lights[1].shadows is given for an ambient light; allowed: \"shadows\" "
+              "on directional and point lights only");
+    std::string text = kMinimal;
+    text.replace(text.find("\"ksm\": 0"), 8, "\"ksm\": 0, \"kr\": [1e999, 0, 0]");
+    EXPECT_NE(refusalOf(text).find("number overflow parsing '1e999'"), std::string::npos)
+        << refusalOf(text);
+}
+
 TEST(SceneFile, NonFiniteNumbersAreRefused)
 {
     // JSON has no NaN or infinity literals; a number too large for a double is refused

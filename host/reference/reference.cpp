@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rc {
 
@@ -14,25 +15,64 @@ Vec3 referenceViewportPoint(const Camera& c, int width, int height, int i, int j
            u * ((1 - v) * c.lower_right + v * c.upper_right);
 }
 
-std::optional<RayHit> referenceIntersect(const Scene& scene, Vec3 e, Vec3 d)
+namespace {
+
+// The roots t of |o + t d - c| = R that count for `ray`: both of the quadratic for a
+// sphere the ray does not leave, only the one other than 0 for the sphere it leaves.
+struct SphereRoots {
+    int count = 0;
+    double t[2] = {0, 0}; // ascending
+};
+
+SphereRoots sphereRoots(const Scene& scene, const ReferenceRay& ray, std::size_t k)
+{
+    const Sphere& s = scene.spheres[k];
+    const Vec3 d = ray.direction;
+    const Vec3 oc = ray.origin - s.center;
+    const double dd = dot(d, d);
+    const double b = dot(d, oc);
+    if (ray.leaving == k) // o on the surface: |oc|^2 = R^2, so the roots are 0 and -2b/dd
+        return {1, {-2 * b / dd, 0}};
+    const double disc = b * b - dd * (dot(oc, oc) - s.radius * s.radius);
+    if (disc < 0)
+        return {};
+    const double root = std::sqrt(disc);
+    return {2, {(-b - root) / dd, (-b + root) / dd}};
+}
+
+} // namespace
+
+std::optional<RayHit> referenceClosestHit(const Scene& scene, const ReferenceRay& ray)
 {
     std::optional<RayHit> nearest;
     for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
-        const Sphere& s = scene.spheres[k];
-        const Vec3 ec = e - s.center;
-        const double dd = dot(d, d);
-        const double b = dot(d, ec);
-        const double disc = b * b - dd * (dot(ec, ec) - s.radius * s.radius);
-        if (disc < 0)
-            continue;
-        const double root = std::sqrt(disc);
-        const double t_near = (-b - root) / dd;
-        const double t_far = (-b + root) / dd;
-        const double t = t_near > 0 ? t_near : t_far; // eye inside: the far root
-        if (t > 0 && (!nearest || t < nearest->t))
-            nearest = RayHit{t, k};
+        const SphereRoots roots = sphereRoots(scene, ray, k);
+        for (int i = 0; i < roots.count; ++i) {
+            const double t = roots.t[i];
+            if (t > 0) { // the nearest of this sphere's roots ahead (eye inside: the far one)
+                if (!nearest || t < nearest->t)
+                    nearest = RayHit{t, k};
+                break;
+            }
+        }
     }
     return nearest;
+}
+
+bool referenceOccluded(const Scene& scene, const ReferenceRay& ray, double t_max)
+{
+    for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
+        const SphereRoots roots = sphereRoots(scene, ray, k);
+        for (int i = 0; i < roots.count; ++i)
+            if (roots.t[i] > 0 && roots.t[i] < t_max)
+                return true;
+    }
+    return false;
+}
+
+std::optional<RayHit> referenceIntersect(const Scene& scene, Vec3 e, Vec3 d)
+{
+    return referenceClosestHit(scene, {e, d, std::nullopt});
 }
 
 namespace {
@@ -49,31 +89,66 @@ Rgb phongLight(const Sphere& s, Vec3 n, Vec3 v, Vec3 l, Rgb intensity)
     return diffuse * (s.color * intensity) + specular * (specular_color * intensity);
 }
 
-} // namespace
+// The shadow ray from p (on sphere `leaving`) towards a light, and how far it runs: the
+// open segment to a point light (t < 1), the open ray towards a directional one.
+struct ShadowRay {
+    ReferenceRay ray;
+    double t_max;
+};
 
-Rgb referenceColor(const Scene& scene, int width, int height, int i, int j)
+bool isZero(Rgb c)
 {
-    const Vec3 e = scene.camera.eye;
-    const Vec3 d = referenceViewportPoint(scene.camera, width, height, i, j) - e;
-    const auto hit = referenceIntersect(scene, e, d);
-    if (!hit)
-        return scene.background;
+    return c.x == 0 && c.y == 0 && c.z == 0;
+}
 
-    const Sphere& s = scene.spheres[hit->sphere];
-    const Vec3 p = e + hit->t * d;
+// rho at the hit `hit` of `ray`: ambient, each light it sees, and the mirror's share.
+Rgb shadeHit(const Scene& scene, const ReferenceRay& ray, const RayHit& hit, int depth)
+{
+    const Sphere& s = scene.spheres[hit.sphere];
+    const Vec3 p = ray.origin + hit.t * ray.direction;
     const Vec3 n = (1.0 / s.radius) * (p - s.center);
-    const Vec3 v = normalize(e - p);
+    const Vec3 v = normalize(ray.origin - p);
+    const auto visible = [&](const ShadowRay& shadow) {
+        return !referenceOccluded(scene, shadow.ray, shadow.t_max);
+    };
 
     Rgb rho;
     for (const Light& light : scene.lights) {
         if (const auto* a = std::get_if<AmbientLight>(&light))
             rho = rho + s.material.ka * (s.color * a->color);
-        if (const auto* d = std::get_if<DirectionalLight>(&light))
-            rho = rho + phongLight(s, n, v, normalize(-d->direction), d->color);
-        if (const auto* q = std::get_if<PointLight>(&light))
-            rho = rho + phongLight(s, n, v, normalize(q->position - p), q->color);
+        if (const auto* d = std::get_if<DirectionalLight>(&light)) {
+            const ShadowRay shadow{{p, -d->direction, hit.sphere},
+                                   std::numeric_limits<double>::infinity()};
+            if (!d->shadows || visible(shadow))
+                rho = rho + phongLight(s, n, v, normalize(-d->direction), d->color);
+        }
+        if (const auto* q = std::get_if<PointLight>(&light)) {
+            const ShadowRay shadow{{p, q->position - p, hit.sphere}, 1.0};
+            if (!q->shadows || visible(shadow))
+                rho = rho + phongLight(s, n, v, normalize(q->position - p), q->color);
+        }
+    }
+    if (depth < scene.max_depth && !isZero(s.material.kr)) {
+        const Vec3 d = ray.direction;
+        const ReferenceRay mirror{p, d - 2 * dot(d, n) * n, hit.sphere};
+        rho = rho + s.material.kr * referenceRadiance(scene, mirror, depth + 1);
     }
     return rho;
+}
+
+} // namespace
+
+Rgb referenceRadiance(const Scene& scene, const ReferenceRay& ray, int depth)
+{
+    const auto hit = referenceClosestHit(scene, ray);
+    return hit ? shadeHit(scene, ray, *hit, depth) : scene.background;
+}
+
+Rgb referenceColor(const Scene& scene, int width, int height, int i, int j)
+{
+    const Vec3 e = scene.camera.eye;
+    const Vec3 d = referenceViewportPoint(scene.camera, width, height, i, j) - e;
+    return referenceRadiance(scene, {e, d, std::nullopt}, 0);
 }
 
 std::uint8_t referenceChannelByte(double value)

@@ -18,9 +18,27 @@ struct RayHit {
 // Pixel (i, j) of a width x height image, j = 0 the bottom row, sampled at its centre.
 Vec3 referenceViewportPoint(const Camera& camera, int width, int height, int i, int j);
 
-// The nearest hit with t > 0 of e + t d; the quadratic of spec-notes with the
-// corrected discriminant, in double.
+// A ray o + t d, t > 0. A ray that leaves a sphere's surface (a shadow or reflected ray)
+// names it: for that sphere only the root other than t = 0 counts, which is exact.
+struct ReferenceRay {
+    Vec3 origin;
+    Vec3 direction;
+    std::optional<std::size_t> leaving;
+};
+
+// The two queries every other part asks "what does this ray meet" through.
+// Closest hit: the nearest surface with t > 0, ties to the lower sphere index; the
+// quadratic of spec-notes with the corrected discriminant, in double.
+std::optional<RayHit> referenceClosestHit(const Scene& scene, const ReferenceRay& ray);
+// Occluded: whether some sphere's surface lies at a t in the open interval (0, t_max).
+bool referenceOccluded(const Scene& scene, const ReferenceRay& ray, double t_max);
+
+// The closest hit of the eye ray e + t d.
 std::optional<RayHit> referenceIntersect(const Scene& scene, Vec3 e, Vec3 d);
+
+// The unclamped linear colour of the path along `ray` (spec-notes' rho, with shadows and
+// mirror reflections where the scene asks), `depth` reflections in (the eye's ray: 0).
+Rgb referenceRadiance(const Scene& scene, const ReferenceRay& ray, int depth);
 
 // The unclamped linear colour of pixel (i, j).
 Rgb referenceColor(const Scene& scene, int width, int height, int i, int j);

@@ -99,6 +99,12 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
 {
     const KernelArithmetic arithmetic = request.arithmetic;
     unsigned lanes = request.lanes;
+    if (castsShadows(scene))
+        throw RuntimeFailure("the scene asks for shadows, which the kernels do not render yet; "
+                             "without \"shadows\": true on its lights it renders");
+    if (reflects(scene))
+        throw RuntimeFailure("the scene asks for mirror reflections, which the kernels do not "
+                             "render yet; with every \"kr\" zero or \"max_depth\": 0 it renders");
     if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
         throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
                              " does not have it");

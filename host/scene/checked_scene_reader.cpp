@@ -120,6 +120,13 @@ public:
         return value_.get<std::string>();
     }
 
+    bool boolean() const
+    {
+        if (!value_.is_boolean())
+            fail("is " + typeName(value_) + " (" + shown(value_) + "); allowed: true or false");
+        return value_.get<bool>();
+    }
+
     Vec3 vector() const
     {
         if (!value_.is_array() || value_.size() != kVectorLength)

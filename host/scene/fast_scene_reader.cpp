@@ -20,7 +20,7 @@ using simdjson::dom::element_type;
 struct Refused {};
 
 constexpr std::size_t kVectorLength = 3;
-constexpr std::size_t kMostKeys = 5; // the longest KeyList of the schema
+constexpr std::size_t kMostKeys = 6; // the longest KeyList of the schema
 
 // A simdjson value: the Node of host/scene/scene_schema.h, with no messages.
 class FastNode {
@@ -90,6 +90,14 @@ public:
         if (value_.get_string().get(s) != simdjson::SUCCESS)
             fail({});
         return std::string(s);
+    }
+
+    bool boolean() const
+    {
+        bool b = false;
+        if (value_.get_bool().get(b) != simdjson::SUCCESS)
+            fail({});
+        return b;
     }
 
     Vec3 vector() const

@@ -30,6 +30,27 @@ Scene as4Scene()
     return s;
 }
 
+bool castsShadows(const Scene& scene)
+{
+    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& light) {
+        return std::visit(
+            [](const auto& l) {
+                if constexpr (requires { l.shadows; })
+                    return l.shadows;
+                return false;
+            },
+            light);
+    });
+}
+
+bool reflects(const Scene& scene)
+{
+    const auto mirror = [](const Sphere& s) {
+        return s.material.kr.x != 0 || s.material.kr.y != 0 || s.material.kr.z != 0;
+    };
+    return scene.max_depth > 0 && std::any_of(scene.spheres.begin(), scene.spheres.end(), mirror);
+}
+
 namespace {
 
 constexpr double kMinVectorLength = 1e-150; // its square is still a normal double
@@ -221,6 +242,7 @@ void checkSphere(const SceneChecker& check, const FieldPath& path, const Sphere&
     check.atLeast(path + ".material.ks", s.material.ks, 0);
     check.atLeast(path + ".material.ksp", s.material.ksp, 0);
     check.within(path + ".material.ksm", s.material.ksm, 0, 1);
+    check.colour(path + ".material.kr", s.material.kr);
 }
 
 void checkLight(const SceneChecker& check, const FieldPath& path, const Light& light)

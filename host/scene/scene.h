@@ -18,6 +18,7 @@ struct Material {
     double ks = 0;  // specular reflectance
     double ksp = 1; // Phong exponent (smoothness), >= 0
     double ksm = 0; // metalness in [0, 1]: 0 highlight takes the light's colour, 1 the object's
+    Rgb kr{0, 0, 0}; // mirror reflectance per channel, >= 0; zero: the material reflects nothing
 };
 
 struct Sphere {
@@ -35,12 +36,14 @@ struct AmbientLight {
 struct DirectionalLight {
     Vec3 direction;
     Rgb color;
+    bool shadows = false; // lights only what no sphere hides from it (spec-notes, AS5 road)
 };
 
 // No distance fall-off.
 struct PointLight {
     Vec3 position;
     Rgb color;
+    bool shadows = false;
 };
 
 // The eye and the four viewport corners of the assignment's formula (4).
@@ -51,12 +54,22 @@ struct Camera {
     Vec3 lower_left, upper_left, lower_right, upper_right;
 };
 
+inline constexpr int kDefaultMaxDepth = 5;
+inline constexpr int kMostMaxDepth = 16;
+
 struct Scene {
     Camera camera;
     Rgb background;              // what a ray that hits nothing shows
     std::vector<Sphere> spheres; // spheres[0] is "sphere 1", the one the viewer's drag edits
     std::vector<Light> lights;   // in the order the scene lists them
+    int max_depth = kDefaultMaxDepth; // the most mirror reflections a path takes, 0..16
 };
+
+// Whether any light casts shadows.
+bool castsShadows(const Scene& scene);
+
+// Whether a path can reflect: some material's kr is non-zero and max_depth > 0.
+bool reflects(const Scene& scene);
 
 // The scene's lights of one kind, in order.
 template <class Kind> std::vector<Kind> lightsOf(const Scene& scene)

@@ -10,6 +10,7 @@
 //   number()                 a finite number, as a double
 //   integer(low, high)       an integer in [low, high]
 //   text()                   a string
+//   boolean()                true or false
 //   vector()                 an array of 3 numbers
 //   forEachElement(f)        an array: f(Node) for each element, in order
 //   fail(problem)            refuses this value ("is ...; allowed: ...")
@@ -62,9 +63,11 @@ template <class Node> Sphere readSphere(const Node& n)
     s.radius = n.member("radius").number();
     s.color = n.member("color").vector();
     const Node m = n.member("material");
-    m.onlyKeys({"ka", "kd", "ks", "ksp", "ksm"});
+    m.onlyKeys({"ka", "kd", "ks", "ksp", "ksm", "kr"});
     s.material = {m.member("ka").number(), m.member("kd").number(), m.member("ks").number(),
                   m.member("ksp").number(), m.member("ksm").number()};
+    if (auto kr = m.optionalMember("kr"))
+        s.material.kr = kr->vector();
     return s;
 }
 
@@ -72,17 +75,25 @@ template <class Node> Light readLight(const Node& n)
 {
     const Node type = n.member("type");
     const std::string kind = type.text();
+    const auto shadows = [&n] {
+        const auto flag = n.optionalMember("shadows");
+        return flag && flag->boolean();
+    };
     if (kind == "ambient") {
+        if (auto flag = n.optionalMember("shadows"))
+            flag->fail("is given for an ambient light; allowed: \"shadows\" on directional and "
+                       "point lights only");
         n.onlyKeys({"type", "color"});
         return AmbientLight{n.member("color").vector()};
     }
     if (kind == "directional") {
-        n.onlyKeys({"type", "direction", "color"});
-        return DirectionalLight{n.member("direction").vector(), n.member("color").vector()};
+        n.onlyKeys({"type", "direction", "color", "shadows"});
+        return DirectionalLight{n.member("direction").vector(), n.member("color").vector(),
+                                shadows()};
     }
     if (kind == "point") {
-        n.onlyKeys({"type", "position", "color"});
-        return PointLight{n.member("position").vector(), n.member("color").vector()};
+        n.onlyKeys({"type", "position", "color", "shadows"});
+        return PointLight{n.member("position").vector(), n.member("color").vector(), shadows()};
     }
     type.fail("is " + quotedEscaped(kind) + "; allowed: \"ambient\", \"directional\" or \"point\"");
 }
@@ -90,7 +101,7 @@ template <class Node> Light readLight(const Node& n)
 // The whole document. Checks the schema only: validateScene checks the values' ranges.
 template <class Node> SceneFile readDocument(const Node& root)
 {
-    root.onlyKeys({"image", "camera", "background", "spheres", "lights"});
+    root.onlyKeys({"image", "camera", "background", "spheres", "lights", "max_depth"});
     SceneFile file;
     if (auto image = root.optionalMember("image")) {
         image->onlyKeys({"width", "height"});
@@ -105,6 +116,8 @@ template <class Node> SceneFile readDocument(const Node& root)
         [&s](const Node& sphere) { s.spheres.push_back(readSphere(sphere)); });
     root.member("lights").forEachElement(
         [&s](const Node& light) { s.lights.push_back(readLight(light)); });
+    if (auto depth = root.optionalMember("max_depth"))
+        s.max_depth = depth->integer(0, kMostMaxDepth);
     return file;
 }
 
