@@ -2,12 +2,17 @@ find_package(benchmark REQUIRED)
 
 # Seeded many-sphere scenes (issue 8) for the benchmarks, the tests and make_scene.
 add_library(raycaster_scene_generators STATIC scene_generators.cpp scene_parts.cpp sphereflake.cpp
-                                              scene_json.cpp)
+                                              scene_json.cpp raytrace_scenes.cpp)
 target_link_libraries(raycaster_scene_generators PUBLIC raycaster_host
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(make_scene make_scene.cpp)
 target_link_libraries(make_scene PRIVATE raycaster_scene_generators)
+
+# A scene file rendered by the double reference (host/reference), to look at what the
+# model says where the kernels do not render yet, and to set beside a kernel's image.
+add_executable(reference_render reference_render.cpp)
+target_link_libraries(reference_render PRIVATE raycaster_host)
 
 # The Embree baseline of issue 8, where Debian's libembree-dev (3.13) is installed. Built by
 # the project's compiler with the flags the OpenMP baseline uses, so its shading loops

@@ -4,6 +4,7 @@
 //   make_scene sphereflake 4 flake.json       (7381 spheres and a ground)
 //   make_scene clutter 1000 clutter.json --seed 7
 // then `build/raycaster --scene field.json` renders it.
+#include "bench/raytrace_scenes.h"
 #include "bench/scene_generators.h"
 #include "bench/scene_json.h"
 #include "host/errors.h"
@@ -29,8 +30,20 @@ struct Request {
     int width = kDefaultImageSide, height = kDefaultImageSide;
 };
 
+// The fixed scenes of shadows and mirrors: no count.
+bool isFixedScene(const std::string& kind)
+{
+    return kind == "as4_shadows" || kind == "as4_mirrors" || kind == "hall_of_mirrors";
+}
+
 rc::Scene generate(const Request& r)
 {
+    if (r.kind == "as4_shadows")
+        return rc::scenes::as4Shadows();
+    if (r.kind == "as4_mirrors")
+        return rc::scenes::as4Mirrors();
+    if (r.kind == "hall_of_mirrors")
+        return rc::scenes::hallOfMirrors();
     if (r.kind == "field")
         return rc::scenes::sphereField(r.count);
     if (r.kind == "stack")
@@ -48,10 +61,14 @@ int main(int argc, char** argv)
 {
     CLI::App app{"Writes a generated many-sphere scene as a raycaster scene file"};
     Request r;
-    app.add_option("kind", r.kind, "field | stack | sphereflake | clutter")
+    app.add_option("kind", r.kind,
+                   "field | stack | sphereflake | clutter | as4_shadows | as4_mirrors | "
+                   "hall_of_mirrors")
         ->required()
-        ->check(CLI::IsMember({"field", "stack", "sphereflake", "clutter"}));
-    app.add_option("count", r.count, "spheres (field, stack, clutter) or level (sphereflake)")
+        ->check(CLI::IsMember({"field", "stack", "sphereflake", "clutter", "as4_shadows",
+                               "as4_mirrors", "hall_of_mirrors"}));
+    app.add_option("count", r.count,
+                   "spheres (field, stack, clutter), level (sphereflake), 0 (the fixed scenes)")
         ->required()
         ->check(CLI::Range(0, kMaxCount));
     app.add_option("output", r.output, "the scene file to write (JSON)")->required();
@@ -69,7 +86,9 @@ int main(int argc, char** argv)
         return status == 0 ? rc::kExitOk : rc::kExitUsage;
     }
     try {
-        if (r.kind != "sphereflake" && r.count < 1)
+        if (isFixedScene(r.kind) && r.count != 0)
+            throw rc::UsageError(r.kind + " is one fixed scene: its count must be 0");
+        if (!isFixedScene(r.kind) && r.kind != "sphereflake" && r.count < 1)
             throw rc::UsageError("count must be at least 1");
         const rc::Scene scene = generate(r);
         rc::validateScene(scene, r.kind);

@@ -72,6 +72,8 @@ target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE
 if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench/
   raycaster_gtest(scene_generators_test scene_generators_test.cpp)
   target_link_libraries(scene_generators_test PRIVATE raycaster_scene_generators)
+  raycaster_gtest(raytrace_scenes_test raytrace_scenes_test.cpp)
+  target_link_libraries(raytrace_scenes_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(tile_kernel_scenes_test tile_kernel_scenes_test.cpp)
   target_link_libraries(tile_kernel_scenes_test PRIVATE raycaster_scene_generators)
   find_package(embree 3 QUIET)

@@ -1,6 +1,7 @@
 // The many-sphere scenes of bench/scene_generators.h: their counts, validity, determinism,
 // that they look like what they claim (a field fills the view, a flake is SPD's), and that
 // make_scene's file reads back as the same scene.
+#include "bench/raytrace_scenes.h"
 #include "bench/scene_generators.h"
 #include "bench/scene_json.h"
 #include "host/reference/reference.h"
@@ -76,6 +77,7 @@ void expectSameScene(const Scene& a, const Scene& b)
         EXPECT_EQ(s.material.ks, t.material.ks) << where;
         EXPECT_EQ(s.material.ksp, t.material.ksp) << where;
         EXPECT_EQ(s.material.ksm, t.material.ksm) << where;
+        expectSameVector(s.material.kr, t.material.kr, where);
     }
     ASSERT_EQ(a.lights.size(), b.lights.size());
     for (std::size_t k = 0; k < a.lights.size(); ++k) {
@@ -85,6 +87,9 @@ void expectSameScene(const Scene& a, const Scene& b)
                 using Kind = std::decay_t<decltype(l)>;
                 const Kind& m = std::get<Kind>(b.lights[k]);
                 expectSameVector(l.color, m.color, "light colour");
+                if constexpr (!std::is_same_v<Kind, AmbientLight>) {
+                    EXPECT_EQ(l.shadows, m.shadows) << "light " << k;
+                }
                 if constexpr (std::is_same_v<Kind, DirectionalLight>)
                     expectSameVector(l.direction, m.direction, "light direction");
                 if constexpr (std::is_same_v<Kind, PointLight>)
@@ -92,6 +97,7 @@ void expectSameScene(const Scene& a, const Scene& b)
             },
             a.lights[k]);
     }
+    EXPECT_EQ(a.max_depth, b.max_depth);
 }
 
 TEST(SceneGenerators, CountsAreWhatTheyClaim)
@@ -221,7 +227,10 @@ TEST(SceneGenerators, ClutterHasItsHardCases)
 TEST(SceneGenerators, WrittenFileLoadsBackEqual)
 {
     const auto folder = test::freshTestFolder("scene_generators");
-    for (const Named& n : {everyScene()[2], everyScene()[7], everyScene()[8], everyScene()[10]}) {
+    const std::vector<Named> written = {everyScene()[2], everyScene()[7], everyScene()[8],
+                                        everyScene()[10], {"as4_mirrors", scenes::as4Mirrors},
+                                        {"hall_of_mirrors", scenes::hallOfMirrors}};
+    for (const Named& n : written) {
         const auto path = folder / "scene.json";
         const Scene s = n.make();
         scenes::writeSceneFile(path, s, 320, 200);

@@ -1,0 +1,20 @@
+// The scenes of shadows and mirror reflections (issue 24) for the benchmarks, the tests
+// and make_scene: the AS4 scene with both its lights casting shadows, that with mirrors,
+// and a hall of mirrors. Fixed, not random: each is one scene.
+#pragma once
+
+#include "host/scene/scene.h"
+
+namespace rc::scenes {
+
+// AS4, with its directional and point light casting shadows.
+Scene as4Shadows();
+
+// as4Shadows, with kr 0.5 on all three spheres and max_depth 5.
+Scene as4Mirrors();
+
+// Two large spheres facing each other across a narrow gap, kr 0.9, max_depth 16, lit as
+// AS4 with shadows: the eye sees each in the other, over and over.
+Scene hallOfMirrors();
+
+} // namespace rc::scenes
