@@ -45,6 +45,7 @@ set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/power.cl
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
+  ${CMAKE_SOURCE_DIR}/kernels/trace.cl
   ${CMAKE_SOURCE_DIR}/kernels/frame.cl
   ${CMAKE_SOURCE_DIR}/kernels/drag_terms.cl
   ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl)

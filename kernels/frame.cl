@@ -19,7 +19,12 @@ __kernel void render_frame(__constant const rc_camera* cam,
                            __global const uint* extended_spheres, uint extended_count,
                            uint sphere_count,
                            real_t first_ksm, real_t first_ksp, uint width, uint height,
-                           uint row_pitch, __global uint* pixels)
+                           uint row_pitch, __global uint* pixels
+#if RC_TRACE
+                           ,
+                           __global const RC_REAL* mirrors /* kr per sphere (trace.cl) */
+#endif
+)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;
     const uint row = (uint)get_global_id(1);
@@ -45,6 +50,12 @@ __kernel void render_frame(__constant const rc_camera* cam,
         intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)extended_spheres[e],
                                  &ray, &hit);
 
+#if RC_TRACE
+    store_pixels(trace_paths(cam, spheres, count, lights, mirrors, &hit, ray.dir, first_ksm,
+                             first_ksp),
+                 work_item_pixels(pixels, row_pitch, column0, row));
+#else
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  work_item_pixels(pixels, row_pitch, column0, row));
+#endif
 }

@@ -37,7 +37,8 @@
     } rc_sphere##suffix;                                                                           \
     typedef struct rc_light##suffix {                                                              \
         real vec[4];                                                                               \
-        real color[4];                                                                             \
+        real color[3];                                                                             \
+        real shadows; /* 1: casts shadows (kernels/trace.cl), 0: lights what it faces */           \
     } rc_light##suffix;
 
 RC_SCENE_TYPES(float, _f32)
@@ -85,6 +86,9 @@ typedef struct rc_tile_entry {
 /* Output pixels are RGBA8 packed little-endian into one uint: r | g<<8 | b<<16 | a<<24. */
 #define RC_ALPHA_OPAQUE 255u
 #define RC_CHANNEL_MAX 255.0f
+
+/* Reals per sphere in a tracing program's mirror array: kr (r, g, b) and a zero. */
+#define RC_MIRROR_REALS 4
 
 /* The kernels' names. */
 #define RC_KERNEL_NAME "render_frame"

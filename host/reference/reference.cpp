@@ -59,12 +59,23 @@ std::optional<RayHit> referenceClosestHit(const Scene& scene, const ReferenceRay
     return nearest;
 }
 
+// A light on a sphere's surface puts a root at t_max itself, which rounding moves to
+// either side; "strictly between" (spec-notes) leaves it out. A root's absolute error is
+// a few roundings of |o - c| + R |d| (what it is formed from, in units of d), so a root
+// within kEndpointRoundings of those of t_max is the light's own point.
+constexpr double kEndpointRoundings = 64;
+
 bool referenceOccluded(const Scene& scene, const ReferenceRay& ray, double t_max)
 {
+    const double unit = std::numeric_limits<double>::epsilon();
+    const double d_length = length(ray.direction);
     for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
         const SphereRoots roots = sphereRoots(scene, ray, k);
+        const Sphere& s = scene.spheres[k];
+        const double scale = (length(ray.origin - s.center) + s.radius) / d_length;
+        const double before_light = t_max - kEndpointRoundings * unit * scale;
         for (int i = 0; i < roots.count; ++i)
-            if (roots.t[i] > 0 && roots.t[i] < t_max)
+            if (roots.t[i] > 0 && roots.t[i] < before_light)
                 return true;
     }
     return false;

@@ -99,12 +99,11 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
 {
     const KernelArithmetic arithmetic = request.arithmetic;
     unsigned lanes = request.lanes;
-    if (castsShadows(scene))
-        throw RuntimeFailure("the scene asks for shadows, which the kernels do not render yet; "
-                             "without \"shadows\": true on its lights it renders");
-    if (reflects(scene))
-        throw RuntimeFailure("the scene asks for mirror reflections, which the kernels do not "
-                             "render yet; with every \"kr\" zero or \"max_depth\": 0 it renders");
+    const bool traced = castsShadows(scene) || reflects(scene);
+    if (traced && request.extended != ExtendedPath::None)
+        throw RuntimeFailure("the scene has spheres beyond float, and its shadows and "
+                             "reflections are traced in plain float or fp64 only so far; "
+                             "--precision double renders it where the device has fp64");
     if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
         throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
                              " does not have it");
@@ -134,6 +133,8 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.directional_count = unsigned(lightsOf<DirectionalLight>(scene).size());
     c.point_count = unsigned(lightsOf<PointLight>(scene).size());
     c.highlight_floor_log2 = highlightFloorLog2(scene);
+    c.traced = traced;
+    c.max_depth = reflects(scene) ? unsigned(scene.max_depth) : 0;
     const std::size_t limit =
         request.constant_memory_limit
             ? request.constant_memory_limit
@@ -161,6 +162,8 @@ std::string buildOptions(const ProgramConfig& config)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
     if (!config.avx512_allowed)
         o << " -DRC_AVX512=0";
+    if (config.traced) // a scene without shadows or mirrors builds no tracing code
+        o << " -DRC_TRACE=1 -DRC_MAX_DEPTH=" << config.max_depth;
     return o.str();
 }
 

@@ -33,6 +33,10 @@ struct ProgramConfig {
     // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
     TileSize tile{};
     int highlight_floor_log2 = 0; // host/render/highlight_floor.h
+    // shadow and reflected rays (kernels/trace.cl), where some light casts shadows or some
+    // material reflects; the reflections a path takes at most (0: shadows only)
+    bool traced = false;
+    unsigned max_depth = 0;
     // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
     // false: the portable code everywhere
     bool avx512_allowed = true;

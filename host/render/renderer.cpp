@@ -33,6 +33,7 @@ enum FrameKernelArg : cl_uint {
     kFrameHeight,
     kFrameRowPitch,
     kFramePixels,
+    kFrameMirrors, // a tracing program's only (kernels/trace.cl)
 };
 
 enum TileKernelArg : cl_uint {
@@ -186,6 +187,10 @@ template <class Real> void Renderer::uploadScene()
                          &laid_out.camera);
     spheres_ = readOnlyBuffer(context_, laid_out.spheres);
     lights_ = readOnlyBuffer(context_, laid_out.lights);
+    if (config_.traced) {
+        mirrors_ = readOnlyBuffer(context_, laid_out.mirrors);
+        frame_kernel_.setArg(kFrameMirrors, mirrors_);
+    }
 }
 
 // The extended path's inputs, no sphere marked yet: the marks follow per camera and size
@@ -293,7 +298,12 @@ void Renderer::prepareTiles()
 {
     tiles_stale_ = false;
     tiling_ = {};
-    if (options_.tiles == TileMode::Never)
+    // Shadow and reflected rays leave the tiles' cones: a tracing program runs the
+    // all-spheres kernel (a world-space accelerator is the next step).
+    if (config_.traced && options_.tiles == TileMode::Always)
+        throw RuntimeFailure("--tiles on: the tile lists serve eye rays only, and this scene "
+                             "casts shadow or reflected rays; --tiles auto or off renders it");
+    if (options_.tiles == TileMode::Never || config_.traced)
         return;
     const TileGrid grid(width_, height_, options_.tile_size);
     const auto start = std::chrono::steady_clock::now();

@@ -164,6 +164,7 @@ private:
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
+    cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
     std::vector<bool> extended_marks_; // the spheres on the extended path, this camera and size
     cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel

@@ -21,11 +21,13 @@ template <class Real> void store(Real* out, Vec3 v)
     out[2] = Real(v.z);
 }
 
-template <class Real> typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color)
+template <class Real>
+typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color, bool shadows)
 {
     typename SceneLayout<Real>::Light l{};
     store(l.vec, vec);
     store(l.color, color);
+    l.shadows = Real(shadows ? 1 : 0);
     return l;
 }
 
@@ -84,9 +86,15 @@ template <class Real> DeviceScene<Real> layOutScene(const Scene& scene)
         out.spheres.push_back(d);
     }
     for (const auto& l : lightsOf<DirectionalLight>(scene))
-        out.lights.push_back(packLight<Real>(-normalize(l.direction), l.color));
+        out.lights.push_back(packLight<Real>(-normalize(l.direction), l.color, l.shadows));
     for (const auto& l : lightsOf<PointLight>(scene))
-        out.lights.push_back(packLight<Real>(l.position, l.color));
+        out.lights.push_back(packLight<Real>(l.position, l.color, l.shadows));
+    if (castsShadows(scene) || reflects(scene))
+        for (const auto& s : scene.spheres) {
+            const Real kr[kMirrorReals] = {Real(s.material.kr.x), Real(s.material.kr.y),
+                                           Real(s.material.kr.z), Real(0)};
+            out.mirrors.insert(out.mirrors.end(), std::begin(kr), std::end(kr));
+        }
     return out;
 }
 

@@ -23,10 +23,15 @@ template <> struct SceneLayout<double> {
     using Light = rc_light_f64;
 };
 
+inline constexpr std::size_t kMirrorReals = RC_MIRROR_REALS;
+
 template <class Real> struct DeviceScene {
     typename SceneLayout<Real>::Camera camera{};
     std::vector<typename SceneLayout<Real>::Sphere> spheres;
     std::vector<typename SceneLayout<Real>::Light> lights; // directional first, then point
+    // each sphere's kr and a zero (kMirrorReals each), for a program that traces
+    // (kernels/trace.cl); empty otherwise
+    std::vector<Real> mirrors;
 };
 
 // Precomputes what is the same for every pixel: the viewport's bilinear coefficients,

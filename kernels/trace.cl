@@ -1,0 +1,247 @@
+/* Shadow rays and mirror reflections (spec-notes, "Beyond AS4"), built only where a scene
+ * asks (RC_TRACE: some light casts shadows or some material reflects; RC_MAX_DEPTH: the
+ * most reflections a path takes, 0 for shadows alone). A path is a loop, not recursion:
+ * each lane carries its ray, the weight its reflections have left (the product of their
+ * kr) and its colour so far, and the loop runs while any lane is still reflecting.
+ *
+ * What a ray meets goes through two queries over every sphere, in index order (a world-
+ * space accelerator is the next step): the closest hit and whether a segment is occluded.
+ * A ray that leaves a sphere's surface names it: its roots there are 0 and 2b exactly
+ * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres:
+ * no offset, no acne, no self-reflection, at any scale. */
+
+#if RC_TRACE
+
+/* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none). */
+typedef struct {
+    lvec3 origin;
+    lvec3 dir;
+    vmask leaving;
+} lane_ray;
+
+/* The roots of sphere `index` along each lane's ray that count, ascending, and whether
+ * there are any. The well-conditioned form of kernels/intersection.cl, with lane origins. */
+typedef struct {
+    vreal near_t, far_t;
+    vmask crosses;
+    lvec3 from_center; /* o - c, for the hit point relative to the centre */
+} lane_roots;
+
+lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
+                             const lane_ray* ray)
+{
+    const uvec3 c = sphere_vec3(s->center);
+    const real_t radius = (real_t)s->radius;
+    const real_t r2 = radius * radius;
+    lane_roots r;
+    r.from_center.x = ray->origin.x - c.x;
+    r.from_center.y = ray->origin.y - c.y;
+    r.from_center.z = ray->origin.z - c.z;
+    const lvec3 f = r.from_center;
+    const vreal b = -lvec3_dot(ray->dir, f);
+    const lvec3 closest = lvec3_madd(f, b, ray->dir);
+    const vreal disc = r2 - lvec3_dot(closest, closest);
+    const vreal root = sqrt(fmax(disc, (vreal)(0)));
+    const vreal q = b + copysign(root, b);
+    const vreal c_term = lvec3_dot(f, f) - r2;
+    /* q == 0 only where b == 0 == root: a tangent at the origin, which counts as no root */
+    const vmask q_zero = q == (real_t)0;
+    const vreal t_a = q;
+    const vreal t_b = select(c_term / q, (vreal)(0), q_zero);
+    r.near_t = fmin(t_a, t_b);
+    r.far_t = fmax(t_a, t_b);
+    r.crosses = (disc >= (real_t)0) & ~q_zero;
+    const vmask leaves = ray->leaving == (vmask)(index);
+    const vreal other = (real_t)2 * b;
+    r.near_t = select(r.near_t, other, leaves);
+    r.far_t = select(r.far_t, other, leaves);
+    r.crosses = select(r.crosses, (vmask)(-1), leaves);
+    return r;
+}
+
+/* The closest hit with t > 0 of each lane's ray, in the lanes `asking`; of equal ones the
+ * lower sphere index (the spheres go in ascending order and "nearer" is strict). */
+nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count,
+                        const lane_ray* ray, vmask asking)
+{
+    nearest_hit best = nearest_hit_none();
+    for (int k = 0; k < count; ++k) {
+        const lane_roots r = lane_sphere_roots(&spheres[k], k, ray);
+        const vmask use_near = r.near_t > (real_t)0;
+        const vreal t = select(r.far_t, r.near_t, use_near);
+        const vmask nearer = asking & r.crosses & (t > (real_t)0) & (t < best.t);
+        if (!RC_ANY(nearer))
+            continue;
+        const lvec3 from_center = lvec3_madd(r.from_center, t, ray->dir);
+        const uvec3 c = sphere_vec3(spheres[k].center);
+        const lvec3 point = {c.x + from_center.x, c.y + from_center.y, c.z + from_center.z};
+        best.t = select(best.t, t, nearer);
+        best.normal = lvec3_select(best.normal,
+                                   lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
+                                   nearer);
+        best.point = lvec3_select(best.point, point, nearer);
+        best.sphere = select(best.sphere, (vmask)(k), nearer);
+    }
+    return best;
+}
+
+/* A light on a sphere's surface (spec-notes: "strictly between") puts a root at t_max
+ * itself, which rounding moves to either side. A root's absolute error is a few roundings
+ * of |o - c| + R (the terms it is formed from), so a root within RC_ENDPOINT_ROUNDINGS of
+ * those of t_max counts as the light's own point, not as a blocker. */
+#define RC_ENDPOINT_ROUNDINGS 64
+#if RC_USE_DOUBLE
+#define RC_UNIT_ROUNDOFF DBL_EPSILON
+#else
+#define RC_UNIT_ROUNDOFF FLT_EPSILON
+#endif
+
+/* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray, in the
+ * lanes `asking`. Stops once every asking lane is blocked. */
+vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_ray* ray,
+               vreal t_max, vmask asking)
+{
+    vmask blocked = (vmask)(0);
+    for (int k = 0; k < count; ++k) {
+        const lane_roots r = lane_sphere_roots(&spheres[k], k, ray);
+        const vreal scale = sqrt(lvec3_dot(r.from_center, r.from_center)) + (real_t)spheres[k].radius;
+        const vreal before_light = t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+        const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
+        const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
+        blocked |= asking & r.crosses & (near_between | far_between);
+        if (!RC_ANY(asking & ~blocked))
+            break;
+    }
+    return blocked;
+}
+
+/* Light k seen from each lane's hit: the unit vector towards it, and how far along it the
+ * light is (infinity for a directional light). */
+typedef struct {
+    lvec3 l;
+    vreal distance;
+} light_path;
+
+light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nearest_hit* hit)
+{
+    light_path p;
+    if (k < RC_DIRECTIONAL_COUNT) {
+        p.l = lvec3_uniform(light_vec3(lights[k].vec));
+        p.distance = (vreal)(INFINITY);
+        return p;
+    }
+    const uvec3 q = light_vec3(lights[k].vec);
+    const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+    const vreal length2 = lvec3_dot(to_light, to_light);
+    const vreal inverse = rsqrt_without_division(length2);
+    p.l = lvec3_scale(to_light, inverse);
+    p.distance = length2 * inverse;
+    return p;
+}
+
+/* shade() of kernels/shading.cl, with each shadowing light's rays: a light that some
+ * sphere hides from a lane adds nothing there. */
+lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
+                   int count, RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit,
+                   const lane_material* m, lvec3 dir, vmask shading)
+{
+    const surface_view s = surface_view_of(hit, dir);
+    light_sums sums = light_sums_zero();
+    for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
+        const light_path path = light_path_of(lights, k, hit);
+        light_geometry g = light_geometry_of(path.l, &s);
+        vreal spec = specular_power(g.r_dot_v, m->ksp);
+        /* only where the light adds something: a ray per lane that it lights */
+        const vmask lit = shading & ((g.lambert > (real_t)0) | (spec > (real_t)0));
+        if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
+            const lane_ray shadow = {hit->point, path.l, hit->sphere};
+            const vmask hidden = occluded(spheres, count, &shadow, path.distance, lit);
+            g.lambert = select(g.lambert, (vreal)(0), hidden);
+            spec = select(spec, (vreal)(0), hidden);
+        }
+        const uvec3 intensity = light_vec3(lights[k].color);
+        add_diffuse(&sums, g.lambert, intensity);
+        add_specular(&sums, spec, intensity);
+    }
+    return combine_shading(cam, m, &sums);
+}
+
+/* Each lane's kr at the sphere it hit, zero where it hit none. One pass per distinct
+ * sphere among the lanes, as gather_material. */
+lvec3 gather_mirror(__global const RC_REAL* mirrors, vmask sphere)
+{
+    lvec3 kr = {(vreal)(0), (vreal)(0), (vreal)(0)};
+    vmask pending = sphere >= (vmask)(0);
+    while (RC_ANY(pending)) {
+        const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
+        const vmask here = sphere == (vmask)(k);
+        __global const RC_REAL* m = mirrors + RC_MIRROR_REALS * k;
+        kr.x = select(kr.x, (vreal)((real_t)m[0]), here);
+        kr.y = select(kr.y, (vreal)((real_t)m[1]), here);
+        kr.z = select(kr.z, (vreal)((real_t)m[2]), here);
+        pending &= ~here;
+    }
+    return kr;
+}
+
+lvec3 lvec3_mul(lvec3 a, lvec3 b)
+{
+    lvec3 r = {a.x * b.x, a.y * b.y, a.z * b.z};
+    return r;
+}
+
+lvec3 lvec3_add_where(lvec3 a, lvec3 b, vmask where)
+{
+    lvec3 r = {select(a.x, a.x + b.x, where), select(a.y, a.y + b.y, where),
+               select(a.z, a.z + b.z, where)};
+    return r;
+}
+
+/* The mirror direction of unit `dir` about unit `n`, renormalised: d - 2 (d.n) n. */
+lvec3 reflected(lvec3 dir, lvec3 n)
+{
+    const vreal twice = (real_t)2 * lvec3_dot(dir, n);
+    const lvec3 r = {dir.x - twice * n.x, dir.y - twice * n.y, dir.z - twice * n.z};
+    return lvec3_normalize(r);
+}
+
+/* The linear colour of each lane's path: its eye ray's hit `eye_hit` (along unit `dir`)
+ * shaded with shadows, plus kr times what its reflection shows, to RC_MAX_DEPTH. */
+RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
+                                   RC_SPHERE_SPACE const rc_sphere* spheres, int count,
+                                   RC_LIGHT_SPACE const rc_light* lights,
+                                   __global const RC_REAL* mirrors, const nearest_hit* eye_hit,
+                                   lvec3 dir, real_t first_ksm, real_t first_ksp)
+{
+    const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
+    const uvec3 zero = {0, 0, 0}, one = {1, 1, 1};
+    nearest_hit hit = *eye_hit;
+    vmask alive = hit.sphere >= (vmask)(0);
+    lvec3 colour = lvec3_select(lvec3_uniform(zero), background, hit.sphere < (vmask)(0));
+    lvec3 weight = lvec3_uniform(one);
+    for (int depth = 0;; ++depth) {
+        if (!RC_ANY(alive))
+            break;
+        const vmask shaded_sphere = select((vmask)(-1), hit.sphere, alive);
+        const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
+        const lvec3 direct = shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive);
+        colour = lvec3_add_where(colour, lvec3_mul(weight, direct), alive);
+        if (depth == RC_MAX_DEPTH)
+            break;
+        const lvec3 kr = gather_mirror(mirrors, shaded_sphere);
+        weight = lvec3_mul(weight, kr);
+        alive &= (kr.x != (real_t)0) | (kr.y != (real_t)0) | (kr.z != (real_t)0);
+        if (!RC_ANY(alive))
+            break;
+        const lane_ray mirror = {hit.point, reflected(dir, hit.normal), hit.sphere};
+        const nearest_hit next = closest_hit(spheres, count, &mirror, alive);
+        const vmask escaped = alive & (next.sphere < (vmask)(0));
+        colour = lvec3_add_where(colour, lvec3_mul(weight, background), escaped);
+        alive &= ~escaped;
+        hit = next;
+        dir = mirror.dir;
+    }
+    return colour;
+}
+
+#endif

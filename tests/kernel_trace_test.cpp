@@ -1,0 +1,193 @@
+// The kernel's shadows and mirror reflections (kernels/trace.cl) against the double
+// reference: the three scenes of bench/raytrace_scenes.h and seeded random ones at
+// depths 0, 1, 5 and 16, at every lane count; the hard cases; that a drag still equals a
+// full render; and that a scene without shadows or mirrors builds no tracing code.
+//
+// Tolerance (issue 24): at most 0.5% of the pixels more than 2/255 off. A path crosses
+// several float intersections, and a reflected ray that grazes a silhouette may hit in
+// float and miss in double (or the other way): those pixels may be far off, and few.
+#include "bench/raytrace_scenes.h"
+#include "host/errors.h"
+#include "host/reference/reference.h"
+#include "host/render/program_config.h"
+#include "host/render/renderer.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+#include "random_scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace rc {
+namespace {
+
+constexpr int kTracedTolerance = 2;
+constexpr double kMostPixelsOff = 0.005;
+
+void expectTracedMatchesReference(const Image& kernel_image, const Scene& scene,
+                                  const std::string& what)
+{
+    const Image reference = renderReference(scene, kernel_image.width, kernel_image.height);
+    const auto cmp = test::compareImages(kernel_image, reference, kTracedTolerance);
+    const double pixels = double(kernel_image.width) * kernel_image.height;
+    EXPECT_LE(double(cmp.beyond.size()), kMostPixelsOff * pixels)
+        << what << ": " << cmp.beyond.size() << " pixels more than 2/255 off, the first "
+        << test::describe(cmp.beyond.front());
+}
+
+Image renderTraced(const cl::Device& device, const Scene& scene, int width, int height,
+                   unsigned lanes = 0)
+{
+    RendererOptions options;
+    options.lanes = lanes;
+    Renderer renderer(device, scene, options);
+    Image image;
+    renderer.render(width, height, image);
+    return image;
+}
+
+TEST(KernelTrace, TheThreeScenesMatchTheReferenceAtEveryLaneCount)
+{
+    RC_REQUIRE_DEVICE(device);
+    const std::pair<const char*, Scene> named[] = {{"as4_shadows", scenes::as4Shadows()},
+                                                   {"as4_mirrors", scenes::as4Mirrors()},
+                                                   {"hall_of_mirrors", scenes::hallOfMirrors()}};
+    for (const auto& [name, scene] : named)
+        for (unsigned lanes : {1u, 4u, 16u})
+            expectTracedMatchesReference(renderTraced(device, scene, 256, 192, lanes), scene,
+                                         std::string(name) + " lanes " + std::to_string(lanes));
+}
+
+// Seeded scenes of 40 spheres, mirrors on about half and shadows from both lights.
+Scene randomTracedScene(unsigned seed, int depth)
+{
+    test::RandomSceneShape shape;
+    shape.spheres = 40;
+    Scene s = test::randomManySphereScene(seed, shape);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (Sphere& sphere : s.spheres)
+        if (unit(rng) < 0.5)
+            sphere.material.kr = {unit(rng), unit(rng), unit(rng)};
+    for (Light& light : s.lights) {
+        if (auto* d = std::get_if<DirectionalLight>(&light))
+            d->shadows = true;
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = true;
+    }
+    s.max_depth = depth;
+    return s;
+}
+
+TEST(KernelTrace, RandomScenesMatchTheReferenceAtDepths0To16)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (int depth : {0, 1, 5, 16})
+        for (unsigned seed : {1u, 2u, 3u}) {
+            const Scene scene = randomTracedScene(seed, depth);
+            expectTracedMatchesReference(renderTraced(device, scene, 160, 120), scene,
+                                         "seed " + std::to_string(seed) + " depth " +
+                                             std::to_string(depth));
+        }
+}
+
+// Sphere 1 is seen in the other spheres' mirrors: a drag must change those pixels too,
+// and each of its frames equals a full render at the same values.
+TEST(KernelTrace, ADragFrameEqualsAFullRender)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = scenes::as4Mirrors();
+    Renderer dragged(device, scene);
+    Image frame;
+    dragged.render(200, 150, frame);
+    for (const auto& [ksm, ksp] : {std::pair{0.0, 20.0}, {0.7, 3.0}, {1.0, 150.0}}) {
+        dragged.setFirstSphereMaterial(ksm, ksp);
+        dragged.renderChanges(200, 150, frame);
+        Scene edited = scene;
+        edited.spheres[0].material.ksm = ksm;
+        edited.spheres[0].material.ksp = ksp;
+        const Image full = renderTraced(device, edited, 200, 150);
+        EXPECT_TRUE(test::compareImages(frame, full, 0).beyond.empty()) << ksm << " " << ksp;
+    }
+}
+
+TEST(KernelTrace, OnlyScenesThatAskForItBuildTracingCode)
+{
+    RC_REQUIRE_DEVICE(device);
+    const auto options = [&](const Scene& s) { return buildOptions(configureProgram(s, device, {})); };
+    EXPECT_EQ(options(as4Scene()).find("RC_TRACE"), std::string::npos);
+    EXPECT_NE(options(scenes::as4Shadows()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=0"), std::string::npos);
+    EXPECT_NE(options(scenes::as4Mirrors()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=5"), std::string::npos);
+    Scene flat = scenes::as4Mirrors();
+    flat.max_depth = 0;
+    EXPECT_NE(options(flat).find("-DRC_MAX_DEPTH=0"), std::string::npos);
+}
+
+TEST(KernelTrace, TileListsAreRefusedWhenAskedForAndSkippedOtherwise)
+{
+    RC_REQUIRE_DEVICE(device);
+    RendererOptions on;
+    on.tiles = TileMode::Always;
+    Renderer renderer(device, scenes::as4Shadows(), on);
+    Image image;
+    EXPECT_THROW(renderer.render(64, 64, image), RuntimeFailure);
+    Renderer automatic(device, scenes::as4Shadows());
+    automatic.render(64, 64, image);
+    EXPECT_FALSE(automatic.tiling().tiled);
+}
+
+// Issue 24's hard cases, in the default mode.
+TEST(KernelTrace, HardCasesMatchTheReference)
+{
+    RC_REQUIRE_DEVICE(device);
+    std::vector<std::pair<std::string, Scene>> cases;
+    for (double scale : {1e4, 1e5}) { // a mirror sphere far away, casting and receiving
+        Scene s = scenes::as4Mirrors();
+        for (Sphere& sphere : s.spheres) {
+            sphere.center = scale * sphere.center;
+            sphere.radius *= scale;
+        }
+        for (Light& light : s.lights)
+            if (auto* p = std::get_if<PointLight>(&light))
+                p->position = scale * p->position;
+        cases.emplace_back("mirrors at " + std::to_string(scale), s);
+    }
+    { // a tiny sphere shadowing a huge ground
+        Scene s = scenes::as4Shadows();
+        s.spheres = {s.spheres[2], s.spheres[1]};
+        s.spheres[0].center = {0, -1.5, -8};
+        s.spheres[0].radius = 1e-3 * 50;
+        s.spheres[1].center = {0, -1e5 - 2, -10};
+        s.spheres[1].radius = 1e5;
+        s.lights.push_back(PointLight{{0, 2, -8}, {1, 1, 1}, true});
+        cases.emplace_back("tiny over a huge ground", s);
+    }
+    { // a point light inside a sphere, and one on another's surface
+        Scene s = scenes::as4Shadows();
+        s.lights.push_back(PointLight{s.spheres[1].center, {1, 1, 1}, true});
+        s.lights.push_back(
+            PointLight{s.spheres[2].center + Vec3{0, s.spheres[2].radius, 0}, {1, 1, 1}, true});
+        cases.emplace_back("lights inside and on spheres", s);
+    }
+    { // the eye inside a mirror sphere, at depth 16
+        Scene s = scenes::as4Mirrors();
+        Sphere around = s.spheres[0];
+        around.center = {0, 0, -2};
+        around.radius = 40;
+        around.material.kr = {0.8, 0.8, 0.8};
+        s.spheres.push_back(around);
+        s.max_depth = 16;
+        cases.emplace_back("eye inside a mirror", s);
+    }
+    { // two mirror spheres touching at one point
+        Scene s = scenes::as4Mirrors();
+        s.spheres[1].center = s.spheres[0].center + Vec3{s.spheres[0].radius + s.spheres[1].radius, 0, 0};
+        cases.emplace_back("touching", s);
+    }
+    for (const auto& [name, scene] : cases)
+        expectTracedMatchesReference(renderTraced(device, scene, 192, 144), scene, name);
+}
+
+} // namespace
+} // namespace rc
