@@ -129,6 +129,13 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
             << std::setprecision(mrays < 1 ? 4 : 1) << mrays << " Mrays/s)\n"; // a slow frame not 0.0
         logTiling(renderer.tiling(), log);
     }
+    if (renderer.config().traced) { // one frame more, untimed, counts the rays (the same image)
+        renderer.countRays(true);
+        renderer.render(width, height, image);
+        const RayCounts rays = renderer.rayCounts();
+        log << "raycaster: rays per frame: " << rays.eye << " eye, " << rays.shadow
+            << " shadow, " << rays.reflected << " reflected\n";
+    }
 
     std::filesystem::path written;
     if (options.output) {

@@ -68,11 +68,18 @@ add_executable(render_bench render_bench.cpp image_error.cpp ${BASELINE_OBJECT})
 target_link_libraries(render_bench PRIVATE raycaster_host benchmark::benchmark ${BASELINE_LINK})
 target_compile_definitions(render_bench PRIVATE RAYCASTER_BASELINE_COMPILER="${BASELINE_COMPILER}")
 
+# Shadows and mirrors against the plain AS4 frame (issue 24).
+add_executable(raytrace_bench raytrace_bench.cpp image_error.cpp)
+target_link_libraries(raytrace_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+
 # One short smoke iteration in ctest: the benchmark builds, runs and finds a device.
 if(RAYCASTER_BUILD_TESTS)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_filter=512x512 --benchmark_min_time=0.01)
   set_tests_properties(render_bench_smoke PROPERTIES TIMEOUT 300)
+  add_test(NAME raytrace_bench_smoke
+           COMMAND raytrace_bench --benchmark_filter=CPU.*512x512 --benchmark_min_time=0.01)
+  set_tests_properties(raytrace_bench_smoke PROPERTIES TIMEOUT 300)
 endif()
 
 # Frame time against sphere count, ours and Embree's side by side (issue 8).

@@ -2,7 +2,8 @@
 # The kernels under Oclgrind's simulated device, with its API, data-race and
 # uninitialised-value checks (and its memory check, which is always on), at tiny sizes:
 # every lane count, --tiles off and on (render_frame, render_tiles), every --precision
-# (float-float: the extended path, kernels/extended_*.cl),
+# (float-float: the extended path, kernels/extended_*.cl), a scene of shadows and mirrors
+# (kernels/trace.cl),
 # the built-in scene at 17x13 and 1x1 and one hard-case scene file; then a drag's record
 # and re-shade passes at lanes 1 to 8 (incremental_frames_test's TinyDragsUnderTheSimulator,
 # which checks each frame against a full render). Any line Oclgrind prints fails the case;
@@ -37,6 +38,10 @@ readonly SIZES=(17x13 1x1)
 # three and two, the early exit's loop.
 readonly SCENE=tests/scenes/parallel_light_and_behind_eye.json
 readonly SCENE_SIZE=33x20
+# Shadows and mirrors (kernels/trace.cl): the all-spheres kernel, which is all such a scene
+# runs, at every lane count, in float and fp64.
+readonly TRACED_SCENE=tests/traced_scenes/as4_mirrors.json
+readonly TRACED_SIZE=17x13
 
 fail() { echo "oclgrind: FAIL: $*" >&2; exit 1; }
 command -v "$OCLGRIND" >/dev/null || fail "no $OCLGRIND (Debian: apt-get install oclgrind)"
@@ -77,7 +82,8 @@ run_case() {
     # beyond float, a note; any other line is Oclgrind's (a diagnostic, an API error, a fatal error).
     local foreign
     foreign=$(grep -v -e '^raycaster: device: ' -e '^raycaster: note: ' -e '^raycaster: lanes: ' \
-        -e '^raycaster: kernel path: ' -e '^$' "$log" || true)
+        -e '^raycaster: kernel path: ' -e '^raycaster: rays per frame: ' -e '^$' \
+        "$log" || true)
     if ((status != 0)) || [[ -n $foreign ]]; then
         failed+=("$name")
         echo "oclgrind: FAIL: $name (exit status $status): oclgrind ${checks[*]} --build-options $BUILD_OPTIONS raycaster --headless $*" >&2
@@ -117,6 +123,11 @@ for lanes in 1 2 4 8 16; do
                 "${checks[@]}" -- "${common[@]}" --scene "$root/$SCENE" \
                 --width "${SCENE_SIZE%x*}" --height "${SCENE_SIZE#*x}"
         done
+    done
+    for precision in precise double; do
+        run_case "$(basename "$TRACED_SCENE" .json)-$TRACED_SIZE-lanes$lanes-$precision" \
+            "${checks[@]}" -- --lanes "$lanes" --precision "$precision" \
+            --scene "$root/$TRACED_SCENE" --width "${TRACED_SIZE%x*}" --height "${TRACED_SIZE#*x}"
     done
 done
 # A drag's frames (render_tile_subset's record and re-shade passes), which the headless

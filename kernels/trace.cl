@@ -12,6 +12,39 @@
 
 #if RC_TRACE
 
+/* The rays a work-item cast, by kind, one count per lane until the end (lane_total). */
+typedef struct {
+    vmask eye, shadow, reflected;
+} ray_tally;
+
+/* 1 in each lane of `m` that is set, whether masks are -1 (vectors) or 1 (scalars). */
+vmask lanes_set(vmask m)
+{
+    return select((vmask)(0), (vmask)(1), m);
+}
+
+uint lane_total(vmask counts)
+{
+#if RC_LANES == 1
+    return (uint)counts;
+#else
+    RC_MASK each[RC_LANES];
+    RC_CAT(vstore, RC_LANES)(counts, 0, each);
+    uint total = 0;
+    for (int i = 0; i < RC_LANES; ++i)
+        total += (uint)each[i];
+    return total;
+#endif
+}
+
+/* Adds a work-item's tally to the frame's counts (RC_RAY_KIND_* of raycaster_types.h). */
+void add_ray_counts(__global uint* counts, const ray_tally* tally)
+{
+    atomic_add(&counts[RC_RAY_KIND_EYE], lane_total(tally->eye));
+    atomic_add(&counts[RC_RAY_KIND_SHADOW], lane_total(tally->shadow));
+    atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
+}
+
 /* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none). */
 typedef struct {
     lvec3 origin;
@@ -143,7 +176,7 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
  * sphere hides from a lane adds nothing there. */
 lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                    int count, RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit,
-                   const lane_material* m, lvec3 dir, vmask shading)
+                   const lane_material* m, lvec3 dir, vmask shading, ray_tally* tally)
 {
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
@@ -156,6 +189,7 @@ lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sph
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere};
             const vmask hidden = occluded(spheres, count, &shadow, path.distance, lit);
+            tally->shadow += lanes_set(lit);
             g.lambert = select(g.lambert, (vreal)(0), hidden);
             spec = select(spec, (vreal)(0), hidden);
         }
@@ -206,17 +240,19 @@ lvec3 reflected(lvec3 dir, lvec3 n)
 }
 
 /* The linear colour of each lane's path: its eye ray's hit `eye_hit` (along unit `dir`)
- * shaded with shadows, plus kr times what its reflection shows, to RC_MAX_DEPTH. */
+ * shaded with shadows, plus kr times what its reflection shows, to RC_MAX_DEPTH. Only
+ * the lanes `in_image` trace. */
 RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
                                    RC_SPHERE_SPACE const rc_sphere* spheres, int count,
                                    RC_LIGHT_SPACE const rc_light* lights,
                                    __global const RC_REAL* mirrors, const nearest_hit* eye_hit,
-                                   lvec3 dir, real_t first_ksm, real_t first_ksp)
+                                   lvec3 dir, real_t first_ksm, real_t first_ksp,
+                                   vmask in_image, ray_tally* tally)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     const uvec3 zero = {0, 0, 0}, one = {1, 1, 1};
     nearest_hit hit = *eye_hit;
-    vmask alive = hit.sphere >= (vmask)(0);
+    vmask alive = (hit.sphere >= (vmask)(0)) & in_image; /* lanes past the edge cast nothing */
     lvec3 colour = lvec3_select(lvec3_uniform(zero), background, hit.sphere < (vmask)(0));
     lvec3 weight = lvec3_uniform(one);
     for (int depth = 0;; ++depth) {
@@ -224,7 +260,8 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
             break;
         const vmask shaded_sphere = select((vmask)(-1), hit.sphere, alive);
         const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
-        const lvec3 direct = shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive);
+        const lvec3 direct =
+            shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive, tally);
         colour = lvec3_add_where(colour, lvec3_mul(weight, direct), alive);
         if (depth == RC_MAX_DEPTH)
             break;
@@ -235,6 +272,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
             break;
         const lane_ray mirror = {hit.point, reflected(dir, hit.normal), hit.sphere};
         const nearest_hit next = closest_hit(spheres, count, &mirror, alive);
+        tally->reflected += lanes_set(alive);
         const vmask escaped = alive & (next.sphere < (vmask)(0));
         colour = lvec3_add_where(colour, lvec3_mul(weight, background), escaped);
         alive &= ~escaped;

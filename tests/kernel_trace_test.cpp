@@ -137,6 +137,50 @@ TEST(KernelTrace, TileListsAreRefusedWhenAskedForAndSkippedOtherwise)
     EXPECT_FALSE(automatic.tiling().tiled);
 }
 
+// The frame's ray counts: one eye ray per pixel; inside a closed mirror every path takes
+// exactly max_depth reflections; without mirrors none, and without shadows no shadow ray.
+TEST(KernelTrace, RayCountsAreWhatThePathsCast)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr int kWidth = 67, kHeight = 45; // not a multiple of any lane count
+    Scene inside = scenes::as4Mirrors();
+    Sphere around = inside.spheres[0];
+    around.center = {0, 0, -2};
+    around.radius = 40;
+    around.material.kr = {0.5, 0.5, 0.5};
+    inside.spheres = {around};
+    for (Light& light : inside.lights)
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = false;
+    for (int depth : {1, 5, 16})
+        for (unsigned lanes : {1u, 16u}) {
+            inside.max_depth = depth;
+            RendererOptions options;
+            options.lanes = lanes;
+            Renderer renderer(device, inside, options);
+            renderer.countRays(true);
+            Image image;
+            renderer.render(kWidth, kHeight, image);
+            const RayCounts rays = renderer.rayCounts();
+            const std::uint64_t pixels = std::uint64_t(kWidth) * kHeight;
+            EXPECT_EQ(rays.eye, pixels);
+            EXPECT_EQ(rays.reflected, pixels * std::uint64_t(depth)) << depth << " " << lanes;
+            EXPECT_LE(rays.shadow, pixels * std::uint64_t(depth + 1)); // the directional light
+        }
+    Renderer shadows(device, scenes::as4Shadows());
+    Image image;
+    shadows.render(kWidth, kHeight, image);
+    EXPECT_EQ(shadows.rayCounts().shadow, 0u); // not asked to count
+    shadows.countRays(true);
+    shadows.render(kWidth, kHeight, image);
+    EXPECT_EQ(shadows.rayCounts().reflected, 0u);
+    EXPECT_GT(shadows.rayCounts().shadow, 0u);
+    Renderer plain(device, as4Scene());
+    plain.countRays(true);
+    plain.render(kWidth, kHeight, image);
+    EXPECT_EQ(plain.rayCounts().eye, 0u); // it counts nothing: no tracing code
+}
+
 // Issue 24's hard cases, in the default mode.
 TEST(KernelTrace, HardCasesMatchTheReference)
 {

@@ -33,7 +33,9 @@ enum FrameKernelArg : cl_uint {
     kFrameHeight,
     kFrameRowPitch,
     kFramePixels,
-    kFrameMirrors, // a tracing program's only (kernels/trace.cl)
+    kFrameMirrors,   // a tracing program's only (kernels/trace.cl), as are
+    kFrameRayCounts, // these
+    kFrameCountRays,
 };
 
 enum TileKernelArg : cl_uint {
@@ -154,6 +156,22 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
 
+void Renderer::countRays(bool count)
+{
+    count_rays_ = count;
+    if (config_.traced)
+        frame_kernel_.setArg(kFrameCountRays, cl_uint(count ? 1 : 0));
+}
+
+RayCounts Renderer::rayCounts() const
+{
+    if (!config_.traced || !count_rays_ || width_ == 0)
+        return {};
+    cl_uint counts[RC_RAY_KINDS] = {};
+    queue_.enqueueReadBuffer(ray_counts_, CL_TRUE, 0, sizeof(counts), counts);
+    return {counts[RC_RAY_KIND_EYE], counts[RC_RAY_KIND_SHADOW], counts[RC_RAY_KIND_REFLECTED]};
+}
+
 void Renderer::setFirstSphereMaterial(double ksm, double ksp)
 {
     if (!(ksm >= 0 && ksm <= 1))
@@ -190,6 +208,11 @@ template <class Real> void Renderer::uploadScene()
     if (config_.traced) {
         mirrors_ = readOnlyBuffer(context_, laid_out.mirrors);
         frame_kernel_.setArg(kFrameMirrors, mirrors_);
+        cl_uint zeros[RC_RAY_KINDS] = {};
+        ray_counts_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof(zeros),
+                                 zeros);
+        frame_kernel_.setArg(kFrameRayCounts, ray_counts_);
+        frame_kernel_.setArg(kFrameCountRays, cl_uint(0));
     }
 }
 
@@ -503,6 +526,10 @@ bool Renderer::groupFits(GroupShape shape, std::size_t most) const
 
 void Renderer::enqueueFrame(unsigned height)
 {
+    if (config_.traced && count_rays_) { // each frame counts its own rays (a write:
+        static const cl_uint kZeros[RC_RAY_KINDS] = {}; // Oclgrind does not count a fill as
+        queue_.enqueueWriteBuffer(ray_counts_, CL_FALSE, 0, sizeof(kZeros), kZeros); // initialising)
+    }
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;
     std::optional<cl::NDRange>& group = tiling_.tiled ? tile_group_ : frame_group_;

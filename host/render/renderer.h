@@ -18,6 +18,7 @@
 #include "host/render/tile_subset.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -68,6 +69,12 @@ struct TilingStats {
     double mean_list_per_pixel = 0; // spheres a pixel tests, averaged (the all-spheres loop: N)
 };
 
+// The rays of a tracing program's last frame, by kind (all zero for a program that does
+// not trace: it casts eye rays only, one per pixel).
+struct RayCounts {
+    std::uint64_t eye = 0, shadow = 0, reflected = 0;
+};
+
 // Where the lane count of a renderer came from.
 enum class LaneSource {
     Asked,    // RendererOptions::lanes
@@ -111,6 +118,11 @@ public:
     const std::vector<std::string>& cacheNotes() const { return cache_notes_; }
     const cl::Device& device() const { return device_; }
     const TilingStats& tiling() const { return tiling_; }
+    // Whether the frames that follow count their rays (a tracing program's only; it costs
+    // an atomic per work-item and kind), and the last frame's counts, once it is done
+    // (zeros where nothing counted).
+    void countRays(bool count);
+    RayCounts rayCounts() const;
     // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)
     std::size_t extendedSphereCount() const;
 
@@ -164,7 +176,9 @@ private:
 
     Scene scene_; // as given, with the camera setCamera last set
     cl::Buffer camera_, spheres_, lights_;
-    cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
+    cl::Buffer mirrors_;    // each sphere's kr, for a tracing program (kernels/trace.cl)
+    cl::Buffer ray_counts_; // and the rays its last frame cast, RC_RAY_KINDS counts
+    bool count_rays_ = false;
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
     std::vector<bool> extended_marks_; // the spheres on the extended path, this camera and size
     cl::Buffer extended_spheres_;      // their indices, for the all-spheres kernel

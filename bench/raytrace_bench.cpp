@@ -1,0 +1,132 @@
+// Shadows and mirrors (issue 24): the traced scenes of bench/raytrace_scenes.h against the
+// plain AS4 frame, in the same run, at three sizes. Each time is one frame, kernel plus
+// read-back. Counters: rays per second by kind (eye, shadow, reflected: the kernel's own
+// counts of its last frame) and the error against the double reference.
+//
+//   POCL_AFFINITY=1 build/bench/raytrace_bench --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
+#include "bench/cpu_context.h"
+#include "bench/frame_size.h"
+#include "bench/image_error.h"
+#include "bench/raytrace_scenes.h"
+#include "host/opencl/device.h"
+#include "host/reference/reference.h"
+#include "host/render/renderer.h"
+
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace rc::bench {
+namespace {
+
+const FrameSize kSizes[] = {{512, 512}, {1920, 1080}, {3840, 2160}};
+
+struct NamedScene {
+    std::string name;
+    Scene scene;
+    TileMode tiles = TileMode::Auto;
+};
+
+void reportRays(benchmark::State& state, const Renderer& renderer, FrameSize size)
+{
+    const RayCounts rays = renderer.rayCounts();
+    const double eye = renderer.config().traced ? double(rays.eye) : double(size.width) * size.height;
+    const auto rate = [](double count) {
+        return benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    };
+    state.counters["eye_Mrays_per_s"] = rate(eye);
+    state.counters["shadow_Mrays_per_s"] = rate(double(rays.shadow));
+    state.counters["reflected_Mrays_per_s"] = rate(double(rays.reflected));
+    state.counters["all_Mrays_per_s"] = rate(eye + double(rays.shadow) + double(rays.reflected));
+}
+
+void tracedFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer,
+                 std::shared_ptr<const Scene> scene, FrameSize size)
+{
+    Image image;
+    renderer->render(size.width, size.height, image); // warm-up: allocation, first run
+    for (auto _ : state) {
+        renderer->render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    renderer->countRays(true); // one more frame, untimed, for the counts
+    renderer->render(size.width, size.height, image);
+    reportRays(state, *renderer, size);
+    renderer->countRays(false);
+    const ImageError e = measureError(image, renderReference(*scene, size.width, size.height));
+    state.counters["max_abs_err"] = e.max_abs;
+    state.counters["share_off_gt2"] = e.share_off_by_more_than_2;
+    state.SetLabel("kernel path: " + kernelPathName(renderer->kernelPath()));
+}
+
+// A drag on sphere 1 (Renderer::renderChanges), alternating two materials.
+void tracedDrag(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
+{
+    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
+    Image image;
+    renderer->render(size.width, size.height, image);
+    bool flip = false;
+    for (auto _ : state) {
+        flip = !flip;
+        renderer->setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
+        renderer->renderChanges(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+}
+
+void registerScenes()
+{
+    const std::vector<NamedScene> scenes = {
+        {"as4", as4Scene()},
+        {"as4_all_spheres", as4Scene(), TileMode::Never},
+        {"as4_shadows", scenes::as4Shadows()},
+        {"as4_mirrors", scenes::as4Mirrors()},
+        {"hall_of_mirrors", scenes::hallOfMirrors()},
+    };
+    const auto platforms = findPlatforms();
+    for (unsigned p = 0; p < platforms.size(); ++p) {
+        std::vector<cl::Device> devices;
+        platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
+        for (unsigned d = 0; d < devices.size(); ++d) {
+            const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
+                                            std::to_string(p) + "." + std::to_string(d);
+            for (const NamedScene& named : scenes) {
+                RendererOptions options;
+                options.tiles = named.tiles;
+                auto renderer = std::make_shared<Renderer>(devices[d], named.scene, options);
+                auto scene = std::make_shared<const Scene>(named.scene);
+                for (const FrameSize& s : kSizes)
+                    benchmark::RegisterBenchmark(
+                        ("trace/" + device_name + "/" + named.name + "/" + s.name()).c_str(),
+                        [renderer, scene, s](benchmark::State& st) {
+                            tracedFrame(st, renderer, scene, s);
+                        })
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+            }
+            auto dragged = std::make_shared<Renderer>(devices[d], scenes::as4Mirrors());
+            for (const FrameSize& s : kSizes)
+                benchmark::RegisterBenchmark(
+                    ("trace/" + device_name + "/as4_mirrors_drag/" + s.name()).c_str(),
+                    [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+        }
+    }
+}
+
+} // namespace
+} // namespace rc::bench
+
+int main(int argc, char** argv)
+{
+    benchmark::Initialize(&argc, argv);
+    rc::bench::addCpuContext();
+    rc::bench::registerScenes();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
