@@ -53,13 +53,9 @@ __kernel void render_frame(__constant const rc_camera* cam,
                                  &ray, &hit);
 
 #if RC_TRACE
-    const vmask in_image = RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
-    ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
-    store_pixels(trace_paths(cam, spheres, count, lights, mirrors, &hit, ray.dir, first_ksm,
-                             first_ksp, in_image, &tally),
-                 work_item_pixels(pixels, row_pitch, column0, row));
-    if (count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
-        add_ray_counts(ray_counts, &tally);
+    const trace_inputs traced = {count, mirrors, ray_counts, count_rays};
+    trace_work_item(cam, spheres, lights, &traced, &hit, ray.dir, first_ksm, first_ksp, width,
+                    column0, work_item_pixels(pixels, row_pitch, column0, row));
 #else
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  work_item_pixels(pixels, row_pitch, column0, row));

@@ -28,7 +28,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
                     __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
                     const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
                     uint height, uint tile, uint column0, uint row, __global uint* out,
-                    __global real_t* terms, __global int* spans)
+                    __global real_t* terms, __global int* spans,
+                    const trace_inputs* traced)
 {
     const uint begin = lists->offsets[tile];
     const uint end = lists->offsets[tile + 1];
@@ -42,6 +43,10 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
     if (nothing_listed) {
         /* nothing can be seen here: the background, and nothing else */
         store_background(cam, out);
+#if RC_TRACE
+        if (traced && traced->count_rays)
+            count_eye_rays_only(traced->ray_counts, width, column0);
+#endif
         if (terms)
             record_no_first_sphere(terms, spans);
         return;
@@ -67,6 +72,13 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
     }
 #endif
 
+#if RC_TRACE
+    if (traced) {
+        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir,
+                        first_ksm, first_ksp, width, column0, out);
+        return;
+    }
+#endif
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
                  out);
     if (terms)
@@ -91,7 +103,14 @@ __kernel void render_tiles(__constant const rc_camera* cam,
                            __global const uint* extended_offsets,
                            __global const rc_tile_entry* extended_entries, real_t first_ksm,
                            real_t first_ksp, uint width, uint height, uint row_pitch,
-                           uint tile_columns, __global uint* pixels)
+                           uint tile_columns, __global uint* pixels
+#if RC_TRACE
+                           ,
+                           uint sphere_count, /* the secondary rays test every sphere */
+                           __global const RC_REAL* mirrors, __global uint* ray_counts,
+                           uint count_rays /* as render_frame's */
+#endif
+)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;
     const uint row = (uint)get_global_id(1);
@@ -100,9 +119,20 @@ __kernel void render_tiles(__constant const rc_camera* cam,
     const uint tile = (row / RC_TILE_HEIGHT) * tile_columns + column0 / RC_TILE_WIDTH;
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
+#if RC_TRACE
+#ifdef RC_SPHERE_COUNT
+    const int count = RC_SPHERE_COUNT;
+#else
+    const int count = (int)sphere_count;
+#endif
+    const trace_inputs traced = {count, mirrors, ray_counts, count_rays};
+    const trace_inputs* trace = &traced;
+#else
+    const trace_inputs* trace = 0;
+#endif
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
                    first_ksp, width, height, tile, column0, row,
-                   work_item_pixels(pixels, row_pitch, column0, row), 0, 0);
+                   work_item_pixels(pixels, row_pitch, column0, row), 0, 0, trace);
 }
 
 __kernel void render_tile_subset(__constant const rc_camera* cam,
@@ -135,7 +165,9 @@ __kernel void render_tile_subset(__constant const rc_camera* cam,
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
     const int record = pass == RC_PASS_RECORD;
+    /* a traced scene's drag renders whole frames (render_tiles): a drag's tiles hold only
+     * where sphere 1 is seen directly, not its reflections */
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
                    first_ksp, width, height, tile, column0, row, out, record ? terms : 0,
-                   record ? spans : 0);
+                   record ? spans : 0, 0);
 }

@@ -10,6 +10,17 @@
  * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres:
  * no offset, no acne, no self-reflection, at any scale. */
 
+/* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
+ * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, and where
+ * the rays are counted, if asked. Declared in every build, so that the tiled kernels'
+ * shared work-item can take it: null where a kernel does not trace. */
+typedef struct {
+    int sphere_count;
+    __global const RC_REAL* mirrors;
+    __global uint* ray_counts;
+    uint count_rays;
+} trace_inputs;
+
 #if RC_TRACE
 
 /* The rays a work-item cast, by kind, one count per lane until the end (lane_total). */
@@ -60,35 +71,64 @@ typedef struct {
     lvec3 from_center; /* o - c, for the hit point relative to the centre */
 } lane_roots;
 
-lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
-                             const lane_ray* ray)
+/* Whether each lane's ray can meet sphere `index`: it leaves it, or its line passes within
+ * the radius (the discriminant of kernels/intersection.cl's form). Cheap, so that the
+ * queries skip the roots' square root and division where no asking lane crosses. */
+typedef struct {
+    lvec3 from_center; /* o - c */
+    vreal b;           /* -(o - c).d: the parameter of the line's point nearest the centre */
+    vreal disc;        /* R^2 - |o - c + b d|^2 */
+    vmask leaves, crosses;
+} lane_crossing;
+
+lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
+                                   const lane_ray* ray)
 {
     const uvec3 c = sphere_vec3(s->center);
     const real_t radius = (real_t)s->radius;
-    const real_t r2 = radius * radius;
-    lane_roots r;
-    r.from_center.x = ray->origin.x - c.x;
-    r.from_center.y = ray->origin.y - c.y;
-    r.from_center.z = ray->origin.z - c.z;
-    const lvec3 f = r.from_center;
-    const vreal b = -lvec3_dot(ray->dir, f);
-    const lvec3 closest = lvec3_madd(f, b, ray->dir);
-    const vreal disc = r2 - lvec3_dot(closest, closest);
-    const vreal root = sqrt(fmax(disc, (vreal)(0)));
-    const vreal q = b + copysign(root, b);
-    const vreal c_term = lvec3_dot(f, f) - r2;
+    lane_crossing x;
+    x.from_center.x = ray->origin.x - c.x;
+    x.from_center.y = ray->origin.y - c.y;
+    x.from_center.z = ray->origin.z - c.z;
+    x.b = -lvec3_dot(ray->dir, x.from_center);
+    const lvec3 closest = lvec3_madd(x.from_center, x.b, ray->dir);
+    x.disc = radius * radius - lvec3_dot(closest, closest);
+    x.leaves = ray->leaving == (vmask)(index);
+    x.crosses = (x.disc >= (real_t)0) | x.leaves;
+    return x;
+}
+
+/* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
+ * `asking`. Where those lanes meet only the sphere they leave (a shadow ray from a sphere
+ * that no other sphere's silhouette covers), its root 2b is all there is. */
+lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_crossing* x,
+                             vmask asking)
+{
+    const real_t radius = (real_t)s->radius;
+    const lvec3 f = x->from_center;
+    if (!RC_ANY(asking & (x->disc >= (real_t)0) & ~x->leaves)) {
+        lane_roots r;
+        r.from_center = f;
+        r.near_t = r.far_t = (real_t)2 * x->b;
+        r.crosses = x->leaves;
+        return r;
+    }
+    const vreal root = sqrt(fmax(x->disc, (vreal)(0)));
+    const vreal q = x->b + copysign(root, x->b);
+    const vreal c_term = lvec3_dot(f, f) - radius * radius;
     /* q == 0 only where b == 0 == root: a tangent at the origin, which counts as no root */
     const vmask q_zero = q == (real_t)0;
     const vreal t_a = q;
     const vreal t_b = select(c_term / q, (vreal)(0), q_zero);
+    lane_roots r;
+    r.from_center = f;
     r.near_t = fmin(t_a, t_b);
     r.far_t = fmax(t_a, t_b);
-    r.crosses = (disc >= (real_t)0) & ~q_zero;
-    const vmask leaves = ray->leaving == (vmask)(index);
-    const vreal other = (real_t)2 * b;
-    r.near_t = select(r.near_t, other, leaves);
-    r.far_t = select(r.far_t, other, leaves);
-    r.crosses = select(r.crosses, (vmask)(-1), leaves);
+    r.crosses = (x->disc >= (real_t)0) & ~q_zero;
+    const vreal other = (real_t)2 * x->b;
+    r.near_t = select(r.near_t, other, x->leaves);
+    r.far_t = select(r.far_t, other, x->leaves);
+    r.crosses = select(r.crosses, (vmask)(-1), x->leaves);
     return r;
 }
 
@@ -99,7 +139,10 @@ nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count,
 {
     nearest_hit best = nearest_hit_none();
     for (int k = 0; k < count; ++k) {
-        const lane_roots r = lane_sphere_roots(&spheres[k], k, ray);
+        const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+        if (!RC_ANY(asking & x.crosses))
+            continue;
+        const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking);
         const vmask use_near = r.near_t > (real_t)0;
         const vreal t = select(r.far_t, r.near_t, use_near);
         const vmask nearer = asking & r.crosses & (t > (real_t)0) & (t < best.t);
@@ -136,7 +179,10 @@ vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_r
 {
     vmask blocked = (vmask)(0);
     for (int k = 0; k < count; ++k) {
-        const lane_roots r = lane_sphere_roots(&spheres[k], k, ray);
+        const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+        if (!RC_ANY(asking & ~blocked & x.crosses))
+            continue;
+        const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~blocked);
         const vreal scale = sqrt(lvec3_dot(r.from_center, r.from_center)) + (real_t)spheres[k].radius;
         const vreal before_light = t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
         const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
@@ -280,6 +326,31 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         dir = mirror.dir;
     }
     return colour;
+}
+
+/* Traces the work-item's paths from its eye rays' hits `hit`, stores its pixels at `out`
+ * and counts its rays where asked. */
+RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
+                                      RC_SPHERE_SPACE const rc_sphere* spheres,
+                                      RC_LIGHT_SPACE const rc_light* lights,
+                                      const trace_inputs* in, const nearest_hit* hit,
+                                      lvec3 dir, real_t first_ksm, real_t first_ksp,
+                                      uint width, uint column0, __global uint* out)
+{
+    const vmask in_image = RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
+    ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
+    store_pixels(trace_paths(cam, spheres, in->sphere_count, lights, in->mirrors, hit, dir,
+                             first_ksm, first_ksp, in_image, &tally),
+                 out);
+    if (in->count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
+        add_ray_counts(in->ray_counts, &tally);
+}
+
+/* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each. */
+void count_eye_rays_only(__global uint* ray_counts, uint width, uint column0)
+{
+    const vmask in_image = RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
+    atomic_add(&ray_counts[RC_RAY_KIND_EYE], lane_total(lanes_set(in_image)));
 }
 
 #endif

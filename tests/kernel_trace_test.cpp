@@ -124,17 +124,33 @@ TEST(KernelTrace, OnlyScenesThatAskForItBuildTracingCode)
     EXPECT_NE(options(flat).find("-DRC_MAX_DEPTH=0"), std::string::npos);
 }
 
-TEST(KernelTrace, TileListsAreRefusedWhenAskedForAndSkippedOtherwise)
+// The tile lists find the eye rays' hits, and the same hits give the same paths: the tiled
+// and the all-spheres kernels give the same bytes, and count the same rays.
+TEST(KernelTrace, TiledAndAllSpheresFramesAreBitIdentical)
 {
     RC_REQUIRE_DEVICE(device);
-    RendererOptions on;
-    on.tiles = TileMode::Always;
-    Renderer renderer(device, scenes::as4Shadows(), on);
-    Image image;
-    EXPECT_THROW(renderer.render(64, 64, image), RuntimeFailure);
-    Renderer automatic(device, scenes::as4Shadows());
-    automatic.render(64, 64, image);
-    EXPECT_FALSE(automatic.tiling().tiled);
+    for (const Scene& scene : {scenes::as4Mirrors(), scenes::hallOfMirrors(), randomTracedScene(4, 5)})
+        for (unsigned lanes : {1u, 8u, 16u})
+            for (const auto& [width, height] : {std::pair{333, 77}, {256, 256}}) {
+                RendererOptions tiled, every;
+                tiled.lanes = every.lanes = lanes;
+                tiled.tiles = TileMode::Always;
+                every.tiles = TileMode::Never;
+                Renderer a(device, scene, tiled), b(device, scene, every);
+                a.countRays(true);
+                b.countRays(true);
+                Image with_lists, without;
+                a.render(width, height, with_lists);
+                b.render(width, height, without);
+                ASSERT_TRUE(a.tiling().tiled);
+                const auto cmp = test::compareImages(with_lists, without, 0);
+                EXPECT_TRUE(cmp.beyond.empty())
+                    << width << "x" << height << " lanes " << lanes << ": "
+                    << test::describe(cmp.beyond.front());
+                EXPECT_EQ(a.rayCounts().eye, b.rayCounts().eye);
+                EXPECT_EQ(a.rayCounts().shadow, b.rayCounts().shadow);
+                EXPECT_EQ(a.rayCounts().reflected, b.rayCounts().reflected);
+            }
 }
 
 // The frame's ray counts: one eye ray per pixel; inside a closed mirror every path takes

@@ -62,6 +62,14 @@ enum TileKernelArg : cl_uint {
     kSubsetPass,  // and which of RC_PASS_RENDER/RECORD/RESHADE to run
 };
 
+// render_tiles' arguments after kTilePixels in a tracing program (kernels/trace.cl).
+enum TracedTileKernelArg : cl_uint {
+    kTileSphereCount = kTilePixels + 1, // the secondary rays test every sphere
+    kTileMirrors,
+    kTileRayCounts,
+    kTileCountRays,
+};
+
 template <class T>
 cl::Buffer readOnlyBuffer(const cl::Context& context, const std::vector<T>& items)
 {
@@ -159,8 +167,10 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
 void Renderer::countRays(bool count)
 {
     count_rays_ = count;
-    if (config_.traced)
+    if (config_.traced) {
         frame_kernel_.setArg(kFrameCountRays, cl_uint(count ? 1 : 0));
+        tile_kernel_.setArg(kTileCountRays, cl_uint(count ? 1 : 0));
+    }
 }
 
 RayCounts Renderer::rayCounts() const
@@ -213,6 +223,10 @@ template <class Real> void Renderer::uploadScene()
                                  zeros);
         frame_kernel_.setArg(kFrameRayCounts, ray_counts_);
         frame_kernel_.setArg(kFrameCountRays, cl_uint(0));
+        tile_kernel_.setArg(kTileSphereCount, cl_uint(scene_.spheres.size()));
+        tile_kernel_.setArg(kTileMirrors, mirrors_);
+        tile_kernel_.setArg(kTileRayCounts, ray_counts_);
+        tile_kernel_.setArg(kTileCountRays, cl_uint(0));
     }
 }
 
@@ -321,12 +335,9 @@ void Renderer::prepareTiles()
 {
     tiles_stale_ = false;
     tiling_ = {};
-    // Shadow and reflected rays leave the tiles' cones: a tracing program runs the
-    // all-spheres kernel (a world-space accelerator is the next step).
-    if (config_.traced && options_.tiles == TileMode::Always)
-        throw RuntimeFailure("--tiles on: the tile lists serve eye rays only, and this scene "
-                             "casts shadow or reflected rays; --tiles auto or off renders it");
-    if (options_.tiles == TileMode::Never || config_.traced)
+    // In a tracing program the lists serve the eye rays; shadow and reflected rays leave
+    // the tiles' cones and test every sphere (a world-space accelerator is the next step).
+    if (options_.tiles == TileMode::Never)
         return;
     const TileGrid grid(width_, height_, options_.tile_size);
     const auto start = std::chrono::steady_clock::now();
@@ -605,7 +616,9 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
     const bool frame_kept = width == width_ && height == height_ && !tiles_stale_ &&
                             last_frame_ != nullptr && last_frame_ == out.rgba.data() &&
                             out.width == width && out.height == height;
-    if (!frame_kept || !tiling_.tiled) {
+    // A traced scene shows sphere 1 in reflections too, outside the tiles that list it:
+    // its drags render whole frames.
+    if (!frame_kept || !tiling_.tiled || config_.traced) {
         render(width, height, out);
         return {0, 0, width, height};
     }
