@@ -7,7 +7,7 @@
 //        shape a tuning at that size chose, made before the first timed frame, untimed),
 //        tune/<implementation>/<size> (one tuning run each: builds from an empty program
 //        cache, the drivers' own caches as they are, then 6 frames per count and shape).
-#include "bench/cpu_context.h"
+#include "bench/bench_run.h"
 #include "bench/frame_size.h"
 #include "host/opencl/device.h"
 #include "host/opencl/pocl_cache.h"
@@ -172,9 +172,5 @@ void registerAll()
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    rc::bench::addCpuContext();
-    rc::bench::registerAll();
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
+    return rc::bench::runBenchmarks(argc, argv, rc::bench::registerAll);
 }

@@ -17,7 +17,7 @@
 //
 //   build/bench/precision_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > precision.json
-#include "bench/cpu_context.h"
+#include "bench/bench_run.h"
 #include "bench/frame_size.h"
 #include "bench/lazy_scene.h"
 #include "bench/image_error.h"
@@ -188,10 +188,5 @@ void registerAll()
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    rc::bench::addCpuContext();
-    rc::bench::registerAll();
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return rc::bench::runBenchmarks(argc, argv, rc::bench::registerAll);
 }

@@ -5,7 +5,7 @@
 //
 //   POCL_AFFINITY=1 build/bench/raytrace_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
-#include "bench/cpu_context.h"
+#include "bench/bench_run.h"
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/raytrace_scenes.h"
@@ -33,7 +33,8 @@ struct NamedScene {
 void reportRays(benchmark::State& state, const Renderer& renderer, FrameSize size)
 {
     const RayCounts rays = renderer.rayCounts();
-    const double eye = renderer.config().traced ? double(rays.eye) : double(size.width) * size.height;
+    const double eye =
+        renderer.config().traced ? double(rays.eye) : double(size.width) * size.height;
     const auto rate = [](double count) {
         return benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
     };
@@ -99,21 +100,17 @@ void registerScenes()
                 auto renderer = std::make_shared<Renderer>(devices[d], named.scene, options);
                 auto scene = std::make_shared<const Scene>(named.scene);
                 for (const FrameSize& s : kSizes)
-                    benchmark::RegisterBenchmark(
-                        ("trace/" + device_name + "/" + named.name + "/" + s.name()).c_str(),
-                        [renderer, scene, s](benchmark::State& st) {
-                            tracedFrame(st, renderer, scene, s);
-                        })
-                        ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime();
+                    registerFrameBenchmark("trace/" + device_name + "/" + named.name + "/" +
+                                               s.name(),
+                                           [renderer, scene, s](benchmark::State& st) {
+                                               tracedFrame(st, renderer, scene, s);
+                                           });
             }
             auto dragged = std::make_shared<Renderer>(devices[d], scenes::as4Mirrors());
             for (const FrameSize& s : kSizes)
-                benchmark::RegisterBenchmark(
-                    ("trace/" + device_name + "/as4_mirrors_drag/" + s.name()).c_str(),
-                    [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); })
-                    ->Unit(benchmark::kMillisecond)
-                    ->UseRealTime();
+                registerFrameBenchmark(
+                    "trace/" + device_name + "/as4_mirrors_drag/" + s.name(),
+                    [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); });
         }
     }
 }
@@ -123,10 +120,5 @@ void registerScenes()
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    rc::bench::addCpuContext();
-    rc::bench::registerScenes();
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return rc::bench::runBenchmarks(argc, argv, rc::bench::registerScenes);
 }

@@ -41,8 +41,8 @@ Scene hallOfMirrors()
     Scene s = as4Shadows();
     // sphere 1 (the edited one) on the left, its twin on the right, a gap of 0.4 between;
     // a small matte sphere between them, in front, for the mirrors to repeat
-    const Material mirror{0.1, 0.2, 0.6, 60.0, 0.5, {kHallReflectance, kHallReflectance,
-                                                     kHallReflectance}};
+    const Material mirror{0.1,  0.2, 0.6,
+                          60.0, 0.5, {kHallReflectance, kHallReflectance, kHallReflectance}};
     s.spheres = {
         {{-3.2, 0.0, -14.0}, 3.0, {0.4, 0.5, 0.9}, mirror},
         {{3.2, 0.0, -14.0}, 3.0, {0.9, 0.4, 0.5}, mirror},

@@ -5,7 +5,7 @@
 //
 //   build/bench/render_bench --benchmark_format=json --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
-#include "bench/cpu_context.h"
+#include "bench/bench_run.h"
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/openmp_baseline.h"
@@ -25,7 +25,6 @@
 
 namespace rc::bench {
 namespace {
-
 
 const FrameSize kSizes[] = {{512, 512}, {1920, 1080}, {3840, 2160}};
 
@@ -154,11 +153,9 @@ void registerKernels()
                 if (v.name == "precise" && renderer->kernelPath() == KernelPath::Avx512)
                     variants.push_back({"precise_portable", portable});
                 for (const FrameSize& s : kSizes)
-                    benchmark::RegisterBenchmark(
-                        ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
-                        [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); })
-                        ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime();
+                    registerFrameBenchmark(
+                        "kernel/" + device_name + "/" + v.name + "/" + s.name(),
+                        [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); });
             }
             // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again;
             // "drag_after_idle" reshades with the viewer's pause between frames
@@ -170,13 +167,10 @@ void registerKernels()
                                           std::pair{Variant{"drag_after_idle", {}}, kViewerIdle}}) {
                 auto dragged = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
                 for (const FrameSize& s : kSizes)
-                    benchmark::RegisterBenchmark(
-                        ("kernel/" + device_name + "/" + v.name + "/" + s.name()).c_str(),
-                        [dragged, s, idle](benchmark::State& st) {
-                            dragFrame(st, dragged, s, idle);
-                        })
-                        ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime();
+                    registerFrameBenchmark("kernel/" + device_name + "/" + v.name + "/" + s.name(),
+                                           [dragged, s, idle](benchmark::State& st) {
+                                               dragFrame(st, dragged, s, idle);
+                                           });
             }
         }
     }
@@ -185,15 +179,11 @@ void registerKernels()
 void registerBaselines()
 {
     for (const FrameSize& s : kSizes)
-        benchmark::RegisterBenchmark(("openmp_simd/" + s.name()).c_str(),
-                                     [s](benchmark::State& st) { openMpFrame(st, s); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+        registerFrameBenchmark("openmp_simd/" + s.name(),
+                               [s](benchmark::State& st) { openMpFrame(st, s); });
     const FrameSize small{512, 512};
-    benchmark::RegisterBenchmark(("reference_double/" + small.name()).c_str(),
-                                 [small](benchmark::State& st) { referenceFrame(st, small); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    registerFrameBenchmark("reference_double/" + small.name(),
+                           [small](benchmark::State& st) { referenceFrame(st, small); });
 }
 
 } // namespace
@@ -201,11 +191,8 @@ void registerBaselines()
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    rc::bench::addCpuContext();
-    rc::bench::registerBaselines();
-    rc::bench::registerKernels();
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return rc::bench::runBenchmarks(argc, argv, [] {
+        rc::bench::registerBaselines();
+        rc::bench::registerKernels();
+    });
 }

@@ -115,10 +115,14 @@ TEST(KernelTrace, ADragFrameEqualsAFullRender)
 TEST(KernelTrace, OnlyScenesThatAskForItBuildTracingCode)
 {
     RC_REQUIRE_DEVICE(device);
-    const auto options = [&](const Scene& s) { return buildOptions(configureProgram(s, device, {})); };
+    const auto options = [&](const Scene& s) {
+        return buildOptions(configureProgram(s, device, {}));
+    };
     EXPECT_EQ(options(as4Scene()).find("RC_TRACE"), std::string::npos);
-    EXPECT_NE(options(scenes::as4Shadows()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=0"), std::string::npos);
-    EXPECT_NE(options(scenes::as4Mirrors()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=5"), std::string::npos);
+    EXPECT_NE(options(scenes::as4Shadows()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=0"),
+              std::string::npos);
+    EXPECT_NE(options(scenes::as4Mirrors()).find("-DRC_TRACE=1 -DRC_MAX_DEPTH=5"),
+              std::string::npos);
     Scene flat = scenes::as4Mirrors();
     flat.max_depth = 0;
     EXPECT_NE(options(flat).find("-DRC_MAX_DEPTH=0"), std::string::npos);
@@ -129,7 +133,8 @@ TEST(KernelTrace, OnlyScenesThatAskForItBuildTracingCode)
 TEST(KernelTrace, TiledAndAllSpheresFramesAreBitIdentical)
 {
     RC_REQUIRE_DEVICE(device);
-    for (const Scene& scene : {scenes::as4Mirrors(), scenes::hallOfMirrors(), randomTracedScene(4, 5)})
+    for (const Scene& scene :
+         {scenes::as4Mirrors(), scenes::hallOfMirrors(), randomTracedScene(4, 5)})
         for (unsigned lanes : {1u, 8u, 16u})
             for (const auto& [width, height] : {std::pair{333, 77}, {256, 256}}) {
                 RendererOptions tiled, every;
@@ -144,9 +149,8 @@ TEST(KernelTrace, TiledAndAllSpheresFramesAreBitIdentical)
                 b.render(width, height, without);
                 ASSERT_TRUE(a.tiling().tiled);
                 const auto cmp = test::compareImages(with_lists, without, 0);
-                EXPECT_TRUE(cmp.beyond.empty())
-                    << width << "x" << height << " lanes " << lanes << ": "
-                    << test::describe(cmp.beyond.front());
+                EXPECT_TRUE(cmp.beyond.empty()) << width << "x" << height << " lanes " << lanes
+                                                << ": " << test::describe(cmp.beyond.front());
                 EXPECT_EQ(a.rayCounts().eye, b.rayCounts().eye);
                 EXPECT_EQ(a.rayCounts().shadow, b.rayCounts().shadow);
                 EXPECT_EQ(a.rayCounts().reflected, b.rayCounts().reflected);
@@ -242,7 +246,8 @@ TEST(KernelTrace, HardCasesMatchTheReference)
     }
     { // two mirror spheres touching at one point
         Scene s = scenes::as4Mirrors();
-        s.spheres[1].center = s.spheres[0].center + Vec3{s.spheres[0].radius + s.spheres[1].radius, 0, 0};
+        s.spheres[1].center =
+            s.spheres[0].center + Vec3{s.spheres[0].radius + s.spheres[1].radius, 0, 0};
         cases.emplace_back("touching", s);
     }
     for (const auto& [name, scene] : cases)

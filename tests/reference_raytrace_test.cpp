@@ -194,8 +194,7 @@ TEST(ReferenceRaytrace, NoAcneAndNoSelfReflectionAtAnyScale)
             for (int i = 0; i < kSize; ++i) {
                 const Rgb plain = referenceColor(s, kSize, kSize, i, j);
                 const Rgb got = referenceColor(traced, kSize, kSize, i, j);
-                const Vec3 d =
-                    referenceViewportPoint(s.camera, kSize, kSize, i, j) - s.camera.eye;
+                const Vec3 d = referenceViewportPoint(s.camera, kSize, kSize, i, j) - s.camera.eye;
                 if (!referenceIntersect(s, s.camera.eye, d)) {
                     expectNear(got, plain);
                     continue;

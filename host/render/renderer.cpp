@@ -127,11 +127,10 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
                                 options.extended, options.tile_size, options.avx512});
     std::string launch_note;
     if (options.lanes == 0) {
-        const auto measured =
-            options.measured_launch
-                ? options.measured_launch
-                : LaunchCache(options.cache_folder)
-                      .shape(LaunchCache::keyFor(device, config_), &launch_note);
+        const auto measured = options.measured_launch
+                                  ? options.measured_launch
+                                  : LaunchCache(options.cache_folder)
+                                        .shape(LaunchCache::keyFor(device, config_), &launch_note);
         lane_source_ = measured ? LaneSource::Measured : LaneSource::Guessed;
         if (measured) {
             config_.lanes = measured->lanes;
@@ -219,8 +218,8 @@ template <class Real> void Renderer::uploadScene()
         mirrors_ = readOnlyBuffer(context_, laid_out.mirrors);
         frame_kernel_.setArg(kFrameMirrors, mirrors_);
         cl_uint zeros[RC_RAY_KINDS] = {};
-        ray_counts_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof(zeros),
-                                 zeros);
+        ray_counts_ =
+            cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof(zeros), zeros);
         frame_kernel_.setArg(kFrameRayCounts, ray_counts_);
         frame_kernel_.setArg(kFrameCountRays, cl_uint(0));
         tile_kernel_.setArg(kTileSphereCount, cl_uint(scene_.spheres.size()));
@@ -537,9 +536,10 @@ bool Renderer::groupFits(GroupShape shape, std::size_t most) const
 
 void Renderer::enqueueFrame(unsigned height)
 {
-    if (config_.traced && count_rays_) { // each frame counts its own rays (a write:
+    if (config_.traced && count_rays_) {                // each frame counts its own rays (a write:
         static const cl_uint kZeros[RC_RAY_KINDS] = {}; // Oclgrind does not count a fill as
-        queue_.enqueueWriteBuffer(ray_counts_, CL_FALSE, 0, sizeof(kZeros), kZeros); // initialising)
+        queue_.enqueueWriteBuffer(ray_counts_, CL_FALSE, 0, sizeof(kZeros),
+                                  kZeros); // initialising)
     }
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;

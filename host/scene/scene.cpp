@@ -163,8 +163,7 @@ private:
         std::string text = "[";
         bool underflows = false;
         for (int i = 0; i < 3; ++i) {
-            const std::string* literal =
-                underflowedAt(path.text() + "[" + std::to_string(i) + "]");
+            const std::string* literal = underflowedAt(path.text() + "[" + std::to_string(i) + "]");
             underflows = underflows || literal;
             text += (i ? ", " : "") + (literal ? *literal : std::string("0"));
         }
@@ -210,8 +209,8 @@ void checkCamera(const SceneChecker& check, const Camera& c)
     // Measured in units of the longest edge's largest component, so that the products
     // below neither underflow (edges of 1e-100 have areas of 1e-200, whose own products
     // vanish) nor overflow.
-    const double unit = std::max(extent(c.lower_right - c.lower_left),
-                                 extent(c.upper_left - c.lower_left));
+    const double unit =
+        std::max(extent(c.lower_right - c.lower_left), extent(c.upper_left - c.lower_left));
     const double inverse = unit > 0 ? 1 / unit : 0;
     const Vec3 across = inverse * (c.lower_right - c.lower_left);
     const Vec3 up = inverse * (c.upper_left - c.lower_left);

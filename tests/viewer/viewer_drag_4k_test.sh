@@ -24,7 +24,8 @@ exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
 
 start_xvfb "${WIDTH}x${HEIGHT}"
 
-read -r -a extra_flags <<<"${DRAG_FLAGS:-}" # e.g. --tiles off: every frame rendered whole
+# e.g. --tiles off: every frame rendered whole; --scene FILE: another scene (both runs)
+read -r -a extra_flags <<<"${DRAG_FLAGS:-}"
 # --no-tune: the drag's frames are timed, and a background tuning at 4K would share the cores
 # between them (viewer_tuning_test.sh tests the tuning).
 tune_flags=(--no-tune)
@@ -62,7 +63,7 @@ viewer_pid=""
 values=$(grep -o -- '--ksm [^ ]* --ksp [^ ]*' viewer.log | tail -n1)
 [[ -n $values ]] || fail "the log has no saved values: $(cat viewer.log)"
 # shellcheck disable=SC2086 # two flags and their values
-timeout "$STEP_TIMEOUT_S" "$binary" --headless --width "$WIDTH" --height "$HEIGHT" $values \
+timeout "$STEP_TIMEOUT_S" "$binary" --headless --width "$WIDTH" --height "$HEIGHT" "${extra_flags[@]}" $values \
     --output full.bmp >/dev/null 2>headless.log || fail "--headless failed: $(cat headless.log)"
 cmp -s full.bmp raycaster-0001.bmp || fail "the dragged 4K frame differs from a full render at $values"
 note "the dragged frame equals --headless $values"

@@ -19,6 +19,12 @@ if(RAYCASTER_BUILD_VIEWER)
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_drag_4k_test.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(viewer_drag_4k PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 
+  # The same at 1920x1080 on a scene of shadows and mirrors, whose drags render whole frames.
+  add_test(NAME viewer_drag_mirrors
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_drag_4k_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_drag_mirrors PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "DRAG_WIDTH=1920;DRAG_HEIGHT=1080;DRAG_FLAGS=--scene ${CMAKE_SOURCE_DIR}/tests/traced_scenes/as4_mirrors.json")
+
   # First use: the launch shape tuned in the background, paused by a drag, ended by closing.
   add_test(NAME viewer_tuning
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_tuning_test.sh $<TARGET_FILE:raycaster>)
