@@ -43,16 +43,17 @@ cd "$BUILD"
 # failure fails at once.
 readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
 log=$(mktemp)
-if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^viewer_(xvfb|drag_4k|tuning)$' |
+readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning)$'
+if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     tee "$log"; then
     grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }
     echo "sanitize: LeakSanitizer's tracer crashed at exit; running the failed tests once more"
     ctest --output-on-failure --timeout 900 --rerun-failed
 fi
 rm -f "$log"
-# The real windows (viewer_xvfb, viewer_drag_4k, viewer_tuning), ASan and UBSan still on, but LeakSanitizer
+# The real windows (viewer_xvfb, viewer_drag_4k and _mirrors, viewer_tuning), ASan and UBSan still on, but LeakSanitizer
 # off: at exit two 56-byte
 # blocks are reported whose allocating frame lies in a shared object already unloaded
 # (dlclose'd by the GL/X stack at glfwTerminate), so no suppression can name it, and it
 # cannot be our code, which is linked statically into the never-unloaded executable.
-ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 900 -R '^viewer_(xvfb|drag_4k|tuning)$'
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 900 -R "$WINDOW_TESTS"
