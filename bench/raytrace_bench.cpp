@@ -28,6 +28,7 @@ struct NamedScene {
     std::string name;
     Scene scene;
     TileMode tiles = TileMode::Auto;
+    KernelArithmetic arithmetic = KernelArithmetic::Float; // --precision: precise, fast, double
 };
 
 void reportRays(benchmark::State& state, const Renderer& renderer, FrameSize size)
@@ -86,6 +87,13 @@ void registerScenes()
         {"as4_shadows", scenes::as4Shadows()},
         {"as4_mirrors", scenes::as4Mirrors()},
         {"hall_of_mirrors", scenes::hallOfMirrors()},
+        // speed against error of the other modes on the traced scenes
+        {"as4_mirrors_fast", scenes::as4Mirrors(), TileMode::Auto, KernelArithmetic::FastFloat},
+        {"hall_of_mirrors_fast", scenes::hallOfMirrors(), TileMode::Auto,
+         KernelArithmetic::FastFloat},
+        {"as4_mirrors_double", scenes::as4Mirrors(), TileMode::Auto, KernelArithmetic::Double},
+        {"hall_of_mirrors_double", scenes::hallOfMirrors(), TileMode::Auto,
+         KernelArithmetic::Double},
     };
     const auto platforms = findPlatforms();
     for (unsigned p = 0; p < platforms.size(); ++p) {
@@ -95,8 +103,12 @@ void registerScenes()
             const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
                                             std::to_string(p) + "." + std::to_string(d);
             for (const NamedScene& named : scenes) {
+                if (named.arithmetic == KernelArithmetic::Double &&
+                    !deviceSupportsDouble(devices[d]))
+                    continue;
                 RendererOptions options;
                 options.tiles = named.tiles;
+                options.arithmetic = named.arithmetic;
                 auto renderer = std::make_shared<Renderer>(devices[d], named.scene, options);
                 auto scene = std::make_shared<const Scene>(named.scene);
                 for (const FrameSize& s : kSizes)
