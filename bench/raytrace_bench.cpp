@@ -6,6 +6,7 @@
 //   POCL_AFFINITY=1 build/bench/raytrace_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
 #include "bench/bench_run.h"
+#include "bench/each_device.h"
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/raytrace_scenes.h"
@@ -95,36 +96,27 @@ void registerScenes()
         {"hall_of_mirrors_double", scenes::hallOfMirrors(), TileMode::Auto,
          KernelArithmetic::Double},
     };
-    const auto platforms = findPlatforms();
-    for (unsigned p = 0; p < platforms.size(); ++p) {
-        std::vector<cl::Device> devices;
-        platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
-        for (unsigned d = 0; d < devices.size(); ++d) {
-            const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
-                                            std::to_string(p) + "." + std::to_string(d);
-            for (const NamedScene& named : scenes) {
-                if (named.arithmetic == KernelArithmetic::Double &&
-                    !deviceSupportsDouble(devices[d]))
-                    continue;
-                RendererOptions options;
-                options.tiles = named.tiles;
-                options.arithmetic = named.arithmetic;
-                auto renderer = std::make_shared<Renderer>(devices[d], named.scene, options);
-                auto scene = std::make_shared<const Scene>(named.scene);
-                for (const FrameSize& s : kSizes)
-                    registerFrameBenchmark("trace/" + device_name + "/" + named.name + "/" +
-                                               s.name(),
-                                           [renderer, scene, s](benchmark::State& st) {
-                                               tracedFrame(st, renderer, scene, s);
-                                           });
-            }
-            auto dragged = std::make_shared<Renderer>(devices[d], scenes::as4Mirrors());
+    forEachDevice([&](const cl::Device& device, const std::string& device_name) {
+        for (const NamedScene& named : scenes) {
+            if (named.arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
+                continue;
+            RendererOptions options;
+            options.tiles = named.tiles;
+            options.arithmetic = named.arithmetic;
+            auto renderer = std::make_shared<Renderer>(device, named.scene, options);
+            auto scene = std::make_shared<const Scene>(named.scene);
             for (const FrameSize& s : kSizes)
-                registerFrameBenchmark(
-                    "trace/" + device_name + "/as4_mirrors_drag/" + s.name(),
-                    [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); });
+                registerFrameBenchmark("trace/" + device_name + "/" + named.name + "/" + s.name(),
+                                       [renderer, scene, s](benchmark::State& st) {
+                                           tracedFrame(st, renderer, scene, s);
+                                       });
         }
-    }
+        auto dragged = std::make_shared<Renderer>(device, scenes::as4Mirrors());
+        for (const FrameSize& s : kSizes)
+            registerFrameBenchmark(
+                "trace/" + device_name + "/as4_mirrors_drag/" + s.name(),
+                [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); });
+    });
 }
 
 } // namespace

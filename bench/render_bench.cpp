@@ -6,6 +6,7 @@
 //   build/bench/render_bench --benchmark_format=json --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true > docs/bench.json   (one line)
 #include "bench/bench_run.h"
+#include "bench/each_device.h"
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/openmp_baseline.h"
@@ -127,53 +128,45 @@ struct Variant {
 
 void registerKernels()
 {
-    const auto platforms = findPlatforms();
-    for (unsigned p = 0; p < platforms.size(); ++p) {
-        std::vector<cl::Device> devices;
-        platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
-        for (unsigned d = 0; d < devices.size(); ++d) {
-            const std::string device_name = deviceTypeName(devices[d].getInfo<CL_DEVICE_TYPE>()) +
-                                            std::to_string(p) + "." + std::to_string(d);
-            // "precise" is the default (tile lists where the cost rule takes them);
-            // "precise_all_spheres" is the all-spheres loop, to show what the lists buy.
-            std::vector<Variant> variants{
-                {"precise", {KernelArithmetic::Float, 0}},
-                {"precise_all_spheres", {KernelArithmetic::Float, 0, TileMode::Never}},
-                {"precise_scalar", {KernelArithmetic::Float, 1}},
-                {"fast", {KernelArithmetic::FastFloat, 0}}};
-            if (deviceSupportsDouble(devices[d]))
-                variants.push_back({"double", {KernelArithmetic::Double, 0}});
-            RendererOptions portable;
-            portable.avx512 = false;
-            for (std::size_t i = 0; i < variants.size(); ++i) {
-                const Variant v = variants[i]; // a copy: one more variant may be appended
-                auto renderer = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
-                // "precise_portable": the portable code where "precise" took AVX-512's
-                // instructions (host/opencl/kernel_path.h), to time the two in one run
-                if (v.name == "precise" && renderer->kernelPath() == KernelPath::Avx512)
-                    variants.push_back({"precise_portable", portable});
-                for (const FrameSize& s : kSizes)
-                    registerFrameBenchmark(
-                        "kernel/" + device_name + "/" + v.name + "/" + s.name(),
-                        [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); });
-            }
-            // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again;
-            // "drag_after_idle" reshades with the viewer's pause between frames
-            RendererOptions rendered;
-            rendered.reshade_drags = false;
-            const std::chrono::milliseconds none(0);
-            for (const auto& [v, idle] : {std::pair{Variant{"drag", {}}, none},
-                                          std::pair{Variant{"drag_rendered", rendered}, none},
-                                          std::pair{Variant{"drag_after_idle", {}}, kViewerIdle}}) {
-                auto dragged = std::make_shared<Renderer>(devices[d], as4Scene(), v.options);
-                for (const FrameSize& s : kSizes)
-                    registerFrameBenchmark("kernel/" + device_name + "/" + v.name + "/" + s.name(),
-                                           [dragged, s, idle](benchmark::State& st) {
-                                               dragFrame(st, dragged, s, idle);
-                                           });
-            }
+    forEachDevice([&](const cl::Device& device, const std::string& device_name) {
+        // "precise" is the default (tile lists where the cost rule takes them);
+        // "precise_all_spheres" is the all-spheres loop, to show what the lists buy.
+        std::vector<Variant> variants{
+            {"precise", {KernelArithmetic::Float, 0}},
+            {"precise_all_spheres", {KernelArithmetic::Float, 0, TileMode::Never}},
+            {"precise_scalar", {KernelArithmetic::Float, 1}},
+            {"fast", {KernelArithmetic::FastFloat, 0}}};
+        if (deviceSupportsDouble(device))
+            variants.push_back({"double", {KernelArithmetic::Double, 0}});
+        RendererOptions portable;
+        portable.avx512 = false;
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            const Variant v = variants[i]; // a copy: one more variant may be appended
+            auto renderer = std::make_shared<Renderer>(device, as4Scene(), v.options);
+            // "precise_portable": the portable code where "precise" took AVX-512's
+            // instructions (host/opencl/kernel_path.h), to time the two in one run
+            if (v.name == "precise" && renderer->kernelPath() == KernelPath::Avx512)
+                variants.push_back({"precise_portable", portable});
+            for (const FrameSize& s : kSizes)
+                registerFrameBenchmark(
+                    "kernel/" + device_name + "/" + v.name + "/" + s.name(),
+                    [renderer, s](benchmark::State& st) { kernelFrame(st, renderer, s); });
         }
-    }
+        // "drag" reshades sphere 1's pixels; "drag_rendered" renders its tiles again;
+        // "drag_after_idle" reshades with the viewer's pause between frames
+        RendererOptions rendered;
+        rendered.reshade_drags = false;
+        const std::chrono::milliseconds none(0);
+        for (const auto& [v, idle] : {std::pair{Variant{"drag", {}}, none},
+                                      std::pair{Variant{"drag_rendered", rendered}, none},
+                                      std::pair{Variant{"drag_after_idle", {}}, kViewerIdle}}) {
+            auto dragged = std::make_shared<Renderer>(device, as4Scene(), v.options);
+            for (const FrameSize& s : kSizes)
+                registerFrameBenchmark(
+                    "kernel/" + device_name + "/" + v.name + "/" + s.name(),
+                    [dragged, s, idle](benchmark::State& st) { dragFrame(st, dragged, s, idle); });
+        }
+    });
 }
 
 void registerBaselines()
