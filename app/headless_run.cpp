@@ -114,6 +114,10 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
     for (const std::string& note : renderer.cacheNotes())
         log << "raycaster: " << note << "\n";
 
+    // A traced scene's rays are logged: counted in its one frame, or, where frames are
+    // timed, in one frame more (counting costs an atomic per work-item and kind).
+    const bool count_in_frames = renderer.config().traced && options.frames == 1;
+    renderer.countRays(count_in_frames);
     Image image;
     FrameTimes times;
     for (int f = 0; f < options.frames; ++f) {
@@ -129,9 +133,11 @@ void runHeadless(const CommandLine& options, std::ostream& out, std::ostream& lo
             << std::setprecision(mrays < 1 ? 4 : 1) << mrays << " Mrays/s)\n"; // a slow frame not 0.0
         logTiling(renderer.tiling(), log);
     }
-    if (renderer.config().traced) { // one frame more, untimed, counts the rays (the same image)
-        renderer.countRays(true);
-        renderer.render(width, height, image);
+    if (renderer.config().traced) {
+        if (!count_in_frames) { // untimed, the same image
+            renderer.countRays(true);
+            renderer.render(width, height, image);
+        }
         const RayCounts rays = renderer.rayCounts();
         log << "raycaster: rays per frame: " << rays.eye << " eye, " << rays.shadow
             << " shadow, " << rays.reflected << " reflected\n";

@@ -35,7 +35,7 @@ Json sphereJson(const Sphere& s)
 {
     const Material& m = s.material;
     Json material = {{"ka", m.ka}, {"kd", m.kd}, {"ks", m.ks}, {"ksp", m.ksp}, {"ksm", m.ksm}};
-    if (m.kr.x != 0 || m.kr.y != 0 || m.kr.z != 0) // written only where a scene asks
+    if (isMirror(m)) // written only where a scene asks
         material["kr"] = vector(m.kr);
     return {{"center", vector(s.center)},
             {"radius", s.radius},

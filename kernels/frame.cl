@@ -32,11 +32,7 @@ __kernel void render_frame(__constant const rc_camera* cam,
     const uint row = (uint)get_global_id(1);
     if (row >= height || column0 >= width)
         return;
-#ifdef RC_SPHERE_COUNT
-    const int count = RC_SPHERE_COUNT;
-#else
-    const int count = (int)sphere_count;
-#endif
+    const int count = scene_sphere_count(sphere_count);
 
     primary_ray ray = primary_ray_through(cam, column0, row, width, height);
 

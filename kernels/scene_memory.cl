@@ -13,6 +13,17 @@
 #define RC_LIGHT_SPACE __global
 #endif
 
+/* How many spheres the all-spheres loops walk: the build constant where the program was
+ * built for a small scene (the loops are then unrolled), else the kernel's argument. */
+int scene_sphere_count(uint sphere_count)
+{
+#ifdef RC_SPHERE_COUNT
+    return RC_SPHERE_COUNT;
+#else
+    return (int)sphere_count;
+#endif
+}
+
 uvec3 sphere_vec3(RC_SPHERE_SPACE const RC_REAL* v)
 {
     uvec3 r = {(real_t)v[0], (real_t)v[1], (real_t)v[2]};

@@ -120,12 +120,8 @@ __kernel void render_tiles(__constant const rc_camera* cam,
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
 #if RC_TRACE
-#ifdef RC_SPHERE_COUNT
-    const int count = RC_SPHERE_COUNT;
-#else
-    const int count = (int)sphere_count;
-#endif
-    const trace_inputs traced = {count, mirrors, ray_counts, count_rays};
+    const trace_inputs traced = {scene_sphere_count(sphere_count), mirrors, ray_counts,
+                                 count_rays};
     const trace_inputs* trace = &traced;
 #else
     const trace_inputs* trace = 0;

@@ -48,6 +48,12 @@ uint lane_total(vmask counts)
 #endif
 }
 
+/* The lanes of the work-item from `column0` whose pixels lie in the image. */
+vmask lanes_in_image(uint width, uint column0)
+{
+    return RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
+}
+
 /* Adds a work-item's tally to the frame's counts (RC_RAY_KIND_* of raycaster_types.h). */
 void add_ray_counts(__global uint* counts, const ray_tally* tally)
 {
@@ -63,12 +69,11 @@ typedef struct {
     vmask leaving;
 } lane_ray;
 
-/* The roots of sphere `index` along each lane's ray that count, ascending, and whether
+/* The roots along each lane's ray that count for one sphere, ascending, and whether
  * there are any. The well-conditioned form of kernels/intersection.cl, with lane origins. */
 typedef struct {
     vreal near_t, far_t;
     vmask crosses;
-    lvec3 from_center; /* o - c, for the hit point relative to the centre */
 } lane_roots;
 
 /* Whether each lane's ray can meet sphere `index`: it leaves it, or its line passes within
@@ -108,7 +113,6 @@ lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_cros
     const lvec3 f = x->from_center;
     if (!RC_ANY(asking & (x->disc >= (real_t)0) & ~x->leaves)) {
         lane_roots r;
-        r.from_center = f;
         r.near_t = r.far_t = (real_t)2 * x->b;
         r.crosses = x->leaves;
         return r;
@@ -121,7 +125,6 @@ lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_cros
     const vreal t_a = q;
     const vreal t_b = select(c_term / q, (vreal)(0), q_zero);
     lane_roots r;
-    r.from_center = f;
     r.near_t = fmin(t_a, t_b);
     r.far_t = fmax(t_a, t_b);
     r.crosses = (x->disc >= (real_t)0) & ~q_zero;
@@ -134,8 +137,8 @@ lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_cros
 
 /* The closest hit with t > 0 of each lane's ray, in the lanes `asking`; of equal ones the
  * lower sphere index (the spheres go in ascending order and "nearer" is strict). */
-nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count,
-                        const lane_ray* ray, vmask asking)
+nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_ray* ray,
+                        vmask asking)
 {
     nearest_hit best = nearest_hit_none();
     for (int k = 0; k < count; ++k) {
@@ -148,13 +151,13 @@ nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count,
         const vmask nearer = asking & r.crosses & (t > (real_t)0) & (t < best.t);
         if (!RC_ANY(nearer))
             continue;
-        const lvec3 from_center = lvec3_madd(r.from_center, t, ray->dir);
+        const lvec3 from_center = lvec3_madd(x.from_center, t, ray->dir);
         const uvec3 c = sphere_vec3(spheres[k].center);
         const lvec3 point = {c.x + from_center.x, c.y + from_center.y, c.z + from_center.z};
         best.t = select(best.t, t, nearer);
-        best.normal = lvec3_select(best.normal,
-                                   lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
-                                   nearer);
+        best.normal = lvec3_select(
+            best.normal, lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
+            nearer);
         best.point = lvec3_select(best.point, point, nearer);
         best.sphere = select(best.sphere, (vmask)(k), nearer);
     }
@@ -183,8 +186,10 @@ vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_r
         if (!RC_ANY(asking & ~blocked & x.crosses))
             continue;
         const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~blocked);
-        const vreal scale = sqrt(lvec3_dot(r.from_center, r.from_center)) + (real_t)spheres[k].radius;
-        const vreal before_light = t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+        const vreal scale =
+            sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
+        const vreal before_light =
+            t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
         const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
         const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
         blocked |= asking & r.crosses & (near_between | far_between);
@@ -292,8 +297,8 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
                                    RC_SPHERE_SPACE const rc_sphere* spheres, int count,
                                    RC_LIGHT_SPACE const rc_light* lights,
                                    __global const RC_REAL* mirrors, const nearest_hit* eye_hit,
-                                   lvec3 dir, real_t first_ksm, real_t first_ksp,
-                                   vmask in_image, ray_tally* tally)
+                                   lvec3 dir, real_t first_ksm, real_t first_ksp, vmask in_image,
+                                   ray_tally* tally)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     const uvec3 zero = {0, 0, 0}, one = {1, 1, 1};
@@ -306,8 +311,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
             break;
         const vmask shaded_sphere = select((vmask)(-1), hit.sphere, alive);
         const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
-        const lvec3 direct =
-            shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive, tally);
+        const lvec3 direct = shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive, tally);
         colour = lvec3_add_where(colour, lvec3_mul(weight, direct), alive);
         if (depth == RC_MAX_DEPTH)
             break;
@@ -332,12 +336,12 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
  * and counts its rays where asked. */
 RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
                                       RC_SPHERE_SPACE const rc_sphere* spheres,
-                                      RC_LIGHT_SPACE const rc_light* lights,
-                                      const trace_inputs* in, const nearest_hit* hit,
-                                      lvec3 dir, real_t first_ksm, real_t first_ksp,
-                                      uint width, uint column0, __global uint* out)
+                                      RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
+                                      const nearest_hit* hit, lvec3 dir, real_t first_ksm,
+                                      real_t first_ksp, uint width, uint column0,
+                                      __global uint* out)
 {
-    const vmask in_image = RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
+    const vmask in_image = lanes_in_image(width, column0);
     ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
     store_pixels(trace_paths(cam, spheres, in->sphere_count, lights, in->mirrors, hit, dir,
                              first_ksm, first_ksp, in_image, &tally),
@@ -349,8 +353,7 @@ RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
 /* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each. */
 void count_eye_rays_only(__global uint* ray_counts, uint width, uint column0)
 {
-    const vmask in_image = RC_LANE_INDEX < (vmask)((RC_MASK)(width - column0));
-    atomic_add(&ray_counts[RC_RAY_KIND_EYE], lane_total(lanes_set(in_image)));
+    atomic_add(&ray_counts[RC_RAY_KIND_EYE], lane_total(lanes_set(lanes_in_image(width, column0))));
 }
 
 #endif

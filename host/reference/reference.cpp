@@ -107,11 +107,6 @@ struct ShadowRay {
     double t_max;
 };
 
-bool isZero(Rgb c)
-{
-    return c.x == 0 && c.y == 0 && c.z == 0;
-}
-
 // rho at the hit `hit` of `ray`: ambient, each light it sees, and the mirror's share.
 Rgb shadeHit(const Scene& scene, const ReferenceRay& ray, const RayHit& hit, int depth)
 {
@@ -139,7 +134,7 @@ Rgb shadeHit(const Scene& scene, const ReferenceRay& ray, const RayHit& hit, int
                 rho = rho + phongLight(s, n, v, normalize(q->position - p), q->color);
         }
     }
-    if (depth < scene.max_depth && !isZero(s.material.kr)) {
+    if (depth < scene.max_depth && isMirror(s.material)) {
         const Vec3 d = ray.direction;
         const ReferenceRay mirror{p, d - 2 * dot(d, n) * n, hit.sphere};
         rho = rho + s.material.kr * referenceRadiance(scene, mirror, depth + 1);

@@ -536,10 +536,11 @@ bool Renderer::groupFits(GroupShape shape, std::size_t most) const
 
 void Renderer::enqueueFrame(unsigned height)
 {
-    if (config_.traced && count_rays_) {                // each frame counts its own rays (a write:
-        static const cl_uint kZeros[RC_RAY_KINDS] = {}; // Oclgrind does not count a fill as
-        queue_.enqueueWriteBuffer(ray_counts_, CL_FALSE, 0, sizeof(kZeros),
-                                  kZeros); // initialising)
+    // Each counted frame counts its own rays. Zeroed by a write: Oclgrind does not take a
+    // fill as initialising the buffer.
+    if (config_.traced && count_rays_) {
+        static const cl_uint kZeros[RC_RAY_KINDS] = {};
+        queue_.enqueueWriteBuffer(ray_counts_, CL_FALSE, 0, sizeof(kZeros), kZeros);
     }
     const cl::Kernel& kernel = tiling_.tiled ? tile_kernel_ : frame_kernel_;
     const unsigned columns = row_pitch_ / config_.lanes;

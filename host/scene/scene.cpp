@@ -45,9 +45,7 @@ bool castsShadows(const Scene& scene)
 
 bool reflects(const Scene& scene)
 {
-    const auto mirror = [](const Sphere& s) {
-        return s.material.kr.x != 0 || s.material.kr.y != 0 || s.material.kr.z != 0;
-    };
+    const auto mirror = [](const Sphere& s) { return isMirror(s.material); };
     return scene.max_depth > 0 && std::any_of(scene.spheres.begin(), scene.spheres.end(), mirror);
 }
 

@@ -65,6 +65,12 @@ struct Scene {
     int max_depth = kDefaultMaxDepth; // the most mirror reflections a path takes, 0..16
 };
 
+// Whether the material reflects at all: some channel of its kr is not zero.
+inline bool isMirror(const Material& m)
+{
+    return m.kr.x != 0 || m.kr.y != 0 || m.kr.z != 0;
+}
+
 // Whether any light casts shadows.
 bool castsShadows(const Scene& scene);
 
