@@ -45,6 +45,7 @@ set(KERNEL_SOURCES
   ${CMAKE_SOURCE_DIR}/kernels/power.cl
   ${CMAKE_SOURCE_DIR}/kernels/shading.cl
   ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
+  ${CMAKE_SOURCE_DIR}/kernels/entry_parameters.cl
   ${CMAKE_SOURCE_DIR}/kernels/trace.cl
   ${CMAKE_SOURCE_DIR}/kernels/frame.cl
   ${CMAKE_SOURCE_DIR}/kernels/drag_terms.cl
@@ -83,7 +84,15 @@ add_library(raycaster_host STATIC
   host/render/highlight_floor.cpp
   host/render/launch_shape.cpp
   host/render/program_config.cpp
+  host/render/eye_ray_tiles.cpp
+  host/render/frame_kernels.cpp
+  host/render/frame_memory.cpp
+  host/render/launch_policy.cpp
+  host/render/ray_counter.cpp
   host/render/renderer.cpp
+  host/render/renderer_program.cpp
+  host/render/scene_buffers.cpp
+  host/render/tile_drag.cpp
   host/render/scene_layout.cpp
   host/render/tile_subset.cpp
   host/scene/scene.cpp

@@ -10,23 +10,7 @@
  * scene. The spheres on the extended path are listed in `extended_spheres` (none in a
  * build without it) and walked after the others. */
 
-__kernel void render_frame(__constant const rc_camera* cam,
-                           RC_SPHERE_SPACE const rc_sphere* spheres,
-                           RC_LIGHT_SPACE const rc_light* lights,
-                           __constant const rc_camera_lo* cam_lo,
-                           __global const rc_sphere_lo* spheres_lo,
-                           __global const rc_light_lo* lights_lo,
-                           __global const uint* extended_spheres, uint extended_count,
-                           uint sphere_count,
-                           real_t first_ksm, real_t first_ksp, uint width, uint height,
-                           uint row_pitch, __global uint* pixels
-#if RC_TRACE
-                           ,
-                           __global const RC_REAL* mirrors, /* kr per sphere (trace.cl) */
-                           __global uint* ray_counts, /* RC_RAY_KINDS, summed ... */
-                           uint count_rays            /* ... where this is not 0 */
-#endif
-)
+__kernel void render_frame(RC_ENTRY_PARAMETERS)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;
     const uint row = (uint)get_global_id(1);

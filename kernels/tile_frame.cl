@@ -93,24 +93,8 @@ tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* 
     return l;
 }
 
-__kernel void render_tiles(__constant const rc_camera* cam,
-                           RC_SPHERE_SPACE const rc_sphere* spheres,
-                           RC_LIGHT_SPACE const rc_light* lights,
-                           __constant const rc_camera_lo* cam_lo,
-                           __global const rc_sphere_lo* spheres_lo,
-                           __global const rc_light_lo* lights_lo, __global const uint* tile_offsets,
-                           __global const rc_tile_entry* tile_entries,
-                           __global const uint* extended_offsets,
-                           __global const rc_tile_entry* extended_entries, real_t first_ksm,
-                           real_t first_ksp, uint width, uint height, uint row_pitch,
-                           uint tile_columns, __global uint* pixels
-#if RC_TRACE
-                           ,
-                           uint sphere_count, /* the secondary rays test every sphere */
-                           __global const RC_REAL* mirrors, __global uint* ray_counts,
-                           uint count_rays /* as render_frame's */
-#endif
-)
+__kernel void render_tiles(RC_ENTRY_PARAMETERS)
+
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;
     const uint row = (uint)get_global_id(1);
@@ -131,20 +115,9 @@ __kernel void render_tiles(__constant const rc_camera* cam,
                    work_item_pixels(pixels, row_pitch, column0, row), 0, 0, trace);
 }
 
-__kernel void render_tile_subset(__constant const rc_camera* cam,
-                                 RC_SPHERE_SPACE const rc_sphere* spheres,
-                                 RC_LIGHT_SPACE const rc_light* lights,
-                                 __constant const rc_camera_lo* cam_lo,
-                                 __global const rc_sphere_lo* spheres_lo,
-                                 __global const rc_light_lo* lights_lo,
-                                 __global const uint* tile_offsets,
-                                 __global const rc_tile_entry* tile_entries,
-                                 __global const uint* extended_offsets,
-                                 __global const rc_tile_entry* extended_entries, real_t first_ksm,
-                                 real_t first_ksp, uint width, uint height, uint row_pitch,
-                                 uint tile_columns, __global uint* pixels,
-                                 __global const uint* tiles,
+__kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles,
                                  __global real_t* terms, __global int* spans, uint pass)
+
 {
     const uint tile = tiles[get_global_id(2)];
     const uint column0 =

@@ -1,0 +1,106 @@
+#include "host/render/scene_buffers.h"
+
+#include "host/errors.h"
+#include "host/opencl/read_only_buffer.h"
+#include "host/render/scene_layout.h"
+
+#include <algorithm>
+#include <string>
+
+namespace rc {
+
+SceneBuffers::SceneBuffers(const cl::Context& context, const cl::Device& device,
+                           const Scene& scene, const ProgramConfig& config, FrameKernels& kernels)
+    : context_(context), device_(device), scene_(scene), config_(config)
+{
+    if (config_.arithmetic == KernelArithmetic::Double)
+        upload<double>(kernels);
+    else
+        upload<float>(kernels);
+    uploadRemainders(kernels);
+    kernels.set(kArgSphereCount, cl_uint(scene_.spheres.size()));
+}
+
+template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
+{
+    DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
+    const std::size_t sphere_bytes = sizeof(laid_out.spheres[0]) * laid_out.spheres.size();
+    if (sphere_bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
+        throw RuntimeFailure("the scene's " + std::to_string(laid_out.spheres.size()) +
+                             " spheres need " + std::to_string(sphere_bytes >> 20) +
+                             " MiB, more than this device allocates at once");
+    camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(laid_out.camera),
+                         &laid_out.camera);
+    spheres_ = readOnlyBuffer(context_, laid_out.spheres);
+    lights_ = readOnlyBuffer(context_, laid_out.lights);
+    // a program that does not trace never reads it
+    mirrors_ = readOnlyBuffer(context_, laid_out.mirrors);
+    kernels.set(kArgCamera, camera_);
+    kernels.set(kArgSpheres, spheres_);
+    kernels.set(kArgLights, lights_);
+    kernels.set(kArgMirrors, mirrors_);
+}
+
+// The extended path's inputs, no sphere marked yet: the marks follow per camera and size
+// (markExtended).
+void SceneBuffers::uploadRemainders(FrameKernels& kernels)
+{
+    const SceneRemainders lo = layOutRemainders(scene_, {});
+    camera_lo_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(lo.camera),
+                            const_cast<rc_camera_lo*>(&lo.camera));
+    spheres_lo_ = readOnlyBuffer(context_, lo.spheres);
+    lights_lo_ = readOnlyBuffer(context_, lo.lights);
+    kernels.set(kArgCameraLo, camera_lo_);
+    kernels.set(kArgSpheresLo, spheres_lo_);
+    kernels.set(kArgLightsLo, lights_lo_);
+    setExtendedList({}, kernels);
+}
+
+// The all-spheres kernel's list of the spheres on the extended path.
+void SceneBuffers::setExtendedList(const std::vector<std::uint32_t>& spheres,
+                                   FrameKernels& kernels)
+{
+    extended_spheres_ = readOnlyBuffer(context_, spheres);
+    kernels.set(kArgExtendedSpheres, extended_spheres_);
+    kernels.set(kArgExtendedCount, cl_uint(spheres.size()));
+}
+
+void SceneBuffers::markExtended(const cl::CommandQueue& queue, int width, int height,
+                                ExtendedSpheres which, FirstSphereExponent first,
+                                FrameKernels& kernels)
+{
+    if (config_.extended == ExtendedPath::None)
+        return;
+    extended_marks_ = which == ExtendedSpheres::Every
+                          ? std::vector<bool>(scene_.spheres.size(), true)
+                          : spheresBeyondFloat(scene_, width, height, first);
+    const SceneRemainders lo = layOutRemainders(scene_, extended_marks_);
+    queue.enqueueWriteBuffer(spheres_lo_, CL_TRUE, 0, sizeof(rc_sphere_lo) * lo.spheres.size(),
+                             lo.spheres.data());
+    std::vector<std::uint32_t> marked;
+    for (std::size_t k = 0; k < extended_marks_.size(); ++k)
+        if (extended_marks_[k])
+            marked.push_back(std::uint32_t(k));
+    setExtendedList(marked, kernels);
+}
+
+std::size_t SceneBuffers::extendedCount() const
+{
+    return std::size_t(std::count(extended_marks_.begin(), extended_marks_.end(), true));
+}
+
+void SceneBuffers::setCamera(const cl::CommandQueue& queue, const Camera& camera)
+{
+    scene_.camera = camera;
+    auto write = [&](const auto& block) {
+        queue.enqueueWriteBuffer(camera_, CL_TRUE, 0, sizeof(block), &block);
+    };
+    if (config_.arithmetic == KernelArithmetic::Double)
+        write(layOutCamera<double>(scene_));
+    else
+        write(layOutCamera<float>(scene_));
+    const rc_camera_lo lo = layOutCameraRemainders(scene_);
+    queue.enqueueWriteBuffer(camera_lo_, CL_TRUE, 0, sizeof(lo), &lo);
+}
+
+} // namespace rc

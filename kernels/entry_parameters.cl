@@ -1,0 +1,23 @@
+/* The parameters every entry kernel takes first, in this order, so that the host sets
+ * each one once for all of them (host/render/frame_kernels.h names them). A kernel
+ * ignores what it does not use: render_frame the tile lists, the tiled kernels the
+ * extended spheres' index list, a build without RC_TRACE the last three.
+ *   cam .. lights_lo: the scene (kernels/scene_memory.cl) and the extended path's
+ *     remainders of it (kernels/extended_real.cl);
+ *   sphere_count: the spheres every-sphere loops test (scene_sphere_count);
+ *   extended_spheres, extended_count: the spheres on the extended path, for render_frame;
+ *   tile_offsets .. tile_columns: the tile lists (kernels/tile_frame.cl);
+ *   first_ksm, first_ksp: sphere 1's material, the one a drag edits;
+ *   width, height, row_pitch, pixels: the frame (kernels/pixels.cl);
+ *   mirrors, ray_counts, count_rays: each sphere's kr, and where a traced frame counts its
+ *     rays where count_rays is not 0 (kernels/trace.cl). */
+#define RC_ENTRY_PARAMETERS                                                                  \
+    __constant const rc_camera *cam, RC_SPHERE_SPACE const rc_sphere *spheres,               \
+        RC_LIGHT_SPACE const rc_light *lights, __constant const rc_camera_lo *cam_lo,        \
+        __global const rc_sphere_lo *spheres_lo, __global const rc_light_lo *lights_lo,      \
+        uint sphere_count, __global const uint *extended_spheres, uint extended_count,       \
+        __global const uint *tile_offsets, __global const rc_tile_entry *tile_entries,       \
+        __global const uint *extended_offsets, __global const rc_tile_entry *extended_entries, \
+        uint tile_columns, real_t first_ksm, real_t first_ksp, uint width, uint height,      \
+        uint row_pitch, __global uint *pixels, __global const RC_REAL *mirrors,              \
+        __global uint *ray_counts, uint count_rays
