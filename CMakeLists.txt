@@ -33,27 +33,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 # ---- kernels, embedded into the library -------------------------------------------
-set(KERNEL_SOURCES
-  ${CMAKE_SOURCE_DIR}/kernels/raycaster_types.h
-  ${CMAKE_SOURCE_DIR}/kernels/avx512.cl
-  ${CMAKE_SOURCE_DIR}/kernels/lanes.cl
-  ${CMAKE_SOURCE_DIR}/kernels/extended_real.cl
-  ${CMAKE_SOURCE_DIR}/kernels/scene_memory.cl
-  ${CMAKE_SOURCE_DIR}/kernels/camera.cl
-  ${CMAKE_SOURCE_DIR}/kernels/intersection.cl
-  ${CMAKE_SOURCE_DIR}/kernels/extended_intersection.cl
-  ${CMAKE_SOURCE_DIR}/kernels/power.cl
-  ${CMAKE_SOURCE_DIR}/kernels/shading.cl
-  ${CMAKE_SOURCE_DIR}/kernels/pixels.cl
-  ${CMAKE_SOURCE_DIR}/kernels/entry_parameters.cl
-  ${CMAKE_SOURCE_DIR}/kernels/trace.cl
-  ${CMAKE_SOURCE_DIR}/kernels/frame.cl
-  ${CMAKE_SOURCE_DIR}/kernels/drag_terms.cl
-  ${CMAKE_SOURCE_DIR}/kernels/tile_frame.cl)
+# Each kernel file includes what it uses (cmake/embed_kernels.cmake resolves the includes);
+# the program is what the two entry files need.
+file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl
+     ${CMAKE_SOURCE_DIR}/kernels/*.h)
+set(KERNEL_ENTRIES frame.cl tile_frame.cl)
 set(KERNEL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
 add_custom_command(
   OUTPUT ${KERNEL_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${KERNEL_SOURCES}" -DOUTPUT=${KERNEL_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} "-DENTRIES=${KERNEL_ENTRIES}" -DKERNEL_DIR=${CMAKE_SOURCE_DIR}/kernels
+          -DOUTPUT=${KERNEL_EMBEDDED}
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
   DEPENDS ${KERNEL_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
   COMMENT "Embedding the OpenCL kernels"

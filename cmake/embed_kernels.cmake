@@ -1,10 +1,48 @@
-# Writes OUTPUT, a C++ file defining rc::kernelSource() as the concatenation of SOURCES
-# (a ;-list, in order). Run with cmake -P at build time, so editing a .cl file rebuilds.
+# Writes OUTPUT, a C++ file defining rc::kernelSource(): the kernel files ENTRIES (a
+# ;-list, in KERNEL_DIR) with every `#include "name"` replaced by that file's text, each
+# file once, where it is first included. So each file names what it uses and the order
+# follows from that. With EACH_DIR instead of OUTPUT, writes each .cl file of KERNEL_DIR so
+# resolved on its own into EACH_DIR (the test that every file includes what it uses).
+# Run with cmake -P at build time, so editing a kernel file rebuilds.
+cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
+
+# The text of KERNEL_DIR/name with its includes resolved, into `out`; the empty string where
+# name was already inlined (the global property RC_INLINED lists those).
+function(rc_resolve name out)
+  get_property(done GLOBAL PROPERTY RC_INLINED)
+  if(name IN_LIST done)
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  set_property(GLOBAL APPEND PROPERTY RC_INLINED "${name}")
+  if(NOT EXISTS "${KERNEL_DIR}/${name}")
+    message(FATAL_ERROR "kernels: ${name}, included from a kernel file, does not exist")
+  endif()
+  file(READ "${KERNEL_DIR}/${name}" text)
+  string(REGEX MATCHALL "#include \"[a-z0-9_]+\\.(cl|h)\"" includes "${text}")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "#include \"([^\"]+)\"" "\\1" included "${line}")
+    rc_resolve("${included}" inlined)
+    string(REPLACE "${line}" "${inlined}" text "${text}")
+  endforeach()
+  set(${out} "// ---- ${name}\n${text}\n" PARENT_SCOPE)
+endfunction()
+
+if(EACH_DIR)
+  file(GLOB kernel_files RELATIVE "${KERNEL_DIR}" "${KERNEL_DIR}/*.cl")
+  file(MAKE_DIRECTORY "${EACH_DIR}")
+  foreach(name IN LISTS kernel_files)
+    set_property(GLOBAL PROPERTY RC_INLINED "")
+    rc_resolve("${name}" body)
+    file(WRITE "${EACH_DIR}/${name}" "${body}")
+  endforeach()
+  return()
+endif()
+
 set(body "")
-foreach(src IN LISTS SOURCES)
-  file(READ "${src}" text)
-  get_filename_component(name "${src}" NAME)
-  string(APPEND body "// ---- ${name}\n${text}\n")
+foreach(entry IN LISTS ENTRIES)
+  rc_resolve("${entry}" text)
+  string(APPEND body "${text}")
 endforeach()
 string(FIND "${body}" ")rc_kernel_source\"" clash)
 if(NOT clash EQUAL -1)

@@ -16,6 +16,8 @@
  * by hand, an integer estimate and two more Newton steps, a best-line estimate and two
  * more Newton steps. Together about 0.83x the AS4 frame at 4K (docs/performance.md). */
 
+#include "raycaster_types.h"
+
 #if !defined(RC_AVX512) && !RC_USE_DOUBLE && RC_LANES == 16 && defined(__AVX512F__) &&        \
     defined(__has_builtin)
 #if __has_builtin(__builtin_ia32_getexpps512_mask) &&                                         \

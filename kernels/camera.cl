@@ -3,6 +3,9 @@
  * direction P - e. A work-item's lanes share a row, so v and everything that depends
  * only on v is computed once per work-item. */
 
+#include "scene_memory.cl"
+#include "extended_real.cl"
+
 /* Unit direction of the ray from the eye through pixel columns `column` (one per lane)
  * of pixel row `row` (0 = bottom) of a width x height image. */
 lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint row, uint width,

@@ -20,6 +20,9 @@
  * otherwise is never negative). `spans` holds two ints per work-item (record_first_span),
  * written by RC_PASS_RECORD. */
 
+#include "shading.cl"
+#include "pixels.cl"
+
 #define RC_TERM_COUNT RC_DRAG_TERM_COUNT(RC_LIGHT_COUNT)
 #define RC_KEEPS_LAMBERTS RC_DRAG_KEEPS_LAMBERTS(RC_LIGHT_COUNT)
 #if RC_KEEPS_LAMBERTS

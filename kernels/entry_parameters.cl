@@ -11,6 +11,8 @@
  *   width, height, row_pitch, pixels: the frame (kernels/pixels.cl);
  *   mirrors, ray_counts, count_rays: each sphere's kr, and where a traced frame counts its
  *     rays where count_rays is not 0 (kernels/trace.cl). */
+
+#include "scene_memory.cl"
 #define RC_ENTRY_PARAMETERS                                                                  \
     __constant const rc_camera *cam, RC_SPHERE_SPACE const rc_sphere *spheres,               \
         RC_LIGHT_SPACE const rc_light *lights, __constant const rc_camera_lo *cam_lo,        \

@@ -10,6 +10,9 @@
  * The result is rounded to float from there on: normals, t for the nearest-hit test
  * and shading are well-conditioned once those inputs are right. */
 
+#include "intersection.cl"
+#include "extended_real.cl"
+
 #if RC_EXTENDED
 
 /* Whether some lane's ray may cross sphere `s`: float's test, with room for float's error,

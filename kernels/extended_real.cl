@@ -13,6 +13,8 @@
  * never built with -cl-fast-relaxed-math, and no sum below that recovers a rounding error
  * holds a product, so contraction into fma (FP_CONTRACT, on by default) cannot touch
  * them; where it fuses a product and a sum here, the result is only more accurate. */
+
+#include "lanes.cl"
 #if RC_EXTENDED && (RC_USE_DOUBLE || RC_FAST)
 #error "RC_EXTENDED is for the precise float kernels"
 #endif

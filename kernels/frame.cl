@@ -10,6 +10,10 @@
  * scene. The spheres on the extended path are listed in `extended_spheres` (none in a
  * build without it) and walked after the others. */
 
+#include "entry_parameters.cl"
+#include "extended_intersection.cl"
+#include "trace.cl"
+
 __kernel void render_frame(RC_ENTRY_PARAMETERS)
 {
     const uint column0 = (uint)get_global_id(0) * RC_LANES;

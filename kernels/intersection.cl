@@ -8,6 +8,8 @@
  * and the hit point is kept relative to the centre, l -/+ sqrt(disc) d, so the normal
  * does not inherit the rounding error of a large t. */
 
+#include "camera.cl"
+
 /* What the nearest hit so far looks like, one value per lane. */
 typedef struct {
     vreal t;      /* ray parameter of the hit; RC_NO_HIT where none */

@@ -8,6 +8,8 @@
  * so every compiler keeps the written order of operations); RC_MASK_REDUCTIONS 0|1
  * (lanes_any below).
  */
+
+#include "avx512.cl"
 /* Workaround (clang 15, PoCL 3.1, on a CPU without AVX-512): every function taking or
  * returning a 16-lane vector drew "AVX vector argument ... without 'avx512f' enabled
  * changes the ABI" (-Wpsabi), 110 of them on a cold build's stderr. The ABI is the

@@ -1,5 +1,7 @@
 /* Writing a work-item's pixels: RGBA8, each channel clamp(rho, 0, 1) rounded to 8 bits. */
 
+#include "shading.cl"
+
 /* One channel's level before the conversion truncates it to its byte: clamped to [0, 1],
  * scaled to 8 bits, plus a half so that truncating rounds. One definition for a lane's
  * vector and for a scalar, so that a uniform colour packed as a scalar (store_background)

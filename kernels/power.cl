@@ -18,6 +18,8 @@
  * Fast mode uses them too (PoCL's native_exp2/native_log2 are no faster than the
  * built-ins); fp64 mode uses the built-ins. */
 
+#include "lanes.cl"
+
 #if !RC_USE_DOUBLE
 
 #define RC_INV_LN2_TIMES_2 2.8853900817779268f /* 2 / ln 2 */

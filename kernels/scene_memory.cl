@@ -2,6 +2,9 @@
  * memory holds them (the host checks CL_DEVICE_MAX_CONSTANT_BUFFER_SIZE and passes
  * RC_SPHERES_CONSTANT / RC_LIGHTS_CONSTANT); otherwise __global, so any sphere count the
  * host can hold runs on any device. The camera block is small and always __constant. */
+
+#include "raycaster_types.h"
+#include "lanes.cl"
 #if RC_SPHERES_CONSTANT
 #define RC_SPHERE_SPACE __constant
 #else

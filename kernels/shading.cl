@@ -5,6 +5,9 @@
  * formula). Since r.v = 2 (l.n)(n.v) - l.v, r itself is never formed.
  * Summing the lights first, rho = C (ka A + kd sum I max(l.n,0)) + ks S sum I spec. */
 
+#include "intersection.cl"
+#include "power.cl"
+
 #define RC_LIGHT_COUNT (RC_DIRECTIONAL_COUNT + RC_POINT_COUNT)
 
 /* The material of the sphere each lane hit; lanes that missed keep zeros. */

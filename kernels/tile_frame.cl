@@ -12,6 +12,11 @@
  *     1, for a drag (kernels/drag_terms.cl has its passes); global size (RC_TILE_WIDTH /
  *     RC_LANES, RC_TILE_HEIGHT, tile count); the rest of the frame is left as it is. */
 
+#include "entry_parameters.cl"
+#include "extended_intersection.cl"
+#include "trace.cl"
+#include "drag_terms.cl"
+
 /* A tile's list, in the two parts. */
 typedef struct {
     __global const uint* offsets;

@@ -10,6 +10,9 @@
  * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres:
  * no offset, no acne, no self-reflection, at any scale. */
 
+#include "shading.cl"
+#include "pixels.cl"
+
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, and where
  * the rays are counted, if asked. Declared in every build, so that the tiled kernels'

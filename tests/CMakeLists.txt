@@ -129,6 +129,10 @@ if(RAYCASTER_OPENCL_CLANG AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
            COMMAND bash ${CMAKE_SOURCE_DIR}/ci/avx512_compile_check.sh ${RAYCASTER_OPENCL_CLANG}
                    ${KERNEL_EMBEDDED})
   set_tests_properties(avx512_path_compiles PROPERTIES TIMEOUT 300)
+  # each kernel file compiles from its own includes: ci/check_kernel_includes.sh
+  add_test(NAME kernel_files_include_what_they_use
+           COMMAND bash ${CMAKE_SOURCE_DIR}/ci/check_kernel_includes.sh ${CMAKE_SOURCE_DIR}
+                   ${RAYCASTER_OPENCL_CLANG})
 endif()
 # The kernels' tests again on PoCL with other code generation for this CPU, as
 # "pocl_<generation>.<suite>.<test>" (cmake/pocl_code_generation.cmake). Not the cache

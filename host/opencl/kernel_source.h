@@ -6,7 +6,8 @@
 
 namespace rc {
 
-// kernels/raycaster_types.h followed by the .cl files in dependency order.
+// kernels/frame.cl and kernels/tile_frame.cl with their includes resolved, each kernel
+// file once, where it is first included (cmake/embed_kernels.cmake).
 const std::string& kernelSource();
 
 } // namespace rc
