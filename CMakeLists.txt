@@ -82,6 +82,7 @@ add_library(raycaster_host STATIC
   host/render/renderer_program.cpp
   host/render/scene_buffers.cpp
   host/render/tile_drag.cpp
+  host/render/traced_drag.cpp
   host/render/scene_layout.cpp
   host/render/tile_subset.cpp
   host/scene/scene.cpp

@@ -130,21 +130,21 @@ for lanes in 1 2 4 8 16; do
             --scene "$root/$TRACED_SCENE" --width "${TRACED_SIZE%x*}" --height "${TRACED_SIZE#*x}"
     done
 done
-# A drag's frames (render_tile_subset's record and re-shade passes), which the headless
-# runs above never reach: the test's own lines go to stdout, so anything on stderr is
+# A drag's frames (render_tile_subset's record and re-shade passes, and a traced program's,
+# kernels/traced_drag.cl), which the headless runs above never reach: the test's own lines go to stdout, so anything on stderr is
 # Oclgrind's.
 cases=$((cases + 1))
 drag_log="$work/drag.log"
 drag_status=0
 "$OCLGRIND" "${CHECKS[@]}" --build-options "$BUILD_OPTIONS" "$drag_test" \
-    --gtest_filter=IncrementalFrames.TinyDragsUnderTheSimulator >"$work/drag.out" 2>"$drag_log" ||
+    --gtest_filter=IncrementalFrames.*UnderTheSimulator >"$work/drag.out" 2>"$drag_log" ||
     drag_status=$?
 if ((drag_status != 0)) || [[ -s $drag_log ]] || ! grep -q '^\[       OK \]' "$work/drag.out"; then
     failed+=("drag passes")
     echo "oclgrind: FAIL: drag passes (exit status $drag_status): oclgrind ${CHECKS[*]} $drag_test" >&2
     head -n 40 "$drag_log" "$work/drag.out" | sed 's/^/    /' >&2
 else
-    echo "ok drag passes, lanes 1 to 8"
+    echo "ok drag passes, lanes 1 to 8, and traced at lanes 1 and 4"
 fi
 
 if ((${#failed[@]})); then

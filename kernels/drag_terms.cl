@@ -106,15 +106,6 @@ void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
 #endif
 }
 
-/* Sphere 1's material in every lane, the values gather_material gives its lanes. */
-lane_material first_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, real_t first_ksm,
-                                    real_t first_ksp)
-{
-    lane_material m = no_material();
-    take_material(&m, &spheres[0], 0, first_ksm, first_ksp, (vmask)(-1));
-    return m;
-}
-
 /* The pixels where sphere 1 is nearest, from the recorded terms; the others untouched. */
 void reshade_first_sphere(__constant const rc_camera* cam,
                           RC_SPHERE_SPACE const rc_sphere* spheres,

@@ -10,7 +10,8 @@
  *   first_ksm, first_ksp: sphere 1's material, the one a drag edits;
  *   width, height, row_pitch, pixels: the frame (kernels/pixels.cl);
  *   mirrors, ray_counts, count_rays: each sphere's kr, and where a traced frame counts its
- *     rays where count_rays is not 0 (kernels/trace.cl). */
+ *     rays where count_rays is not 0 (kernels/trace.cl);
+ *   drag_slot_of_item .. drag_pass: a traced drag's memory and pass (kernels/traced_drag.cl). */
 
 #include "scene_memory.cl"
 #define RC_ENTRY_PARAMETERS                                                                  \
@@ -22,4 +23,6 @@
         __global const uint *extended_offsets, __global const rc_tile_entry *extended_entries, \
         uint tile_columns, real_t first_ksm, real_t first_ksp, uint width, uint height,      \
         uint row_pitch, __global uint *pixels, __global const RC_REAL *mirrors,              \
-        __global uint *ray_counts, uint count_rays
+        __global uint *ray_counts, uint count_rays, __global int *drag_slot_of_item,          \
+        __global real_t *drag_slots, uint drag_capacity, __global uint *drag_next_slot,      \
+        __global int *drag_rect, uint drag_pass

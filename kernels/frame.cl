@@ -21,6 +21,14 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
     if (row >= height || column0 >= width)
         return;
     const int count = scene_sphere_count(sphere_count);
+    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
+#if RC_TRACE
+    const trace_inputs traced = RC_TRACE_INPUTS_OF_ENTRY;
+    if (drag_pass == RC_PASS_RESHADE &&
+        reshade_work_item(cam, spheres, lights, &traced.drag, first_ksm, first_ksp,
+                          drag_item_of(column0, row, row_pitch), out))
+        return;
+#endif
 
     primary_ray ray = primary_ray_through(cam, column0, row, width, height);
 
@@ -37,11 +45,10 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
                                  &ray, &hit);
 
 #if RC_TRACE
-    const trace_inputs traced = {count, mirrors, ray_counts, count_rays};
     trace_work_item(cam, spheres, lights, &traced, &hit, ray.dir, first_ksm, first_ksp, width,
-                    column0, work_item_pixels(pixels, row_pitch, column0, row));
+                    row_pitch, column0, row, out);
 #else
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
-                 work_item_pixels(pixels, row_pitch, column0, row));
+                 out);
 #endif
 }

@@ -154,6 +154,12 @@ lvec3 lvec3_select(lvec3 keep, lvec3 take, vmask where)
     return r;
 }
 
+/* 1 in each lane of `m` that is set, whether masks are -1 (vectors) or 1 (scalars). */
+vmask lanes_set(vmask m)
+{
+    return select((vmask)(0), (vmask)(1), m);
+}
+
 lvec3 lvec3_uniform(uvec3 a)
 {
     lvec3 r = {(vreal)(a.x), (vreal)(a.y), (vreal)(a.z)};

@@ -101,7 +101,8 @@ typedef struct rc_tile_entry {
 #define RC_TILE_KERNEL_NAME "render_tiles"
 #define RC_TILE_SUBSET_KERNEL_NAME "render_tile_subset"
 
-/* render_tile_subset's passes (kernels/tile_frame.cl, kernels/drag_terms.cl) */
+/* The passes of a drag's frames: render_tile_subset's (kernels/tile_frame.cl,
+ * kernels/drag_terms.cl), and a traced program's frame kernels' (kernels/traced_drag.cl) */
 #define RC_PASS_RENDER 0u
 #define RC_PASS_RECORD 1u
 #define RC_PASS_RESHADE 2u
@@ -111,5 +112,20 @@ typedef struct rc_tile_entry {
  * each light's highlight log (the fewer of the two). */
 #define RC_DRAG_KEEPS_LAMBERTS(lights) ((lights) >= 1 && (lights) <= 2)
 #define RC_DRAG_TERM_COUNT(lights) (RC_DRAG_KEEPS_LAMBERTS(lights) ? 2 * (lights) : 3 + (lights))
+
+/* The sphere a drag edits (its ksm and ksp are the first_ksm, first_ksp arguments). */
+#define RC_EDITED_SPHERE 0
+
+/* What a traced program's drag keeps of a work-item whose paths meet the edited sphere
+ * (kernels/traced_drag.cl), in lanes-wide rows of reals: the rest of its colour (3), then
+ * for each of at most RC_TRACED_DRAG_HITS hits on the edited sphere along a path, the
+ * path's weight there (3) and each light's max(l.n, 0) and highlight log (2 per light). */
+#define RC_TRACED_DRAG_HITS 1
+#define RC_TRACED_DRAG_ROWS(lights) (3 + RC_TRACED_DRAG_HITS * (3 + 2 * (lights)))
+/* A work-item's entry in the slot index, where it keeps no slot: */
+#define RC_DRAG_NO_EDITED_HIT (-1) /* no path of it meets the edited sphere */
+#define RC_DRAG_RETRACE (-2)       /* more hits than a slot keeps, or no slot was left */
+/* The rectangle of the work-items that meet it: x0, y0, x1, y1 (pixels/rows). */
+#define RC_DRAG_RECT_ENTRIES 4
 
 #endif

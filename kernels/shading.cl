@@ -58,6 +58,15 @@ lane_material gather_material(RC_SPHERE_SPACE const rc_sphere* spheres, vmask sp
     return m;
 }
 
+/* Sphere 1's material in every lane, the values gather_material gives its lanes. */
+lane_material first_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, real_t first_ksm,
+                                    real_t first_ksp)
+{
+    lane_material m = no_material();
+    take_material(&m, &spheres[0], 0, first_ksm, first_ksp, (vmask)(-1));
+    return m;
+}
+
 /* Light arriving at a lane, summed over lights, split into what the diffuse and what
  * the specular term will scale. */
 typedef struct {

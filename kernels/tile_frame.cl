@@ -32,8 +32,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
                     RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
                     __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
                     const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
-                    uint height, uint tile, uint column0, uint row, __global uint* out,
-                    __global real_t* terms, __global int* spans,
+                    uint height, uint row_pitch, uint tile, uint column0, uint row,
+                    __global uint* out, __global real_t* terms, __global int* spans,
                     const trace_inputs* traced)
 {
     const uint begin = lists->offsets[tile];
@@ -49,8 +49,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
         /* nothing can be seen here: the background, and nothing else */
         store_background(cam, out);
 #if RC_TRACE
-        if (traced && traced->count_rays)
-            count_eye_rays_only(traced->ray_counts, width, column0);
+        if (traced)
+            trace_background_item(traced, width, row_pitch, column0, row);
 #endif
         if (terms)
             record_no_first_sphere(terms, spans);
@@ -79,8 +79,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 
 #if RC_TRACE
     if (traced) {
-        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir,
-                        first_ksm, first_ksp, width, column0, out);
+        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir, first_ksm, first_ksp, width,
+                        row_pitch, column0, row, out);
         return;
     }
 #endif
@@ -106,18 +106,21 @@ __kernel void render_tiles(RC_ENTRY_PARAMETERS)
     if (row >= height || column0 >= width)
         return;
     const uint tile = (row / RC_TILE_HEIGHT) * tile_columns + column0 / RC_TILE_WIDTH;
-    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
-                                      extended_entries);
+    __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
 #if RC_TRACE
-    const trace_inputs traced = {scene_sphere_count(sphere_count), mirrors, ray_counts,
-                                 count_rays};
+    const trace_inputs traced = RC_TRACE_INPUTS_OF_ENTRY;
+    if (drag_pass == RC_PASS_RESHADE &&
+        reshade_work_item(cam, spheres, lights, &traced.drag, first_ksm, first_ksp,
+                          drag_item_of(column0, row, row_pitch), out))
+        return;
     const trace_inputs* trace = &traced;
 #else
     const trace_inputs* trace = 0;
 #endif
+    const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
+                                      extended_entries);
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
-                   first_ksp, width, height, tile, column0, row,
-                   work_item_pixels(pixels, row_pitch, column0, row), 0, 0, trace);
+                   first_ksp, width, height, row_pitch, tile, column0, row, out, 0, 0, trace);
 }
 
 __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles,
@@ -142,6 +145,6 @@ __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles
     /* a traced scene's drag renders whole frames (render_tiles): a drag's tiles hold only
      * where sphere 1 is seen directly, not its reflections */
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
-                   first_ksp, width, height, tile, column0, row, out, record ? terms : 0,
-                   record ? spans : 0, 0);
+                   first_ksp, width, height, row_pitch, tile, column0, row, out,
+                   record ? terms : 0, record ? spans : 0, 0);
 }

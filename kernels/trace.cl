@@ -10,8 +10,8 @@
  * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres:
  * no offset, no acne, no self-reflection, at any scale. */
 
-#include "shading.cl"
 #include "pixels.cl"
+#include "traced_drag.cl"
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, and where
@@ -22,7 +22,15 @@ typedef struct {
     __global const RC_REAL* mirrors;
     __global uint* ray_counts;
     uint count_rays;
+    drag_memory drag;
 } trace_inputs;
+
+/* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
+#define RC_TRACE_INPUTS_OF_ENTRY                                                            \
+    {                                                                                       \
+        scene_sphere_count(sphere_count), mirrors, ray_counts, count_rays,                  \
+        {drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass} \
+    }
 
 #if RC_TRACE
 
@@ -30,12 +38,6 @@ typedef struct {
 typedef struct {
     vmask eye, shadow, reflected;
 } ray_tally;
-
-/* 1 in each lane of `m` that is set, whether masks are -1 (vectors) or 1 (scalars). */
-vmask lanes_set(vmask m)
-{
-    return select((vmask)(0), (vmask)(1), m);
-}
 
 uint lane_total(vmask counts)
 {
@@ -227,10 +229,13 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
 }
 
 /* shade() of kernels/shading.cl, with each shadowing light's rays: a light that some
- * sphere hides from a lane adds nothing there. */
+ * sphere hides from a lane adds nothing there. The lanes `every_light` cast a shadow ray
+ * to every shadowing light, whether or not it lights them, and where `seen` is not null
+ * what they see of each light is kept there (kernels/traced_drag.cl). */
 lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                    int count, RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit,
-                   const lane_material* m, lvec3 dir, vmask shading, ray_tally* tally)
+                   const lane_material* m, lvec3 dir, vmask shading, vmask every_light,
+                   ray_tally* tally, kept_lights* seen)
 {
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
@@ -239,14 +244,19 @@ lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sph
         light_geometry g = light_geometry_of(path.l, &s);
         vreal spec = specular_power(g.r_dot_v, m->ksp);
         /* only where the light adds something: a ray per lane that it lights */
-        const vmask lit = shading & ((g.lambert > (real_t)0) | (spec > (real_t)0));
+        const vmask lit = shading & (every_light | (g.lambert > (real_t)0) | (spec > (real_t)0));
+        vmask hidden = (vmask)(0);
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere};
-            const vmask hidden = occluded(spheres, count, &shadow, path.distance, lit);
+            hidden = occluded(spheres, count, &shadow, path.distance, lit);
             tally->shadow += lanes_set(lit);
-            g.lambert = select(g.lambert, (vreal)(0), hidden);
-            spec = select(spec, (vreal)(0), hidden);
         }
+        if (seen) {
+            seen->lambert[k] = select(g.lambert, (vreal)(RC_HIDDEN_LAMBERT), hidden);
+            seen->highlight[k] = highlight_log2(g.r_dot_v);
+        }
+        g.lambert = select(g.lambert, (vreal)(0), hidden);
+        spec = select(spec, (vreal)(0), hidden);
         const uvec3 intensity = light_vec3(lights[k].color);
         add_diffuse(&sums, g.lambert, intensity);
         add_specular(&sums, spec, intensity);
@@ -272,19 +282,6 @@ lvec3 gather_mirror(__global const RC_REAL* mirrors, vmask sphere)
     return kr;
 }
 
-lvec3 lvec3_mul(lvec3 a, lvec3 b)
-{
-    lvec3 r = {a.x * b.x, a.y * b.y, a.z * b.z};
-    return r;
-}
-
-lvec3 lvec3_add_where(lvec3 a, lvec3 b, vmask where)
-{
-    lvec3 r = {select(a.x, a.x + b.x, where), select(a.y, a.y + b.y, where),
-               select(a.z, a.z + b.z, where)};
-    return r;
-}
-
 /* The mirror direction of unit `dir` about unit `n`, renormalised: d - 2 (d.n) n. */
 lvec3 reflected(lvec3 dir, lvec3 n)
 {
@@ -293,29 +290,39 @@ lvec3 reflected(lvec3 dir, lvec3 n)
     return lvec3_normalize(r);
 }
 
-/* The linear colour of each lane's path: its eye ray's hit `eye_hit` (along unit `dir`)
- * shaded with shadows, plus kr times what its reflection shows, to RC_MAX_DEPTH. Only
- * the lanes `in_image` trace. */
+/* The linear colour of each lane's path, in two sums: `edited`, what its hits on the
+ * edited sphere add, and the rest, returned. A path starts at its eye ray's hit `eye_hit`
+ * (along unit `dir`), shaded with shadows, and adds kr times what its reflection shows, to
+ * RC_MAX_DEPTH. Only the lanes `in_image` trace. Where `kept` is not null, the edited
+ * sphere's hits are kept there (kernels/traced_drag.cl). */
 RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
                                    RC_SPHERE_SPACE const rc_sphere* spheres, int count,
                                    RC_LIGHT_SPACE const rc_light* lights,
                                    __global const RC_REAL* mirrors, const nearest_hit* eye_hit,
                                    lvec3 dir, real_t first_ksm, real_t first_ksp, vmask in_image,
-                                   ray_tally* tally)
+                                   ray_tally* tally, lvec3* edited, kept_hits* kept)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
-    const uvec3 zero = {0, 0, 0}, one = {1, 1, 1};
     nearest_hit hit = *eye_hit;
     vmask alive = (hit.sphere >= (vmask)(0)) & in_image; /* lanes past the edge cast nothing */
-    lvec3 colour = lvec3_select(lvec3_uniform(zero), background, hit.sphere < (vmask)(0));
-    lvec3 weight = lvec3_uniform(one);
+    lvec3 rest = lvec3_select(lvec3_filled((real_t)0), background, hit.sphere < (vmask)(0));
+    *edited = lvec3_filled((real_t)0);
+    lvec3 weight = lvec3_filled((real_t)1);
     for (int depth = 0;; ++depth) {
         if (!RC_ANY(alive))
             break;
         const vmask shaded_sphere = select((vmask)(-1), hit.sphere, alive);
+        const vmask on_edited = alive & (hit.sphere == (vmask)(RC_EDITED_SPHERE));
+        const int keeping = kept && RC_ANY(on_edited);
+        kept_lights seen;
         const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
-        const lvec3 direct = shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive, tally);
-        colour = lvec3_add_where(colour, lvec3_mul(weight, direct), alive);
+        const lvec3 direct =
+            shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive,
+                         keeping ? on_edited : (vmask)(0), tally, keeping ? &seen : 0);
+        rest = add_path_share(rest, weight, direct, alive & ~on_edited);
+        *edited = add_path_share(*edited, weight, direct, on_edited);
+        if (keeping)
+            keep_hit(kept, on_edited, weight, &seen);
         if (depth == RC_MAX_DEPTH)
             break;
         const lvec3 kr = gather_mirror(mirrors, shaded_sphere);
@@ -327,36 +334,52 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         const nearest_hit next = closest_hit(spheres, count, &mirror, alive);
         tally->reflected += lanes_set(alive);
         const vmask escaped = alive & (next.sphere < (vmask)(0));
-        colour = lvec3_add_where(colour, lvec3_mul(weight, background), escaped);
+        rest = add_path_share(rest, weight, background, escaped);
         alive &= ~escaped;
         hit = next;
         dir = mirror.dir;
     }
-    return colour;
+    return rest;
 }
 
-/* Traces the work-item's paths from its eye rays' hits `hit`, stores its pixels at `out`
- * and counts its rays where asked. */
+/* Traces the work-item's paths from its eye rays' hits `hit`, stores its pixels at `out`,
+ * counts its rays where asked, and in a drag's record pass keeps what its reshading needs
+ * (kernels/traced_drag.cl). */
 RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
                                       RC_SPHERE_SPACE const rc_sphere* spheres,
                                       RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
                                       const nearest_hit* hit, lvec3 dir, real_t first_ksm,
-                                      real_t first_ksp, uint width, uint column0,
-                                      __global uint* out)
+                                      real_t first_ksp, uint width, uint row_pitch, uint column0,
+                                      uint row, __global uint* out)
 {
     const vmask in_image = lanes_in_image(width, column0);
     ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
-    store_pixels(trace_paths(cam, spheres, in->sphere_count, lights, in->mirrors, hit, dir,
-                             first_ksm, first_ksp, in_image, &tally),
-                 out);
+    const int record = in->drag.pass == RC_PASS_RECORD;
+    kept_hits kept;
+    if (record)
+        kept_hits_none(&kept);
+    lvec3 edited;
+    const lvec3 rest = trace_paths(cam, spheres, in->sphere_count, lights, in->mirrors, hit, dir,
+                                   first_ksm, first_ksp, in_image, &tally, &edited,
+                                   record ? &kept : 0);
+    store_pixels(path_colour(rest, edited), out);
+    if (record)
+        keep_work_item(&in->drag, &kept, rest, drag_item_of(column0, row, row_pitch), column0,
+                       row);
     if (in->count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
         add_ray_counts(in->ray_counts, &tally);
 }
 
-/* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each. */
-void count_eye_rays_only(__global uint* ray_counts, uint width, uint column0)
+/* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each, and
+ * none of its paths meets the edited sphere. */
+void trace_background_item(const trace_inputs* in, uint width, uint row_pitch, uint column0,
+                           uint row)
 {
-    atomic_add(&ray_counts[RC_RAY_KIND_EYE], lane_total(lanes_set(lanes_in_image(width, column0))));
+    if (in->count_rays)
+        atomic_add(&in->ray_counts[RC_RAY_KIND_EYE],
+                   lane_total(lanes_set(lanes_in_image(width, column0))));
+    if (in->drag.pass == RC_PASS_RECORD)
+        in->drag.slot_of_item[drag_item_of(column0, row, row_pitch)] = RC_DRAG_NO_EDITED_HIT;
 }
 
 #endif

@@ -76,6 +76,8 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
   target_link_libraries(raytrace_scenes_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(kernel_trace_test kernel_trace_test.cpp)
   target_link_libraries(kernel_trace_test PRIVATE raycaster_scene_generators)
+  raycaster_gtest(traced_drag_test traced_drag_test.cpp)
+  target_link_libraries(traced_drag_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(tile_kernel_scenes_test tile_kernel_scenes_test.cpp)
   target_link_libraries(tile_kernel_scenes_test PRIVATE raycaster_scene_generators)
   find_package(embree 3 QUIET)
@@ -113,7 +115,7 @@ foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test ke
                     incremental_frames_test program_cache_test launch_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
-foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test)
+foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test traced_drag_test)
   if(TARGET ${bench_kernel_test})
     raycaster_on_every_implementation(${bench_kernel_test})
   endif()
@@ -142,7 +144,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND RAYCASTER_OPENCL_ENV_pocl)
   foreach(generation IN LISTS RAYCASTER_POCL_CODE_GENERATIONS)
     foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
                         float_float_test incremental_frames_test tile_kernel_scenes_test
-                        kernel_trace_test)
+                        kernel_trace_test traced_drag_test)
       if(TARGET ${kernel_test})
         gtest_discover_tests(${kernel_test} TEST_PREFIX "pocl_${generation}."
                              DISCOVERY_TIMEOUT 60

@@ -182,6 +182,39 @@ TEST(IncrementalFrames, TinyDragsUnderTheSimulator)
         }
 }
 
+// A traced program's drag (kernels/traced_drag.cl): the record pass, then reshading, with
+// shadows and mirrors, each frame equal to a full render.
+TEST(IncrementalFrames, TracedDragsUnderTheSimulator)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (device.getInfo<CL_DEVICE_NAME>().find("Oclgrind") == std::string::npos)
+        GTEST_SKIP() << "for Oclgrind only (ci/oclgrind.sh)";
+    Scene traced = as4Scene();
+    for (Sphere& sphere : traced.spheres)
+        sphere.material.kr = {0.5, 0.5, 0.5};
+    for (Light& light : traced.lights)
+        if (auto* d = std::get_if<DirectionalLight>(&light))
+            d->shadows = true;
+        else if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = true;
+    constexpr int kWidth = 17, kHeight = 13;
+    for (const unsigned lanes : {1u, 4u}) {
+        SCOPED_TRACE(std::to_string(lanes) + " lanes");
+        RendererOptions options;
+        options.lanes = lanes;
+        Renderer renderer(device, traced, options);
+        Image frame;
+        renderer.render(kWidth, kHeight, frame);
+        for (const auto& [ksm, ksp] : {std::pair{0.2, 0.0}, {0.8, 40.0}, {0.5, 3.0}}) {
+            renderer.setFirstSphereMaterial(ksm, ksp);
+            renderer.renderChanges(kWidth, kHeight, frame);
+            const auto cmp = test::compareImages(
+                frame, fullFrame(device, traced, ksm, ksp, kWidth, kHeight, options), 0);
+            EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ";
+        }
+    }
+}
+
 TEST(IncrementalFrames, OtherChangesRenderEverything)
 {
     RC_REQUIRE_DEVICE(device);

@@ -1,7 +1,7 @@
 // The kernel's shadows and mirror reflections (kernels/trace.cl) against the double
 // reference: the three scenes of bench/raytrace_scenes.h and seeded random ones at
-// depths 0, 1, 5 and 16, at every lane count; the hard cases; that a drag still equals a
-// full render; and that a scene without shadows or mirrors builds no tracing code.
+// depths 0, 1, 5 and 16, at every lane count; the hard cases; and that a scene without
+// shadows or mirrors builds no tracing code. A traced drag's frames: traced_drag_test.cpp.
 //
 // Tolerance (issue 24): at most 0.5% of the pixels more than 2/255 off. A path crosses
 // several float intersections, and a reflected ray that grazes a silhouette may hit in
@@ -17,7 +17,6 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
 
 namespace rc {
 namespace {
@@ -59,57 +58,16 @@ TEST(KernelTrace, TheThreeScenesMatchTheReferenceAtEveryLaneCount)
                                          std::string(name) + " lanes " + std::to_string(lanes));
 }
 
-// Seeded scenes of 40 spheres, mirrors on about half and shadows from both lights.
-Scene randomTracedScene(unsigned seed, int depth)
-{
-    test::RandomSceneShape shape;
-    shape.spheres = 40;
-    Scene s = test::randomManySphereScene(seed, shape);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> unit(0, 1);
-    for (Sphere& sphere : s.spheres)
-        if (unit(rng) < 0.5)
-            sphere.material.kr = {unit(rng), unit(rng), unit(rng)};
-    for (Light& light : s.lights) {
-        if (auto* d = std::get_if<DirectionalLight>(&light))
-            d->shadows = true;
-        if (auto* p = std::get_if<PointLight>(&light))
-            p->shadows = true;
-    }
-    s.max_depth = depth;
-    return s;
-}
-
 TEST(KernelTrace, RandomScenesMatchTheReferenceAtDepths0To16)
 {
     RC_REQUIRE_DEVICE(device);
     for (int depth : {0, 1, 5, 16})
         for (unsigned seed : {1u, 2u, 3u}) {
-            const Scene scene = randomTracedScene(seed, depth);
+            const Scene scene = test::randomTracedScene(seed, depth);
             expectTracedMatchesReference(renderTraced(device, scene, 160, 120), scene,
                                          "seed " + std::to_string(seed) + " depth " +
                                              std::to_string(depth));
         }
-}
-
-// Sphere 1 is seen in the other spheres' mirrors: a drag must change those pixels too,
-// and each of its frames equals a full render at the same values.
-TEST(KernelTrace, ADragFrameEqualsAFullRender)
-{
-    RC_REQUIRE_DEVICE(device);
-    const Scene scene = scenes::as4Mirrors();
-    Renderer dragged(device, scene);
-    Image frame;
-    dragged.render(200, 150, frame);
-    for (const auto& [ksm, ksp] : {std::pair{0.0, 20.0}, {0.7, 3.0}, {1.0, 150.0}}) {
-        dragged.setFirstSphereMaterial(ksm, ksp);
-        dragged.renderChanges(200, 150, frame);
-        Scene edited = scene;
-        edited.spheres[0].material.ksm = ksm;
-        edited.spheres[0].material.ksp = ksp;
-        const Image full = renderTraced(device, edited, 200, 150);
-        EXPECT_TRUE(test::compareImages(frame, full, 0).beyond.empty()) << ksm << " " << ksp;
-    }
 }
 
 TEST(KernelTrace, OnlyScenesThatAskForItBuildTracingCode)
@@ -134,7 +92,7 @@ TEST(KernelTrace, TiledAndAllSpheresFramesAreBitIdentical)
 {
     RC_REQUIRE_DEVICE(device);
     for (const Scene& scene :
-         {scenes::as4Mirrors(), scenes::hallOfMirrors(), randomTracedScene(4, 5)})
+         {scenes::as4Mirrors(), scenes::hallOfMirrors(), test::randomTracedScene(4, 5)})
         for (unsigned lanes : {1u, 8u, 16u})
             for (const auto& [width, height] : {std::pair{333, 77}, {256, 256}}) {
                 RendererOptions tiled, every;

@@ -71,4 +71,25 @@ inline Scene randomManySphereScene(unsigned seed, RandomSceneShape shape = {})
     return s;
 }
 
+// Seeded scenes of 40 spheres, mirrors on about half and shadows from both lights.
+inline Scene randomTracedScene(unsigned seed, int depth)
+{
+    RandomSceneShape shape;
+    shape.spheres = 40;
+    Scene s = randomManySphereScene(seed, shape);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (Sphere& sphere : s.spheres)
+        if (unit(rng) < 0.5)
+            sphere.material.kr = {unit(rng), unit(rng), unit(rng)};
+    for (Light& light : s.lights) {
+        if (auto* d = std::get_if<DirectionalLight>(&light))
+            d->shadows = true;
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = true;
+    }
+    s.max_depth = depth;
+    return s;
+}
+
 } // namespace rc::test

@@ -31,6 +31,12 @@ enum EntryArg : cl_uint {
     kArgMirrors,
     kArgRayCounts,
     kArgCountRays,
+    kArgDragSlotOfItem, // a traced drag's memory (host/render/traced_drag.h)
+    kArgDragSlots,
+    kArgDragCapacity,
+    kArgDragNextSlot,
+    kArgDragRect,
+    kArgDragPass,
     kEntryArgCount,
 };
 

@@ -27,7 +27,8 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
       memory_(context_, device_, program_.config.lanes),
       launch_(device_, program_.config.lanes, options.tile_size, program_.group),
       rays_(context_, program_.config.traced, kernels_),
-      drag_(context_, device_, program_.config, options.reshade_drags)
+      drag_(context_, device_, program_.config, options.reshade_drags),
+      traced_drag_(context_, device_, program_.config, options.traced_drag_bytes, kernels_)
 {
     setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
 }
@@ -85,6 +86,7 @@ void Renderer::prepareFrame(int width, int height, Image& out)
                             options_.first_exponent, kernels_);
         tiles_.prepare(scene_.scene(), width, height, scene_.extendedMarks(), kernels_);
         tiles_stale_ = false;
+        traced_drag_.forget();
         if (tiles_.tiled())
             drag_.setTiles(tiles_.grid(), tiles_.firstSphereTiles(), kernels_);
     }
@@ -118,9 +120,8 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
                             !tiles_stale_ && last_frame_ != nullptr &&
                             last_frame_ == out.rgba.data() && out.width == width &&
                             out.height == height;
-    // A traced scene shows sphere 1 in reflections too, outside the tiles that list it:
-    // its drags render whole frames.
-    if (!frame_kept || !tiles_.tiled() || program_.config.traced) {
+    const bool traced = program_.config.traced && options_.reshade_drags;
+    if (!frame_kept || !(tiles_.tiled() || traced)) {
         render(width, height, out);
         return {0, 0, width, height};
     }
@@ -128,8 +129,27 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
         return {};
     material_changed_ = false;
     last_frame_ = nullptr; // until the changed pixels are back
-    const PixelRect changed = drag_.render(queue_, kernels_, launch_, memory_, out);
+    // A traced scene shows sphere 1 in reflections too, outside the tiles that list it.
+    const PixelRect changed = traced ? renderTracedChanges(out)
+                                     : drag_.render(queue_, kernels_, launch_, memory_, out);
     last_frame_ = out.rgba.data();
+    return changed;
+}
+
+// A traced program's drag frame: the frame kernel in the drag's pass.
+PixelRect Renderer::renderTracedChanges(Image& out)
+{
+    if (!traced_drag_.begin(queue_, memory_.width(), memory_.height(), memory_.rowPitch(),
+                            kernels_))
+        return {};
+    try {
+        launchFrame();
+    } catch (...) {
+        traced_drag_.abandon(kernels_);
+        throw;
+    }
+    const PixelRect changed = traced_drag_.end(queue_, kernels_);
+    memory_.read(queue_, out, changed);
     return changed;
 }
 

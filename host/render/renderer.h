@@ -19,6 +19,7 @@
 #include "host/render/renderer_program.h"
 #include "host/render/scene_buffers.h"
 #include "host/render/tile_drag.h"
+#include "host/render/traced_drag.h"
 #include "host/scene/scene.h"
 #include "host/tiles/tile_grid.h"
 #include "host/tiles/tile_mode.h"
@@ -55,6 +56,9 @@ struct RendererOptions {
     // a drag's later frames reshade sphere 1's pixels from what its first frame kept
     // (renderChanges); false: each renders sphere 1's tiles again (to measure the gain)
     bool reshade_drags = true;
+    // the most a traced drag's slots may take (TracedDrag); 0: kMaxTracedDragBytes. Tests
+    // simulate a small one.
+    std::size_t traced_drag_bytes = 0;
     // AVX-512's instructions where PoCL targets them; false (or RAYCASTER_AVX512=0): the
     // portable code (host/opencl/kernel_path.h)
     bool avx512 = true;
@@ -79,12 +83,12 @@ public:
     void render(int width, int height, Image& out);
 
     // The same frame as render(), but where `out` still holds this renderer's last frame at
-    // this size and only sphere 1's material has changed since, the kernel reruns over just
-    // the tiles whose lists hold sphere 1, and every other pixel is left as it is (a drag in
-    // the viewer). The first such frame also keeps what sphere 1's shading has that its
-    // material does not change, and later ones reshade only its pixels from that. Returns the
-    // pixels that may have changed: the whole frame where it rendered everything, nothing where
-    // nothing changed.
+    // this size and only sphere 1's material has changed since, only what that changes is
+    // made again (a drag in the viewer): the tiles whose lists hold sphere 1 (TileDrag), or
+    // in a traced program every work-item whose paths meet it (TracedDrag). The first such
+    // frame also keeps what sphere 1's shading has that its material does not change, and
+    // later ones reshade only its pixels from that. Returns the pixels that may have
+    // changed: the whole frame where it rendered everything, nothing where nothing changed.
     PixelRect renderChanges(int width, int height, Image& out);
 
     const ProgramConfig& config() const { return program_.config; }
@@ -111,6 +115,7 @@ public:
 private:
     void prepareFrame(int width, int height, Image& out);
     void launchFrame();
+    PixelRect renderTracedChanges(Image& out);
 
     cl::Device device_;
     cl::Context context_;
@@ -125,6 +130,7 @@ private:
     LaunchPolicy launch_;
     RayCounter rays_;
     TileDrag drag_;
+    TracedDrag traced_drag_;
     GroupShape launched_group_;
     const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed
     bool material_changed_ = true;             // sphere 1's material changed since that frame

@@ -1,0 +1,97 @@
+#include "host/render/traced_drag.h"
+
+#include "kernels/raycaster_types.h"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+
+namespace rc {
+
+namespace {
+
+std::size_t realBytes(const ProgramConfig& config)
+{
+    return config.arithmetic == KernelArithmetic::Double ? sizeof(double) : sizeof(float);
+}
+
+} // namespace
+
+TracedDrag::TracedDrag(const cl::Context& context, const cl::Device& device,
+                       const ProgramConfig& config, std::size_t most_bytes,
+                       FrameKernels& kernels)
+    : context_(context), device_(device), config_(config),
+      most_bytes_(most_bytes ? most_bytes : kMaxTracedDragBytes)
+{
+    allocate(0, kernels);
+    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
+}
+
+// An index entry for each of `items` work-items, and as many slots as fit the bound; one
+// of each before any drag (OpenCL has no empty buffers).
+void TracedDrag::allocate(std::size_t items, FrameKernels& kernels)
+{
+    const std::size_t lights = config_.directional_count + config_.point_count;
+    const std::size_t slot_bytes = RC_TRACED_DRAG_ROWS(lights) * config_.lanes * realBytes(config_);
+    const std::size_t most =
+        std::min<std::size_t>(most_bytes_, device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
+    items_ = items;
+    capacity_ = std::min(items, most / slot_bytes);
+    slot_of_item_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * std::max<std::size_t>(items, 1));
+    slots_ = cl::Buffer(context_, CL_MEM_READ_WRITE, slot_bytes * std::max<std::size_t>(capacity_, 1));
+    next_slot_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint));
+    rect_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * RC_DRAG_RECT_ENTRIES);
+    kernels.set(kArgDragSlotOfItem, slot_of_item_);
+    kernels.set(kArgDragSlots, slots_);
+    kernels.set(kArgDragCapacity, cl_uint(capacity_));
+    kernels.set(kArgDragNextSlot, next_slot_);
+    kernels.set(kArgDragRect, rect_);
+}
+
+bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, unsigned row_pitch,
+                       FrameKernels& kernels)
+{
+    if (recorded_ && width == width_ && height == height_) {
+        if (changed_.empty())
+            return false;
+        pass_ = RC_PASS_RESHADE;
+        kernels.set(kArgDragPass, pass_);
+        return true;
+    }
+    const std::size_t items = std::size_t(row_pitch / config_.lanes) * std::size_t(height);
+    if (items != items_)
+        allocate(items, kernels);
+    width_ = width;
+    height_ = height;
+    // Zeroed by writes. Workaround (Oclgrind 21.10): it does not take a fill as
+    // initialising a buffer.
+    const cl_uint first_slot = 0;
+    const std::array<cl_int, RC_DRAG_RECT_ENTRIES> nothing{INT_MAX, INT_MAX, 0, 0};
+    queue.enqueueWriteBuffer(next_slot_, CL_FALSE, 0, sizeof(first_slot), &first_slot);
+    queue.enqueueWriteBuffer(rect_, CL_FALSE, 0, sizeof(nothing), nothing.data());
+    pass_ = RC_PASS_RECORD;
+    kernels.set(kArgDragPass, pass_);
+    return true;
+}
+
+void TracedDrag::abandon(FrameKernels& kernels)
+{
+    recorded_ = false;
+    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
+}
+
+PixelRect TracedDrag::end(const cl::CommandQueue& queue, FrameKernels& kernels)
+{
+    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
+    if (pass_ == RC_PASS_RESHADE)
+        return changed_;
+    std::array<cl_int, RC_DRAG_RECT_ENTRIES> rect{};
+    queue.enqueueReadBuffer(rect_, CL_TRUE, 0, sizeof(rect), rect.data());
+    changed_ = {rect[0], rect[1], std::min(rect[2], width_), std::min(rect[3], height_)};
+    if (changed_.empty())
+        changed_ = {};
+    recorded_ = true;
+    return {0, 0, width_, height_}; // the record pass renders every pixel
+}
+
+} // namespace rc
