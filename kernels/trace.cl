@@ -181,7 +181,9 @@ nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count, con
 #endif
 
 /* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray, in the
- * lanes `asking`. Stops once every asking lane is blocked. */
+ * lanes `asking`. Stops once every asking lane is blocked. The endpoint margin's square
+ * root only where some root lies before t_max: most tests (every one towards a directional
+ * light that nothing blocks, the sphere a ray leaves towards a light it faces) have none. */
 vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_ray* ray,
                vreal t_max, vmask asking)
 {
@@ -191,13 +193,18 @@ vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_r
         if (!RC_ANY(asking & ~blocked & x.crosses))
             continue;
         const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~blocked);
+        const vmask near_ahead = (r.near_t > (real_t)0) & (r.near_t < t_max);
+        const vmask far_ahead = (r.far_t > (real_t)0) & (r.far_t < t_max);
+        const vmask candidate = asking & ~blocked & r.crosses & (near_ahead | far_ahead);
+        if (!RC_ANY(candidate))
+            continue;
         const vreal scale =
             sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
         const vreal before_light =
             t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
         const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
         const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
-        blocked |= asking & r.crosses & (near_between | far_between);
+        blocked |= candidate & (near_between | far_between);
         if (!RC_ANY(asking & ~blocked))
             break;
     }

@@ -76,6 +76,7 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
   target_link_libraries(raytrace_scenes_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(kernel_trace_test kernel_trace_test.cpp)
   target_link_libraries(kernel_trace_test PRIVATE raycaster_scene_generators)
+  target_compile_definitions(kernel_trace_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   raycaster_gtest(traced_drag_test traced_drag_test.cpp)
   target_link_libraries(traced_drag_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(tile_kernel_scenes_test tile_kernel_scenes_test.cpp)

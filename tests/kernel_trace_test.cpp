@@ -9,7 +9,10 @@
 #include "bench/raytrace_scenes.h"
 #include "host/errors.h"
 #include "host/reference/reference.h"
+#include "host/opencl/device.h"
+#include "host/render/conditioning.h"
 #include "host/render/program_config.h"
+#include "host/scene/scene_file.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
@@ -210,6 +213,37 @@ TEST(KernelTrace, HardCasesMatchTheReference)
     }
     for (const auto& [name, scene] : cases)
         expectTracedMatchesReference(renderTraced(device, scene, 192, 144), scene, name);
+}
+
+// Spheres beyond float in a traced scene: the precise mode renders it in fp64 where the
+// device has it (the traced kernels have no extended path), and plain float with a
+// warning where it does not; in fp64 it matches the reference.
+TEST(KernelTrace, SpheresBeyondFloatTraceInFp64)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = loadSceneFile(std::string(RAYCASTER_SOURCE_DIR) +
+                                "/tests/scenes/far_sphere_1e5_oblique.json")
+                      .scene;
+    for (Sphere& sphere : scene.spheres)
+        sphere.material.kr = {0.5, 0.5, 0.5};
+    for (Light& light : scene.lights)
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = true;
+    constexpr int kSize = 160;
+    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
+                                                     FirstSphereExponent::AsGiven, device);
+    EXPECT_EQ(choice.extended, ExtendedPath::None);
+    if (!deviceSupportsDouble(device)) {
+        EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float);
+        EXPECT_NE(choice.note.find("warning"), std::string::npos) << choice.note;
+        return;
+    }
+    EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double);
+    EXPECT_NE(choice.note.find("fp64"), std::string::npos) << choice.note;
+    Renderer renderer(device, scene, rendererOptionsFor(choice));
+    Image image;
+    renderer.render(kSize, kSize, image);
+    expectTracedMatchesReference(image, scene, "far_sphere_1e5_oblique with mirrors");
 }
 
 } // namespace

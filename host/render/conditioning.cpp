@@ -192,6 +192,17 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstS
     const bool has_double = deviceSupportsDouble(device);
     std::ostringstream size;
     size << width << "x" << height;
+    if (castsShadows(scene) || reflects(scene)) {
+        // The traced kernels have no extended path: fp64 throughout, where there is fp64.
+        const std::string why = std::to_string(beyond) + " of " +
+                                std::to_string(scene.spheres.size()) + " sphere(s) beyond float at " +
+                                size.str() + ", and shadows and reflections have no extended path";
+        if (has_double)
+            return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
+                    "note: " + why + "; rendering in fp64"};
+        return {KernelArithmetic::Float, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
+                "warning: " + why + ", and this device has no fp64: expect visible error"};
+    }
     const FloatConditioning x = assessExtendedConditioning(scene, width, height, first);
     if (x.beyond_float) {
         const std::string why = "spheres[" + std::to_string(x.worst_sphere) +
