@@ -349,19 +349,18 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
     return rest;
 }
 
-/* Traces the work-item's paths from its eye rays' hits `hit`, stores its pixels at `out`,
- * counts its rays where asked, and in a drag's record pass keeps what its reshading needs
- * (kernels/traced_drag.cl). */
-RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
-                                      RC_SPHERE_SPACE const rc_sphere* spheres,
-                                      RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
-                                      const nearest_hit* hit, lvec3 dir, real_t first_ksm,
-                                      real_t first_ksp, uint width, uint row_pitch, uint column0,
-                                      uint row, __global uint* out)
+/* trace_work_item's work, `record` a constant in each of its two calls, so that the
+ * record pass's code is compiled out of every other frame's (it cost them about 10%). */
+RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
+                                         RC_SPHERE_SPACE const rc_sphere* spheres,
+                                         RC_LIGHT_SPACE const rc_light* lights,
+                                         const trace_inputs* in, const nearest_hit* hit, lvec3 dir,
+                                         real_t first_ksm, real_t first_ksp, uint width,
+                                         uint row_pitch, uint column0, uint row,
+                                         __global uint* out, const int record)
 {
     const vmask in_image = lanes_in_image(width, column0);
     ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
-    const int record = in->drag.pass == RC_PASS_RECORD;
     kept_hits kept;
     if (record)
         kept_hits_none(&kept);
@@ -375,6 +374,24 @@ RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
                        row);
     if (in->count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
         add_ray_counts(in->ray_counts, &tally);
+}
+
+/* Traces the work-item's paths from its eye rays' hits `hit`, stores its pixels at `out`,
+ * counts its rays where asked, and in a drag's record pass keeps what its reshading needs
+ * (kernels/traced_drag.cl). */
+RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
+                                      RC_SPHERE_SPACE const rc_sphere* spheres,
+                                      RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
+                                      const nearest_hit* hit, lvec3 dir, real_t first_ksm,
+                                      real_t first_ksp, uint width, uint row_pitch, uint column0,
+                                      uint row, __global uint* out)
+{
+    if (in->drag.pass == RC_PASS_RECORD)
+        trace_work_item_as(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp, width,
+                           row_pitch, column0, row, out, 1);
+    else
+        trace_work_item_as(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp, width,
+                           row_pitch, column0, row, out, 0);
 }
 
 /* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each, and
