@@ -142,8 +142,8 @@ __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
     const int record = pass == RC_PASS_RECORD;
-    /* a traced scene's drag renders whole frames (render_tiles): a drag's tiles hold only
-     * where sphere 1 is seen directly, not its reflections */
+    /* a traced program's drag runs in its frame kernels (kernels/traced_drag.cl): a drag's
+     * tiles hold only where sphere 1 is seen directly, not its reflections */
     tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
                    first_ksp, width, height, row_pitch, tile, column0, row, out,
                    record ? terms : 0, record ? spans : 0, 0);

@@ -127,6 +127,24 @@ TEST(TracedDrag, WorkItemsBeyondTheSlotsTraceAgain)
     }
 }
 
+// Without reshading (RendererOptions::reshade_drags false, to measure the gain) a traced
+// drag renders whole frames: the tile subset's kernel knows no shadows or mirrors.
+TEST(TracedDrag, WithoutReshadingItRendersWholeFrames)
+{
+    RC_REQUIRE_DEVICE(device);
+    RendererOptions options;
+    options.reshade_drags = false;
+    options.tiles = TileMode::Always;
+    Renderer dragged(device, scenes::as4Mirrors(), options);
+    Image frame;
+    dragged.render(kWidth, kHeight, frame);
+    dragged.setFirstSphereMaterial(0.6, 9);
+    EXPECT_EQ(dragged.renderChanges(kWidth, kHeight, frame), (PixelRect{0, 0, kWidth, kHeight}));
+    const auto cmp =
+        test::compareImages(frame, fullRender(device, scenes::as4Mirrors(), 0.6, 9, options), 0);
+    EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ";
+}
+
 // A new camera between drag frames: what was kept belongs to the old one.
 TEST(TracedDrag, ANewCameraStartsAgain)
 {

@@ -120,8 +120,11 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
                             !tiles_stale_ && last_frame_ != nullptr &&
                             last_frame_ == out.rgba.data() && out.width == width &&
                             out.height == height;
-    const bool traced = program_.config.traced && options_.reshade_drags;
-    if (!frame_kept || !(tiles_.tiled() || traced)) {
+    // A traced program's drag runs in its frame kernels; the tile subset's renders eye rays
+    // alone. Without reshading, a traced drag renders whole frames.
+    const bool traced = program_.config.traced;
+    const bool incremental = traced ? options_.reshade_drags : tiles_.tiled();
+    if (!frame_kept || !incremental) {
         render(width, height, out);
         return {0, 0, width, height};
     }

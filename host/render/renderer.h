@@ -106,7 +106,8 @@ public:
     const TilingStats& tiling() const { return tiles_.stats(); }
     // Whether the frames that follow count their rays (a tracing program's only; it costs
     // an atomic per work-item and kind), and the last frame's counts, once it is done
-    // (zeros where nothing counted).
+    // (zeros where nothing counted). The counts are render()'s: a drag's frames cast what
+    // their passes need (renderChanges), not what a frame does.
     void countRays(bool count);
     RayCounts rayCounts() const;
     // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)

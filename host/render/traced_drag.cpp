@@ -35,12 +35,19 @@ void TracedDrag::allocate(std::size_t items, FrameKernels& kernels)
     const std::size_t slot_bytes = RC_TRACED_DRAG_ROWS(lights) * config_.lanes * realBytes(config_);
     const std::size_t most =
         std::min<std::size_t>(most_bytes_, device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
+    const std::size_t capacity = std::min(items, most / slot_bytes);
+    // made before any member changes, so that a failed allocation leaves the last ones bound
+    cl::Buffer slot_of_item(context_, CL_MEM_READ_WRITE,
+                            sizeof(cl_int) * std::max<std::size_t>(items, 1));
+    cl::Buffer slots(context_, CL_MEM_READ_WRITE, slot_bytes * std::max<std::size_t>(capacity, 1));
+    cl::Buffer next_slot(context_, CL_MEM_READ_WRITE, sizeof(cl_uint));
+    cl::Buffer rect(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * RC_DRAG_RECT_ENTRIES);
+    slot_of_item_ = std::move(slot_of_item);
+    slots_ = std::move(slots);
+    next_slot_ = std::move(next_slot);
+    rect_ = std::move(rect);
     items_ = items;
-    capacity_ = std::min(items, most / slot_bytes);
-    slot_of_item_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * std::max<std::size_t>(items, 1));
-    slots_ = cl::Buffer(context_, CL_MEM_READ_WRITE, slot_bytes * std::max<std::size_t>(capacity_, 1));
-    next_slot_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint));
-    rect_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * RC_DRAG_RECT_ENTRIES);
+    capacity_ = capacity;
     kernels.set(kArgDragSlotOfItem, slot_of_item_);
     kernels.set(kArgDragSlots, slots_);
     kernels.set(kArgDragCapacity, cl_uint(capacity_));
@@ -63,12 +70,12 @@ bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, uns
         allocate(items, kernels);
     width_ = width;
     height_ = height;
-    // Zeroed by writes. Workaround (Oclgrind 21.10): it does not take a fill as
-    // initialising a buffer.
-    const cl_uint first_slot = 0;
-    const std::array<cl_int, RC_DRAG_RECT_ENTRIES> nothing{INT_MAX, INT_MAX, 0, 0};
-    queue.enqueueWriteBuffer(next_slot_, CL_FALSE, 0, sizeof(first_slot), &first_slot);
-    queue.enqueueWriteBuffer(rect_, CL_FALSE, 0, sizeof(nothing), nothing.data());
+    // Set by writes, from static memory since they do not wait. Workaround (Oclgrind 21.10):
+    // it does not take a fill as initialising a buffer.
+    static const cl_uint kFirstSlot = 0;
+    static const std::array<cl_int, RC_DRAG_RECT_ENTRIES> kNothing{INT_MAX, INT_MAX, 0, 0};
+    queue.enqueueWriteBuffer(next_slot_, CL_FALSE, 0, sizeof(kFirstSlot), &kFirstSlot);
+    queue.enqueueWriteBuffer(rect_, CL_FALSE, 0, sizeof(kNothing), kNothing.data());
     pass_ = RC_PASS_RECORD;
     kernels.set(kArgDragPass, pass_);
     return true;
