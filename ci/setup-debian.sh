@@ -13,6 +13,7 @@ packages=(
   xvfb xdotool x11-utils
   clang libclang-rt-14-dev libomp-14-dev
   libembree-dev
+  gnuplot-nox # docs/make_*_plot.sh
 )
 
 missing=()
