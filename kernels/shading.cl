@@ -29,8 +29,8 @@ lane_material no_material(void)
 void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK k,
                    real_t first_ksm, real_t first_ksp, vmask here)
 {
-    const real_t ksm = (k == 0) ? first_ksm : (real_t)s->ksm;
-    const real_t ksp = (k == 0) ? first_ksp : (real_t)s->ksp;
+    const real_t ksm = (k == RC_EDITED_SPHERE) ? first_ksm : (real_t)s->ksm;
+    const real_t ksp = (k == RC_EDITED_SPHERE) ? first_ksp : (real_t)s->ksp;
     m->color.x = select(m->color.x, (vreal)((real_t)s->color[0]), here);
     m->color.y = select(m->color.y, (vreal)((real_t)s->color[1]), here);
     m->color.z = select(m->color.z, (vreal)((real_t)s->color[2]), here);
@@ -63,7 +63,8 @@ lane_material first_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, re
                                     real_t first_ksp)
 {
     lane_material m = no_material();
-    take_material(&m, &spheres[0], 0, first_ksm, first_ksp, (vmask)(-1));
+    take_material(&m, &spheres[RC_EDITED_SPHERE], RC_EDITED_SPHERE, first_ksm, first_ksp,
+                  (vmask)(-1));
     return m;
 }
 
