@@ -65,6 +65,7 @@ add_library(raycaster_host STATIC
   host/opencl/program.cpp
   host/opencl/program_cache.cpp
   host/reference/reference.cpp
+  host/accel/bvh.cpp
   host/render/conditioning.cpp
   host/render/float_range.cpp
   host/render/frame_timer.cpp

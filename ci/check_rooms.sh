@@ -14,7 +14,8 @@ declare -A may_use=(
   [host/reference]="host host/image host/scene"
   [host/opencl]="host kernels/raycaster_types.h"
   [host/tiles]="host host/scene kernels/raycaster_types.h"
-  [host/render]="host host/image host/scene host/opencl host/tiles kernels/raycaster_types.h"
+  [host/accel]="host host/scene kernels/raycaster_types.h"
+  [host/render]="host host/image host/scene host/opencl host/tiles host/accel kernels/raycaster_types.h"
 )
 
 # The room of a path: host/scene for host/scene/x.h, host for host/x.h.

@@ -83,6 +83,18 @@ typedef struct rc_tile_entry {
     float nearest_t;
 } rc_tile_entry;
 
+/* A node of the secondary rays' BVH (host/accel/bvh.h): its box, and either its right
+ * child (an inner node, count 0; the left child is the node after it) or the first of its
+ * spheres in the leaf order and their count (a leaf). */
+typedef struct rc_bvh_node {
+    float lo[3];
+    unsigned int first;
+    float hi[3];
+    unsigned int count;
+} rc_bvh_node;
+/* The traversal stack's entries: the deepest tree the builder makes. */
+#define RC_BVH_STACK 64
+
 /* Output pixels are RGBA8 packed little-endian into one uint: r | g<<8 | b<<16 | a<<24. */
 #define RC_ALPHA_OPAQUE 255u
 #define RC_CHANNEL_MAX 255.0f

@@ -67,6 +67,7 @@ target_compile_definitions(scene_file_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE
 raycaster_gtest(fast_scene_reader_test fast_scene_reader_test.cpp)
 target_compile_definitions(fast_scene_reader_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 raycaster_gtest(float_float_test float_float_test.cpp)
+raycaster_gtest(bvh_test bvh_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)
 target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench/
