@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace rc::bench {
 namespace {
@@ -63,6 +64,43 @@ void tracedFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer,
     state.counters["max_abs_err"] = e.max_abs;
     state.counters["share_off_gt2"] = e.share_off_by_more_than_2;
     state.SetLabel("kernel path: " + kernelPathName(renderer->kernelPath()));
+}
+
+// A frame and its rays, no error measured (the tests compare the two ways bit for bit).
+void secondaryFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
+{
+    Image image;
+    renderer->render(size.width, size.height, image);
+    for (auto _ : state) {
+        renderer->render(size.width, size.height, image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    renderer->countRays(true);
+    renderer->render(size.width, size.height, image);
+    reportRays(state, *renderer, size);
+    renderer->countRays(false);
+}
+
+// The secondary rays' BVH against every sphere, by sphere count: the traced clutter scene
+// at 960x540, for the cost rule (kBvhFromSpheres).
+void registerSecondaryRays(const cl::Device& device, const std::string& device_name)
+{
+    constexpr unsigned kSeed = 1;
+    constexpr double kReflectance = 0.3;
+    const FrameSize size{960, 540};
+    for (int count : {2, 4, 8, 16, 32, 100, 1000}) {
+        const Scene scene = scenes::tracedClutter(count, kSeed, kReflectance);
+        for (const auto& [name, secondary] :
+             {std::pair{"loop", SecondaryRays::AllSpheres}, std::pair{"bvh", SecondaryRays::Bvh}}) {
+            RendererOptions options;
+            options.secondary = secondary;
+            auto renderer = std::make_shared<Renderer>(device, scene, options);
+            registerFrameBenchmark(
+                "secondary/" + device_name + "/clutter_" + std::to_string(count) + "/" + name +
+                    "/" + size.name(),
+                [renderer, size](benchmark::State& st) { secondaryFrame(st, renderer, size); });
+        }
+    }
 }
 
 // A drag on sphere 1 (Renderer::renderChanges), alternating two materials.
@@ -116,6 +154,7 @@ void registerScenes()
             registerFrameBenchmark(
                 "trace/" + device_name + "/as4_mirrors_drag/" + s.name(),
                 [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); });
+        registerSecondaryRays(device, device_name);
     });
 }
 

@@ -1,5 +1,7 @@
 #include "bench/raytrace_scenes.h"
 
+#include "bench/scene_generators.h"
+
 namespace rc::scenes {
 
 namespace {
@@ -50,6 +52,16 @@ Scene hallOfMirrors()
     };
     s.background = {0.05, 0.05, 0.1};
     s.max_depth = kMostMaxDepth;
+    return s;
+}
+
+Scene tracedClutter(int count, unsigned seed, double kr)
+{
+    Scene s = clutter(count, seed);
+    castShadows(s);
+    for (std::size_t k = 0; k + 1 < s.spheres.size(); ++k) // the last is the ground
+        s.spheres[k].material.kr = {kr, kr, kr};
+    s.max_depth = kAs4MirrorDepth;
     return s;
 }
 

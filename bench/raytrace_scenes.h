@@ -17,4 +17,8 @@ Scene as4Mirrors();
 // AS4 with shadows: the eye sees each in the other, over and over.
 Scene hallOfMirrors();
 
+// scenes::clutter(count, seed) traced: every light casting shadows, kr `kr` on every sphere
+// but the ground, max_depth 5 (issue 25's clutter scene at count 1000 and kr 0.3).
+Scene tracedClutter(int count, unsigned seed, double kr);
+
 } // namespace rc::scenes

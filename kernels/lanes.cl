@@ -52,6 +52,12 @@ typedef rc_light_f32 rc_light;
 #else
 #define RC_ALWAYS_INLINE
 #endif
+/* For the few long functions that are better one copy than many. */
+#if defined(__clang__)
+#define RC_NEVER_INLINE __attribute__((noinline))
+#else
+#define RC_NEVER_INLINE
+#endif
 
 #define RC_CAT_(a, b) a##b
 #define RC_CAT(a, b) RC_CAT_(a, b)

@@ -109,9 +109,8 @@ __kernel void render_tiles(RC_ENTRY_PARAMETERS)
     __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
 #if RC_TRACE
     const trace_inputs traced = RC_TRACE_INPUTS_OF_ENTRY;
-    if (drag_pass == RC_PASS_RESHADE &&
-        reshade_work_item(cam, spheres, lights, &traced.drag, first_ksm, first_ksp,
-                          drag_item_of(column0, row, row_pitch), out))
+    if (reshaded(cam, spheres, lights, &traced.drag, first_ksm, first_ksp, column0, row,
+                 row_pitch, out))
         return;
     const trace_inputs* trace = &traced;
 #else

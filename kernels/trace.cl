@@ -4,22 +4,23 @@
  * each lane carries its ray, the weight its reflections have left (the product of their
  * kr) and its colour so far, and the loop runs while any lane is still reflecting.
  *
- * What a ray meets goes through two queries over every sphere, in index order (a world-
- * space accelerator is the next step): the closest hit and whether a segment is occluded.
- * A ray that leaves a sphere's surface names it: its roots there are 0 and 2b exactly
- * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres:
- * no offset, no acne, no self-reflection, at any scale. */
+ * What a ray meets goes through two queries (kernels/ray_queries.cl), the closest hit and
+ * whether a segment is occluded, over every sphere in index order or, where the program
+ * has one (RC_BVH), through the BVH (kernels/bvh.cl); the same hits either way. */
 
+#include "bvh.cl"
 #include "pixels.cl"
 #include "traced_drag.cl"
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
- * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, and where
- * the rays are counted, if asked. Declared in every build, so that the tiled kernels'
+ * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, the BVH,
+ * where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the tiled kernels'
  * shared work-item can take it: null where a kernel does not trace. */
 typedef struct {
     int sphere_count;
     __global const RC_REAL* mirrors;
+    __global const rc_bvh_node* bvh_nodes; /* host/accel/bvh.h, where RC_BVH */
+    __global const uint* bvh_spheres;
     __global uint* ray_counts;
     uint count_rays;
     drag_memory drag;
@@ -28,7 +29,8 @@ typedef struct {
 /* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
 #define RC_TRACE_INPUTS_OF_ENTRY                                                            \
     {                                                                                       \
-        scene_sphere_count(sphere_count), mirrors, ray_counts, count_rays,                  \
+        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, ray_counts,      \
+            count_rays,                                                                     \
         {drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass} \
     }
 
@@ -67,147 +69,37 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
     atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
 }
 
-/* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none). */
-typedef struct {
-    lvec3 origin;
-    lvec3 dir;
-    vmask leaving;
-} lane_ray;
 
-/* The roots along each lane's ray that count for one sphere, ascending, and whether
- * there are any. The well-conditioned form of kernels/intersection.cl, with lane origins. */
-typedef struct {
-    vreal near_t, far_t;
-    vmask crosses;
-} lane_roots;
-
-/* Whether each lane's ray can meet sphere `index`: it leaves it, or its line passes within
- * the radius (the discriminant of kernels/intersection.cl's form). Cheap, so that the
- * queries skip the roots' square root and division where no asking lane crosses. */
-typedef struct {
-    lvec3 from_center; /* o - c */
-    vreal b;           /* -(o - c).d: the parameter of the line's point nearest the centre */
-    vreal disc;        /* R^2 - |o - c + b d|^2 */
-    vmask leaves, crosses;
-} lane_crossing;
-
-lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
-                                   const lane_ray* ray)
-{
-    const uvec3 c = sphere_vec3(s->center);
-    const real_t radius = (real_t)s->radius;
-    lane_crossing x;
-    x.from_center.x = ray->origin.x - c.x;
-    x.from_center.y = ray->origin.y - c.y;
-    x.from_center.z = ray->origin.z - c.z;
-    x.b = -lvec3_dot(ray->dir, x.from_center);
-    const lvec3 closest = lvec3_madd(x.from_center, x.b, ray->dir);
-    x.disc = radius * radius - lvec3_dot(closest, closest);
-    x.leaves = ray->leaving == (vmask)(index);
-    x.crosses = (x.disc >= (real_t)0) | x.leaves;
-    return x;
-}
-
-/* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
- * `asking`. Where those lanes meet only the sphere they leave (a shadow ray from a sphere
- * that no other sphere's silhouette covers), its root 2b is all there is. */
-lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_crossing* x,
-                             vmask asking)
-{
-    const real_t radius = (real_t)s->radius;
-    const lvec3 f = x->from_center;
-    if (!RC_ANY(asking & (x->disc >= (real_t)0) & ~x->leaves)) {
-        lane_roots r;
-        r.near_t = r.far_t = (real_t)2 * x->b;
-        r.crosses = x->leaves;
-        return r;
-    }
-    const vreal root = sqrt(fmax(x->disc, (vreal)(0)));
-    const vreal q = x->b + copysign(root, x->b);
-    const vreal c_term = lvec3_dot(f, f) - radius * radius;
-    /* q == 0 only where b == 0 == root: a tangent at the origin, which counts as no root */
-    const vmask q_zero = q == (real_t)0;
-    const vreal t_a = q;
-    const vreal t_b = select(c_term / q, (vreal)(0), q_zero);
-    lane_roots r;
-    r.near_t = fmin(t_a, t_b);
-    r.far_t = fmax(t_a, t_b);
-    r.crosses = (x->disc >= (real_t)0) & ~q_zero;
-    const vreal other = (real_t)2 * x->b;
-    r.near_t = select(r.near_t, other, x->leaves);
-    r.far_t = select(r.far_t, other, x->leaves);
-    r.crosses = select(r.crosses, (vmask)(-1), x->leaves);
-    return r;
-}
-
-/* The closest hit with t > 0 of each lane's ray, in the lanes `asking`; of equal ones the
- * lower sphere index (the spheres go in ascending order and "nearer" is strict). */
-nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_ray* ray,
-                        vmask asking)
+/* The closest hit with t > 0 of each lane's ray, in the lanes `asking`: through the BVH
+ * where the program has one, else testing every sphere in index order. */
+nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
+                        const lane_ray* ray, vmask asking)
 {
     nearest_hit best = nearest_hit_none();
-    for (int k = 0; k < count; ++k) {
-        const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
-        if (!RC_ANY(asking & x.crosses))
-            continue;
-        const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking);
-        const vmask use_near = r.near_t > (real_t)0;
-        const vreal t = select(r.far_t, r.near_t, use_near);
-        const vmask nearer = asking & r.crosses & (t > (real_t)0) & (t < best.t);
-        if (!RC_ANY(nearer))
-            continue;
-        const lvec3 from_center = lvec3_madd(x.from_center, t, ray->dir);
-        const uvec3 c = sphere_vec3(spheres[k].center);
-        const lvec3 point = {c.x + from_center.x, c.y + from_center.y, c.z + from_center.z};
-        best.t = select(best.t, t, nearer);
-        best.normal = lvec3_select(
-            best.normal, lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
-            nearer);
-        best.point = lvec3_select(best.point, point, nearer);
-        best.sphere = select(best.sphere, (vmask)(k), nearer);
-    }
+#if RC_BVH
+    bvh_closest_hit(spheres, in->bvh_nodes, in->bvh_spheres, ray, asking, &best);
+#else
+    for (int k = 0; k < in->sphere_count; ++k)
+        closest_hit_test(spheres, k, ray, asking, &best);
+#endif
     return best;
 }
 
-/* A light on a sphere's surface (spec-notes: "strictly between") puts a root at t_max
- * itself, which rounding moves to either side. A root's absolute error is a few roundings
- * of |o - c| + R (the terms it is formed from), so a root within RC_ENDPOINT_ROUNDINGS of
- * those of t_max counts as the light's own point, not as a blocker. */
-#define RC_ENDPOINT_ROUNDINGS 64
-#if RC_USE_DOUBLE
-#define RC_UNIT_ROUNDOFF DBL_EPSILON
-#else
-#define RC_UNIT_ROUNDOFF FLT_EPSILON
-#endif
-
 /* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray, in the
- * lanes `asking`. Stops once every asking lane is blocked. The endpoint margin's square
- * root only where some root lies before t_max: most tests (every one towards a directional
- * light that nothing blocks, the sphere a ray leaves towards a light it faces) have none. */
-vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, int count, const lane_ray* ray,
-               vreal t_max, vmask asking)
+ * lanes `asking`. Stops once every asking lane is blocked. */
+vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
+               const lane_ray* ray, vreal t_max, vmask asking)
 {
     vmask blocked = (vmask)(0);
-    for (int k = 0; k < count; ++k) {
-        const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
-        if (!RC_ANY(asking & ~blocked & x.crosses))
-            continue;
-        const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~blocked);
-        const vmask near_ahead = (r.near_t > (real_t)0) & (r.near_t < t_max);
-        const vmask far_ahead = (r.far_t > (real_t)0) & (r.far_t < t_max);
-        const vmask candidate = asking & ~blocked & r.crosses & (near_ahead | far_ahead);
-        if (!RC_ANY(candidate))
-            continue;
-        const vreal scale =
-            sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
-        const vreal before_light =
-            t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
-        const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
-        const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
-        blocked |= candidate & (near_between | far_between);
+#if RC_BVH
+    bvh_occluded(spheres, in->bvh_nodes, in->bvh_spheres, ray, t_max, asking, &blocked);
+#else
+    for (int k = 0; k < in->sphere_count; ++k) {
+        occlusion_test(spheres, k, ray, t_max, asking, &blocked);
         if (!RC_ANY(asking & ~blocked))
             break;
     }
+#endif
     return blocked;
 }
 
@@ -240,7 +132,8 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
  * to every shadowing light, whether or not it lights them, and where `seen` is not null
  * what they see of each light is kept there (kernels/traced_drag.cl). */
 lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                   int count, RC_LIGHT_SPACE const rc_light* lights, const nearest_hit* hit,
+                   const trace_inputs* in, RC_LIGHT_SPACE const rc_light* lights,
+                   const nearest_hit* hit,
                    const lane_material* m, lvec3 dir, vmask shading, vmask every_light,
                    ray_tally* tally, kept_lights* seen)
 {
@@ -255,7 +148,7 @@ lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sph
         vmask hidden = (vmask)(0);
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere};
-            hidden = occluded(spheres, count, &shadow, path.distance, lit);
+            hidden = occluded(spheres, in, &shadow, path.distance, lit);
             tally->shadow += lanes_set(lit);
         }
         if (seen) {
@@ -303,12 +196,13 @@ lvec3 reflected(lvec3 dir, lvec3 n)
  * RC_MAX_DEPTH. Only the lanes `in_image` trace. Where `kept` is not null, the edited
  * sphere's hits are kept there (kernels/traced_drag.cl). */
 RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
-                                   RC_SPHERE_SPACE const rc_sphere* spheres, int count,
-                                   RC_LIGHT_SPACE const rc_light* lights,
-                                   __global const RC_REAL* mirrors, const nearest_hit* eye_hit,
-                                   lvec3 dir, real_t first_ksm, real_t first_ksp, vmask in_image,
-                                   ray_tally* tally, lvec3* edited, kept_hits* kept)
+                                   RC_SPHERE_SPACE const rc_sphere* spheres,
+                                   RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
+                                   const nearest_hit* eye_hit, lvec3 dir, real_t first_ksm,
+                                   real_t first_ksp, vmask in_image, ray_tally* tally,
+                                   lvec3* edited, kept_hits* kept)
 {
+    __global const RC_REAL* mirrors = in->mirrors;
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     nearest_hit hit = *eye_hit;
     vmask alive = (hit.sphere >= (vmask)(0)) & in_image; /* lanes past the edge cast nothing */
@@ -324,7 +218,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         kept_lights seen;
         const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
         const lvec3 direct =
-            shade_traced(cam, spheres, count, lights, &hit, &m, dir, alive,
+            shade_traced(cam, spheres, in, lights, &hit, &m, dir, alive,
                          keeping ? on_edited : (vmask)(0), tally, keeping ? &seen : 0);
         rest = add_path_share(rest, weight, direct, alive & ~on_edited);
         *edited = add_path_share(*edited, weight, direct, on_edited);
@@ -338,7 +232,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         if (!RC_ANY(alive))
             break;
         const lane_ray mirror = {hit.point, reflected(dir, hit.normal), hit.sphere};
-        const nearest_hit next = closest_hit(spheres, count, &mirror, alive);
+        const nearest_hit next = closest_hit(spheres, in, &mirror, alive);
         tally->reflected += lanes_set(alive);
         const vmask escaped = alive & (next.sphere < (vmask)(0));
         rest = add_path_share(rest, weight, background, escaped);
@@ -365,9 +259,8 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
     if (record)
         kept_hits_none(&kept);
     lvec3 edited;
-    const lvec3 rest = trace_paths(cam, spheres, in->sphere_count, lights, in->mirrors, hit, dir,
-                                   first_ksm, first_ksp, in_image, &tally, &edited,
-                                   record ? &kept : 0);
+    const lvec3 rest = trace_paths(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp,
+                                   in_image, &tally, &edited, record ? &kept : 0);
     store_pixels(path_colour(rest, edited), out);
     if (record)
         keep_work_item(&in->drag, &kept, rest, drag_item_of(column0, row, row_pitch), column0,

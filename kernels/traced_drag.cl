@@ -209,13 +209,16 @@ lvec3 edited_sum_from(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_
     return sum;
 }
 
-/* RC_PASS_RESHADE for one work-item: 1 where it is done (reshaded, or nothing of it
- * changes), 0 where it traces its paths again. */
-int reshade_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                      RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag,
-                      real_t first_ksm, real_t first_ksp, size_t item, __global uint* out)
+/* In a drag's RC_PASS_RESHADE, the work-item from (column0, row): 1 where it is done
+ * (reshaded, or nothing of it changes), 0 where it traces its paths again, as in every
+ * other pass. */
+int reshaded(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
+             RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag, real_t first_ksm,
+             real_t first_ksp, uint column0, uint row, uint row_pitch, __global uint* out)
 {
-    const int slot = drag->slot_of_item[item];
+    if (drag->pass != RC_PASS_RESHADE)
+        return 0;
+    const int slot = drag->slot_of_item[drag_item_of(column0, row, row_pitch)];
     if (slot == RC_DRAG_NO_EDITED_HIT)
         return 1;
     if (slot == RC_DRAG_RETRACE)

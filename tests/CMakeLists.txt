@@ -68,6 +68,7 @@ raycaster_gtest(fast_scene_reader_test fast_scene_reader_test.cpp)
 target_compile_definitions(fast_scene_reader_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 raycaster_gtest(float_float_test float_float_test.cpp)
 raycaster_gtest(bvh_test bvh_test.cpp)
+raycaster_gtest(kernel_bvh_test kernel_bvh_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)
 target_compile_definitions(hard_cases_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench/
@@ -113,7 +114,7 @@ endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.
 foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
-                    float_float_test
+                    float_float_test kernel_bvh_test
                     incremental_frames_test program_cache_test launch_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
@@ -145,7 +146,7 @@ include(${CMAKE_SOURCE_DIR}/cmake/pocl_code_generation.cmake)
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND RAYCASTER_OPENCL_ENV_pocl)
   foreach(generation IN LISTS RAYCASTER_POCL_CODE_GENERATIONS)
     foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
-                        float_float_test incremental_frames_test tile_kernel_scenes_test
+                        float_float_test kernel_bvh_test incremental_frames_test tile_kernel_scenes_test
                         kernel_trace_test traced_drag_test)
       if(TARGET ${kernel_test})
         gtest_discover_tests(${kernel_test} TEST_PREFIX "pocl_${generation}."

@@ -81,7 +81,8 @@ TEST(Bvh, RandomScenesAreWellFormed)
         for (std::size_t n : {2u, 5u, 17u, 1000u}) {
             const auto spheres = randomSpheres(seed, n, 0.1, 2);
             expectWellFormed(buildBvh(spheres), spheres,
-                             "seed " + std::to_string(seed) + ", " + std::to_string(n) + " spheres");
+                             "seed " + std::to_string(seed) + ", " + std::to_string(n) +
+                                 " spheres");
         }
 }
 
@@ -120,7 +121,8 @@ TEST(Bvh, FourHundredThousandSpheres)
     const auto many = randomSpheres(7, 400000, 0.01, 0.2);
     const Bvh bvh = buildBvh(many);
     expectWellFormed(bvh, many, "400,000 spheres");
-    EXPECT_LE(bvhBytesFor(many.size()), std::size_t(32) << 20); // 25.6 MB of nodes, 1.6 MB of indices
+    EXPECT_LE(bvhBytesFor(many.size()), std::size_t(32)
+                                            << 20); // 25.6 MB of nodes, 1.6 MB of indices
 }
 
 } // namespace

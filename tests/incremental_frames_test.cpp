@@ -183,7 +183,8 @@ TEST(IncrementalFrames, TinyDragsUnderTheSimulator)
 }
 
 // A traced program's drag (kernels/traced_drag.cl): the record pass, then reshading, with
-// shadows and mirrors, each frame equal to a full render.
+// shadows and mirrors, each frame equal to a full render; the secondary rays through every
+// sphere and through the BVH.
 TEST(IncrementalFrames, TracedDragsUnderTheSimulator)
 {
     RC_REQUIRE_DEVICE(device);
@@ -198,21 +199,25 @@ TEST(IncrementalFrames, TracedDragsUnderTheSimulator)
         else if (auto* p = std::get_if<PointLight>(&light))
             p->shadows = true;
     constexpr int kWidth = 17, kHeight = 13;
-    for (const unsigned lanes : {1u, 4u}) {
-        SCOPED_TRACE(std::to_string(lanes) + " lanes");
-        RendererOptions options;
-        options.lanes = lanes;
-        Renderer renderer(device, traced, options);
-        Image frame;
-        renderer.render(kWidth, kHeight, frame);
-        for (const auto& [ksm, ksp] : {std::pair{0.2, 0.0}, {0.8, 40.0}, {0.5, 3.0}}) {
-            renderer.setFirstSphereMaterial(ksm, ksp);
-            renderer.renderChanges(kWidth, kHeight, frame);
-            const auto cmp = test::compareImages(
-                frame, fullFrame(device, traced, ksm, ksp, kWidth, kHeight, options), 0);
-            EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ";
+    const Scene many = test::randomTracedScene(5, 3); // 40 spheres: the BVH (kernels/bvh.cl)
+    for (const unsigned lanes : {1u, 4u})
+        for (const bool bvh : {false, true}) {
+            SCOPED_TRACE(std::to_string(lanes) + " lanes" + (bvh ? ", the BVH" : ""));
+            RendererOptions options;
+            options.lanes = lanes;
+            options.secondary = bvh ? SecondaryRays::Bvh : SecondaryRays::AllSpheres;
+            const Scene& scene = bvh ? many : traced;
+            Renderer renderer(device, scene, options);
+            Image frame;
+            renderer.render(kWidth, kHeight, frame);
+            for (const auto& [ksm, ksp] : {std::pair{0.2, 0.0}, {0.8, 40.0}, {0.5, 3.0}}) {
+                renderer.setFirstSphereMaterial(ksm, ksp);
+                renderer.renderChanges(kWidth, kHeight, frame);
+                const auto cmp = test::compareImages(
+                    frame, fullFrame(device, scene, ksm, ksp, kWidth, kHeight, options), 0);
+                EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ";
+            }
         }
-    }
 }
 
 TEST(IncrementalFrames, OtherChangesRenderEverything)

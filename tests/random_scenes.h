@@ -71,11 +71,10 @@ inline Scene randomManySphereScene(unsigned seed, RandomSceneShape shape = {})
     return s;
 }
 
-// Seeded scenes of 40 spheres, mirrors on about half and shadows from both lights.
-inline Scene randomTracedScene(unsigned seed, int depth)
+// Seeded scenes (of 40 spheres unless `shape` says), mirrors on about half and shadows
+// from both lights.
+inline Scene randomTracedScene(unsigned seed, int depth, RandomSceneShape shape = {40})
 {
-    RandomSceneShape shape;
-    shape.spheres = 40;
     Scene s = randomManySphereScene(seed, shape);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0, 1);

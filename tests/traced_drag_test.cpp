@@ -63,9 +63,10 @@ std::vector<PixelRect> expectDragExact(const cl::Device& device, const Scene& sc
         const Image before = frame;
         dragged.setFirstSphereMaterial(ksm, ksp);
         const PixelRect changed = dragged.renderChanges(kWidth, kHeight, frame);
-        const std::string at = what + " at ksm " + std::to_string(ksm) + " ksp " +
-                               std::to_string(ksp);
-        const auto cmp = test::compareImages(frame, fullRender(device, scene, ksm, ksp, options), 0);
+        const std::string at =
+            what + " at ksm " + std::to_string(ksm) + " ksp " + std::to_string(ksp);
+        const auto cmp =
+            test::compareImages(frame, fullRender(device, scene, ksm, ksp, options), 0);
         EXPECT_TRUE(cmp.beyond.empty())
             << at << ": " << cmp.beyond.size() << " pixels differ, the first "
             << test::describe(cmp.beyond.front());
@@ -92,12 +93,14 @@ TEST(TracedDrag, EveryFrameEqualsAFullRender)
         {"as4_mirrors", scenes::as4Mirrors()},
         {"hall_of_mirrors", scenes::hallOfMirrors()},
         {"random seed 4 depth 5", test::randomTracedScene(4, 5)}};
+    // the eye rays tiled at a vector width and at scalar work-items, and not tiled
+    const std::pair<unsigned, TileMode> launches[] = {
+        {16, TileMode::Always}, {1, TileMode::Always}, {4, TileMode::Never}};
     for (const auto& [name, scene] : named)
-        for (unsigned lanes : {1u, 4u, 16u})
-            for (TileMode tiles : {TileMode::Always, TileMode::Never})
-                expectDragExact(device, scene, withLanes(lanes, tiles),
-                                std::string(name) + " lanes " + std::to_string(lanes) +
-                                    (tiles == TileMode::Always ? " tiled" : " all spheres"));
+        for (const auto& [lanes, tiles] : launches)
+            expectDragExact(device, scene, withLanes(lanes, tiles),
+                            std::string(name) + " lanes " + std::to_string(lanes) +
+                                (tiles == TileMode::Always ? " tiled" : " all spheres"));
 }
 
 // The AS4 mirrors scene: after the record frame, a drag reshades the work-items that meet

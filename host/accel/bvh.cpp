@@ -136,8 +136,8 @@ private:
     // Where [begin, end) splits (after partitioning it there), or begin for a leaf: the
     // SAH's plane where it beats a leaf (or the spheres are too many for one), else the
     // median where they are too many.
-    std::size_t splitPoint(std::size_t begin, std::size_t end, const Box& box,
-                           const Box& centroids, unsigned depth)
+    std::size_t splitPoint(std::size_t begin, std::size_t end, const Box& box, const Box& centroids,
+                           unsigned depth)
     {
         const std::size_t count = end - begin;
         if (count <= 1)
@@ -167,7 +167,9 @@ private:
     std::size_t medianSplit(std::size_t begin, std::size_t end, const Box& centroids)
     {
         const Vec3 extent = centroids.hi - centroids.lo;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0
+                         : extent.y >= extent.z                       ? 1
+                                                                      : 2;
         const std::size_t middle = begin + (end - begin) / 2;
         std::nth_element(bvh_.spheres.begin() + long(begin), bvh_.spheres.begin() + long(middle),
                          bvh_.spheres.begin() + long(end), [&](std::uint32_t a, std::uint32_t b) {
@@ -209,7 +211,8 @@ private:
             for (int b = kBins - 1; b > 0; --b) {
                 right.grow(bins[b]);
                 right_count += counts[b];
-                const double cost = kSphereCost * (left_cost[b - 1] + right.area() * double(right_count));
+                const double cost =
+                    kSphereCost * (left_cost[b - 1] + right.area() * double(right_count));
                 if (cost < best.cost && right_count > 0 && right_count < end - begin) {
                     best.cost = cost;
                     best.axis = axis;

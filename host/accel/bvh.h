@@ -17,7 +17,7 @@
 namespace rc {
 
 struct Bvh {
-    std::vector<rc_bvh_node> nodes;  // nodes[0] is the root
+    std::vector<rc_bvh_node> nodes;     // nodes[0] is the root
     std::vector<std::uint32_t> spheres; // the leaves' sphere indices, leaf by leaf
     unsigned depth = 0;                 // the most nodes on a path from the root, root included
 };

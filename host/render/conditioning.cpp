@@ -195,8 +195,9 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstS
     if (castsShadows(scene) || reflects(scene)) {
         // The traced kernels have no extended path: fp64 throughout, where there is fp64.
         const std::string why = std::to_string(beyond) + " of " +
-                                std::to_string(scene.spheres.size()) + " sphere(s) beyond float at " +
-                                size.str() + ", and shadows and reflections have no extended path";
+                                std::to_string(scene.spheres.size()) +
+                                " sphere(s) beyond float at " + size.str() +
+                                ", and shadows and reflections have no extended path";
         if (has_double)
             return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
                     "note: " + why + "; rendering in fp64"};

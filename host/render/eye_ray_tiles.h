@@ -38,8 +38,8 @@ public:
     // New lists for `scene` at this size, split by `extended_marks` where the program has
     // the extended path, and bound to `kernels` where they win. Throws RuntimeFailure where
     // TileMode::Always asks for lists that do not fit.
-    void prepare(const Scene& scene, int width, int height,
-                 const std::vector<bool>& extended_marks, FrameKernels& kernels);
+    void prepare(const Scene& scene, int width, int height, const std::vector<bool>& extended_marks,
+                 FrameKernels& kernels);
 
     const TilingStats& stats() const { return stats_; }
     bool tiled() const { return stats_.tiled; }

@@ -29,6 +29,8 @@ enum EntryArg : cl_uint {
     kArgRowPitch,
     kArgPixels,
     kArgMirrors,
+    kArgBvhNodes,
+    kArgBvhSpheres,
     kArgRayCounts,
     kArgCountRays,
     kArgDragSlotOfItem, // a traced drag's memory (host/render/traced_drag.h)

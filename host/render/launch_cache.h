@@ -8,8 +8,8 @@
 #pragma once
 
 #include "host/opencl/opencl.h"
-#include "host/render/program_config.h"
 #include "host/render/launch_shape.h"
+#include "host/render/program_config.h"
 
 #include <filesystem>
 #include <optional>

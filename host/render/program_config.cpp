@@ -135,6 +135,9 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.highlight_floor_log2 = highlightFloorLog2(scene);
     c.traced = traced;
     c.max_depth = reflects(scene) ? unsigned(scene.max_depth) : 0;
+    c.bvh = traced &&
+            (request.secondary == SecondaryRays::Bvh ||
+             (request.secondary == SecondaryRays::Auto && scene.spheres.size() >= kBvhFromSpheres));
     const std::size_t limit =
         request.constant_memory_limit
             ? request.constant_memory_limit
@@ -163,7 +166,8 @@ std::string buildOptions(const ProgramConfig& config)
     if (!config.avx512_allowed)
         o << " -DRC_AVX512=0";
     if (config.traced) // a scene without shadows or mirrors builds no tracing code
-        o << " -DRC_TRACE=1 -DRC_MAX_DEPTH=" << config.max_depth;
+        o << " -DRC_TRACE=1 -DRC_MAX_DEPTH=" << config.max_depth
+          << " -DRC_BVH=" << (config.bvh ? 1 : 0);
     return o.str();
 }
 

@@ -37,6 +37,7 @@ struct ProgramConfig {
     // material reflects; the reflections a path takes at most (0: shadows only)
     bool traced = false;
     unsigned max_depth = 0;
+    bool bvh = false; // a tracing program's secondary rays walk the BVH (kernels/bvh.cl)
     // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
     // false: the portable code everywhere
     bool avx512_allowed = true;
@@ -57,6 +58,17 @@ unsigned startingLaneGuess(const cl::Device& device, KernelArithmetic arithmetic
 inline constexpr unsigned kMaxUnrolledSpheres = 8;
 
 // What a program is asked for; the rest comes from the scene and the device.
+// Whether shadow and reflected rays walk a BVH (host/accel/bvh.h) or test every sphere.
+enum class SecondaryRays {
+    Auto,       // the BVH from kBvhFromSpheres spheres on
+    AllSpheres, // every sphere, whatever the scene
+    Bvh,        // the BVH, whatever the scene (the tests compare the two)
+};
+
+// Where Auto takes the BVH: docs/performance.md, *Secondary rays: the BVH against every
+// sphere*, has the measurement.
+inline constexpr std::size_t kBvhFromSpheres = 32;
+
 struct ProgramRequest {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned lanes = 0;                    // 0: startingLaneGuess()
@@ -64,6 +76,7 @@ struct ProgramRequest {
     ExtendedPath extended = ExtendedPath::None;
     TileSize tile{};
     bool avx512 = true; // false: the portable code even where AVX-512 is there
+    SecondaryRays secondary = SecondaryRays::Auto;
 };
 
 // The configuration for `scene` on `device`. Double, or an fp64 extended path, throws

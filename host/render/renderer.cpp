@@ -19,8 +19,7 @@ RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, FirstSphereEx
 
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
     : device_(device), context_(device), queue_(context_, device), options_(options),
-      program_(buildRendererProgram(context_, device_, scene, options)),
-      kernels_(program_.program),
+      program_(buildRendererProgram(context_, device_, scene, options)), kernels_(program_.program),
       scene_(context_, device_, scene, program_.config, kernels_),
       tiles_(context_, device_, program_.config, options.tiles, options.tile_size,
              options.max_tile_entries, kernels_),
@@ -133,8 +132,8 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
     material_changed_ = false;
     last_frame_ = nullptr; // until the changed pixels are back
     // A traced scene shows sphere 1 in reflections too, outside the tiles that list it.
-    const PixelRect changed = traced ? renderTracedChanges(out)
-                                     : drag_.render(queue_, kernels_, launch_, memory_, out);
+    const PixelRect changed =
+        traced ? renderTracedChanges(out) : drag_.render(queue_, kernels_, launch_, memory_, out);
     last_frame_ = out.rgba.data();
     return changed;
 }

@@ -62,6 +62,8 @@ struct RendererOptions {
     // AVX-512's instructions where PoCL targets them; false (or RAYCASTER_AVX512=0): the
     // portable code (host/opencl/kernel_path.h)
     bool avx512 = true;
+    // shadow and reflected rays through the BVH or every sphere (host/accel/bvh.h)
+    SecondaryRays secondary = SecondaryRays::Auto;
 };
 
 // The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.

@@ -11,9 +11,10 @@ RendererProgram buildRendererProgram(const cl::Context& context, const cl::Devic
 {
     validateTileSize(options.tile_size);
     RendererProgram p;
-    p.config = configureProgram(scene, device,
-                                {options.arithmetic, options.lanes, options.constant_memory_limit,
-                                 options.extended, options.tile_size, options.avx512});
+    p.config =
+        configureProgram(scene, device,
+                         {options.arithmetic, options.lanes, options.constant_memory_limit,
+                          options.extended, options.tile_size, options.avx512, options.secondary});
     std::string launch_note;
     if (options.lanes == 0) {
         const auto measured = options.measured_launch

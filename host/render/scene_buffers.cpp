@@ -1,5 +1,6 @@
 #include "host/render/scene_buffers.h"
 
+#include "host/accel/bvh.h"
 #include "host/errors.h"
 #include "host/opencl/read_only_buffer.h"
 #include "host/render/scene_layout.h"
@@ -9,8 +10,8 @@
 
 namespace rc {
 
-SceneBuffers::SceneBuffers(const cl::Context& context, const cl::Device& device,
-                           const Scene& scene, const ProgramConfig& config, FrameKernels& kernels)
+SceneBuffers::SceneBuffers(const cl::Context& context, const cl::Device& device, const Scene& scene,
+                           const ProgramConfig& config, FrameKernels& kernels)
     : context_(context), device_(device), scene_(scene), config_(config)
 {
     if (config_.arithmetic == KernelArithmetic::Double)
@@ -39,6 +40,26 @@ template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
     kernels.set(kArgSpheres, spheres_);
     kernels.set(kArgLights, lights_);
     kernels.set(kArgMirrors, mirrors_);
+    uploadBvh(kernels);
+}
+
+// The secondary rays' BVH, camera-independent: built once per scene, where the program walks
+// one (placeholders otherwise, since every entry kernel takes it).
+void SceneBuffers::uploadBvh(FrameKernels& kernels)
+{
+    Bvh bvh;
+    if (config_.bvh) {
+        const std::size_t bytes = bvhBytesFor(scene_.spheres.size());
+        if (bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
+            throw RuntimeFailure("the BVH of the scene's " + std::to_string(scene_.spheres.size()) +
+                                 " spheres needs up to " + std::to_string(bytes >> 20) +
+                                 " MiB, more than this device allocates at once");
+        bvh = buildBvh(scene_.spheres);
+    }
+    bvh_nodes_ = readOnlyBuffer(context_, bvh.nodes);
+    bvh_spheres_ = readOnlyBuffer(context_, bvh.spheres);
+    kernels.set(kArgBvhNodes, bvh_nodes_);
+    kernels.set(kArgBvhSpheres, bvh_spheres_);
 }
 
 // The extended path's inputs, no sphere marked yet: the marks follow per camera and size
@@ -57,8 +78,7 @@ void SceneBuffers::uploadRemainders(FrameKernels& kernels)
 }
 
 // The all-spheres kernel's list of the spheres on the extended path.
-void SceneBuffers::setExtendedList(const std::vector<std::uint32_t>& spheres,
-                                   FrameKernels& kernels)
+void SceneBuffers::setExtendedList(const std::vector<std::uint32_t>& spheres, FrameKernels& kernels)
 {
     extended_spheres_ = readOnlyBuffer(context_, spheres);
     kernels.set(kArgExtendedSpheres, extended_spheres_);

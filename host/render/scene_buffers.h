@@ -26,8 +26,8 @@ public:
 
     // Which spheres take the extended path at this camera and size (those beyond float, or
     // all of them), for a program that has it; nothing otherwise.
-    void markExtended(const cl::CommandQueue& queue, int width, int height,
-                      ExtendedSpheres which, FirstSphereExponent first, FrameKernels& kernels);
+    void markExtended(const cl::CommandQueue& queue, int width, int height, ExtendedSpheres which,
+                      FirstSphereExponent first, FrameKernels& kernels);
 
     const Scene& scene() const { return scene_; }
     // the marks of the last markExtended (empty: none marked)
@@ -36,6 +36,7 @@ public:
 
 private:
     template <class Real> void upload(FrameKernels& kernels);
+    void uploadBvh(FrameKernels& kernels);
     void uploadRemainders(FrameKernels& kernels);
     void setExtendedList(const std::vector<std::uint32_t>& spheres, FrameKernels& kernels);
 
@@ -45,6 +46,7 @@ private:
     ProgramConfig config_;
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
+    cl::Buffer bvh_nodes_, bvh_spheres_;            // its BVH, where it walks one (kernels/bvh.cl)
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
     std::vector<bool> extended_marks_;
     cl::Buffer extended_spheres_; // their indices, for the all-spheres kernel

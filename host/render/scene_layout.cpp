@@ -21,8 +21,7 @@ template <class Real> void store(Real* out, Vec3 v)
     out[2] = Real(v.z);
 }
 
-template <class Real>
-typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color, bool shadows)
+template <class Real> typename SceneLayout<Real>::Light packLight(Vec3 vec, Rgb color, bool shadows)
 {
     typename SceneLayout<Real>::Light l{};
     store(l.vec, vec);

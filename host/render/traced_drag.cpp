@@ -18,8 +18,7 @@ std::size_t realBytes(const ProgramConfig& config)
 } // namespace
 
 TracedDrag::TracedDrag(const cl::Context& context, const cl::Device& device,
-                       const ProgramConfig& config, std::size_t most_bytes,
-                       FrameKernels& kernels)
+                       const ProgramConfig& config, std::size_t most_bytes, FrameKernels& kernels)
     : context_(context), device_(device), config_(config),
       most_bytes_(most_bytes ? most_bytes : kMaxTracedDragBytes)
 {

@@ -55,7 +55,7 @@ private:
     int width_ = 0, height_ = 0;
     bool recorded_ = false; // the slots hold this camera and size
     cl_uint pass_ = 0;
-    PixelRect changed_;     // the pixels of the work-items that meet the edited sphere
+    PixelRect changed_; // the pixels of the work-items that meet the edited sphere
 };
 
 } // namespace rc

@@ -1,0 +1,96 @@
+/* The secondary rays' BVH (host/accel/bvh.h), walked by a work-item's lanes together: a
+ * node is entered where any asking lane's ray meets its box before what that lane has found
+ * (closest hit) or before the light (occlusion), and its leaf's spheres are tested with the
+ * same per-sphere tests as the all-spheres loop (kernels/trace.cl), so either way gives the
+ * same hits, bit for bit: a sphere a ray can hit lies inside its leaf's box and every box
+ * above, which the ray therefore meets, and the closest-hit test breaks ties by index.
+ * A short stack of the right children still to visit, RC_BVH_STACK deep (the deepest tree
+ * the builder makes). Built only where RC_BVH. */
+
+#include "ray_queries.cl"
+
+#if RC_BVH
+
+/* A box test's slack, relative to the parameter where the ray leaves the box: far beyond
+ * the rounding of the slab arithmetic, so a ray that meets a sphere inside the box is never
+ * found to miss it (a wider box only costs a few more tests). */
+#define RC_BOX_SLACK ((real_t)1e-5)
+
+/* Whether each lane's ray, from `origin` with componentwise reciprocal direction `inverse`,
+ * meets the box of `node` at a t in [0, t_max]. */
+vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin, lvec3 inverse, vreal t_max)
+{
+    const vreal tx0 = ((real_t)node->lo[0] - origin.x) * inverse.x;
+    const vreal tx1 = ((real_t)node->hi[0] - origin.x) * inverse.x;
+    const vreal ty0 = ((real_t)node->lo[1] - origin.y) * inverse.y;
+    const vreal ty1 = ((real_t)node->hi[1] - origin.y) * inverse.y;
+    const vreal tz0 = ((real_t)node->lo[2] - origin.z) * inverse.z;
+    const vreal tz1 = ((real_t)node->hi[2] - origin.z) * inverse.z;
+    /* fmin and fmax take the number where the other is NaN (0 x infinity: an origin on a
+     * slab's plane, parallel to it), so such a slab limits nothing */
+    const vreal enter = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), (vreal)(0)));
+    const vreal leave = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), t_max));
+    return enter <= leave + RC_BOX_SLACK * fabs(leave);
+}
+
+lvec3 lane_inverse(lvec3 d)
+{
+    const lvec3 r = {(real_t)1 / d.x, (real_t)1 / d.y, (real_t)1 / d.z};
+    return r;
+}
+
+/* The walk of both queries: with `blocked` null, closest_hit_test for every sphere whose
+ * box some asking lane meets before its best hit; else occlusion_test for every sphere
+ * whose box some lane still unblocked meets before t_max, ending once every asking lane is
+ * blocked. Each query calls it with a constant null, so each compiles to its own walk.
+ * The two queries are calls, not inlined: a walk is long enough for a call's cost not to
+ * show, and inlined at every place a path queries (both drag passes of both frame kernels)
+ * it made Intel's compiler take about 50 s per program. */
+RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
+                               __global const rc_bvh_node* nodes, __global const uint* order,
+                               const lane_ray* ray, vmask asking, vreal t_max, nearest_hit* best,
+                               vmask* blocked)
+{
+    const lvec3 inverse = lane_inverse(ray->dir);
+    uint stack[RC_BVH_STACK];
+    int top = 0;
+    uint at = 0;
+    for (;;) {
+        __global const rc_bvh_node* node = &nodes[at];
+        const vmask open = blocked ? asking & ~*blocked : asking;
+        if (RC_ANY(open & lane_box_meets(node, ray->origin, inverse, blocked ? t_max : best->t))) {
+            if (node->count == 0u) {
+                stack[top++] = node->first; /* the left child is the next node */
+                at += 1u;
+                continue;
+            }
+            for (uint j = node->first; j < node->first + node->count; ++j) {
+                if (blocked)
+                    occlusion_test(spheres, (int)order[j], ray, t_max, asking, blocked);
+                else
+                    closest_hit_test(spheres, (int)order[j], ray, asking, best);
+            }
+            if (blocked && !RC_ANY(asking & ~*blocked))
+                return;
+        }
+        if (top == 0)
+            return;
+        at = stack[--top];
+    }
+}
+
+RC_NEVER_INLINE void bvh_closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+                     __global const uint* order, const lane_ray* ray, vmask asking,
+                     nearest_hit* best)
+{
+    bvh_walk(spheres, nodes, order, ray, asking, best->t, best, 0);
+}
+
+RC_NEVER_INLINE void bvh_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+                  __global const uint* order, const lane_ray* ray, vreal t_max, vmask asking,
+                  vmask* blocked)
+{
+    bvh_walk(spheres, nodes, order, ray, asking, t_max, 0, blocked);
+}
+
+#endif

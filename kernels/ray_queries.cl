@@ -1,0 +1,147 @@
+/* The two queries every secondary ray makes, one sphere at a time: where a ray first meets
+ * a sphere (closest hit) and whether a sphere lies on a segment (occlusion). The loops over
+ * the spheres, every sphere or a BVH's leaves, are kernels/trace.cl's and kernels/bvh.cl's.
+ * A ray that leaves a sphere's surface names it: its roots there are 0 and 2b exactly
+ * (|o - c| = R, unit d, b = -(o - c).d), so only 2b counts. That is exact for spheres: no
+ * offset, no acne, no self-reflection, at any scale. */
+
+#include "intersection.cl"
+
+#if RC_TRACE
+
+/* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none). */
+typedef struct {
+    lvec3 origin;
+    lvec3 dir;
+    vmask leaving;
+} lane_ray;
+
+/* The roots along each lane's ray that count for one sphere, ascending, and whether
+ * there are any. The well-conditioned form of kernels/intersection.cl, with lane origins. */
+typedef struct {
+    vreal near_t, far_t;
+    vmask crosses;
+} lane_roots;
+
+/* Whether each lane's ray can meet sphere `index`: it leaves it, or its line passes within
+ * the radius (the discriminant of kernels/intersection.cl's form). Cheap, so that the
+ * queries skip the roots' square root and division where no asking lane crosses. */
+typedef struct {
+    lvec3 from_center; /* o - c */
+    vreal b;           /* -(o - c).d: the parameter of the line's point nearest the centre */
+    vreal disc;        /* R^2 - |o - c + b d|^2 */
+    vmask leaves, crosses;
+} lane_crossing;
+
+lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
+                                   const lane_ray* ray)
+{
+    const uvec3 c = sphere_vec3(s->center);
+    const real_t radius = (real_t)s->radius;
+    lane_crossing x;
+    x.from_center.x = ray->origin.x - c.x;
+    x.from_center.y = ray->origin.y - c.y;
+    x.from_center.z = ray->origin.z - c.z;
+    x.b = -lvec3_dot(ray->dir, x.from_center);
+    const lvec3 closest = lvec3_madd(x.from_center, x.b, ray->dir);
+    x.disc = radius * radius - lvec3_dot(closest, closest);
+    x.leaves = ray->leaving == (vmask)(index);
+    x.crosses = (x.disc >= (real_t)0) | x.leaves;
+    return x;
+}
+
+/* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
+ * `asking`. Where those lanes meet only the sphere they leave (a shadow ray from a sphere
+ * that no other sphere's silhouette covers), its root 2b is all there is. */
+lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_crossing* x,
+                             vmask asking)
+{
+    const real_t radius = (real_t)s->radius;
+    const lvec3 f = x->from_center;
+    if (!RC_ANY(asking & (x->disc >= (real_t)0) & ~x->leaves)) {
+        lane_roots r;
+        r.near_t = r.far_t = (real_t)2 * x->b;
+        r.crosses = x->leaves;
+        return r;
+    }
+    const vreal root = sqrt(fmax(x->disc, (vreal)(0)));
+    const vreal q = x->b + copysign(root, x->b);
+    const vreal c_term = lvec3_dot(f, f) - radius * radius;
+    /* q == 0 only where b == 0 == root: a tangent at the origin, which counts as no root */
+    const vmask q_zero = q == (real_t)0;
+    const vreal t_a = q;
+    const vreal t_b = select(c_term / q, (vreal)(0), q_zero);
+    lane_roots r;
+    r.near_t = fmin(t_a, t_b);
+    r.far_t = fmax(t_a, t_b);
+    r.crosses = (x->disc >= (real_t)0) & ~q_zero;
+    const vreal other = (real_t)2 * x->b;
+    r.near_t = select(r.near_t, other, x->leaves);
+    r.far_t = select(r.far_t, other, x->leaves);
+    r.crosses = select(r.crosses, (vmask)(-1), x->leaves);
+    return r;
+}
+
+/* Sphere k's hit with t > 0 along each lane's ray, in the lanes `asking`, where it is
+ * nearer than `best`'s; of equal ones the lower sphere index, whatever order the spheres
+ * come in (the all-spheres loop's or a BVH's). */
+RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
+                                       const lane_ray* ray, vmask asking, nearest_hit* best)
+{
+    const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+    if (!RC_ANY(asking & x.crosses))
+        return;
+    const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking);
+    const vmask use_near = r.near_t > (real_t)0;
+    const vreal t = select(r.far_t, r.near_t, use_near);
+    const vmask nearer = asking & r.crosses & (t > (real_t)0) &
+                         ((t < best->t) | ((t == best->t) & ((vmask)(k) < best->sphere)));
+    if (!RC_ANY(nearer))
+        return;
+    const lvec3 from_center = lvec3_madd(x.from_center, t, ray->dir);
+    const uvec3 c = sphere_vec3(spheres[k].center);
+    const lvec3 point = {c.x + from_center.x, c.y + from_center.y, c.z + from_center.z};
+    best->t = select(best->t, t, nearer);
+    best->normal = lvec3_select(
+        best->normal, lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
+        nearer);
+    best->point = lvec3_select(best->point, point, nearer);
+    best->sphere = select(best->sphere, (vmask)(k), nearer);
+}
+
+/* A light on a sphere's surface (spec-notes: "strictly between") puts a root at t_max
+ * itself, which rounding moves to either side. A root's absolute error is a few roundings
+ * of |o - c| + R (the terms it is formed from), so a root within RC_ENDPOINT_ROUNDINGS of
+ * those of t_max counts as the light's own point, not as a blocker. */
+#define RC_ENDPOINT_ROUNDINGS 64
+#if RC_USE_DOUBLE
+#define RC_UNIT_ROUNDOFF DBL_EPSILON
+#else
+#define RC_UNIT_ROUNDOFF FLT_EPSILON
+#endif
+
+/* Whether sphere k's surface lies at a t in (0, t_max) along each lane's ray, in the lanes
+ * `asking` that `blocked` does not hold yet; adds them to it. The endpoint margin's square
+ * root only where some root lies before t_max: most tests (every one towards a directional
+ * light that nothing blocks, the sphere a ray leaves towards a light it faces) have none. */
+RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
+                                     const lane_ray* ray, vreal t_max, vmask asking,
+                                     vmask* blocked)
+{
+    const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+    if (!RC_ANY(asking & ~*blocked & x.crosses))
+        return;
+    const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~*blocked);
+    const vmask near_ahead = (r.near_t > (real_t)0) & (r.near_t < t_max);
+    const vmask far_ahead = (r.far_t > (real_t)0) & (r.far_t < t_max);
+    const vmask candidate = asking & ~*blocked & r.crosses & (near_ahead | far_ahead);
+    if (!RC_ANY(candidate))
+        return;
+    const vreal scale = sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
+    const vreal before_light = t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+    const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
+    const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
+    *blocked |= candidate & (near_between | far_between);
+}
+
+#endif

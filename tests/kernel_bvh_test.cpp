@@ -1,0 +1,100 @@
+// Secondary rays through the BVH (kernels/bvh.cl) against the all-spheres loop, bit for bit:
+// the same image and the same ray counts on seeded random scenes of shadows and mirrors
+// (every shadow and reflected ray starts on a sphere's surface), at every lane count, with
+// the eye rays tiled and not, in float and fp64 where the device has it. That the BVH's
+// scenes match the double reference is kernel_trace_test's (its random scenes take it).
+#include "host/opencl/device.h"
+#include "host/render/renderer.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+#include "random_scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+
+namespace rc {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+
+struct Frame {
+    Image image;
+    RayCounts rays;
+};
+
+Frame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
+                 SecondaryRays secondary)
+{
+    options.secondary = secondary;
+    Renderer renderer(device, scene, options);
+    EXPECT_EQ(renderer.config().bvh, secondary == SecondaryRays::Bvh);
+    renderer.countRays(true);
+    Frame f;
+    renderer.render(kWidth, kHeight, f.image);
+    f.rays = renderer.rayCounts();
+    return f;
+}
+
+void expectSame(const cl::Device& device, const Scene& scene, const RendererOptions& options,
+                const std::string& what)
+{
+    const Frame loop = renderWith(device, scene, options, SecondaryRays::AllSpheres);
+    const Frame bvh = renderWith(device, scene, options, SecondaryRays::Bvh);
+    const auto cmp = test::compareImages(bvh.image, loop.image, 0);
+    EXPECT_TRUE(cmp.beyond.empty())
+        << what << ": " << cmp.beyond.size() << " pixels differ, the first "
+        << test::describe(cmp.beyond.front());
+    EXPECT_EQ(bvh.rays.eye, loop.rays.eye) << what;
+    EXPECT_EQ(bvh.rays.shadow, loop.rays.shadow) << what;
+    EXPECT_EQ(bvh.rays.reflected, loop.rays.reflected) << what;
+    EXPECT_GT(loop.rays.shadow + loop.rays.reflected, 0u) << what << ": nothing traced";
+}
+
+TEST(KernelBvh, SameBytesAsTheAllSpheresLoop)
+{
+    RC_REQUIRE_DEVICE(device);
+    const std::pair<unsigned, TileMode> launches[] = {
+        {16, TileMode::Auto}, {4, TileMode::Auto}, {1, TileMode::Auto}, {16, TileMode::Never}};
+    for (unsigned seed : {1u, 2u})
+        for (int spheres : {8, 40, 200}) {
+            test::RandomSceneShape shape;
+            shape.spheres = spheres;
+            const Scene scene = test::randomTracedScene(seed, 5, shape);
+            for (const auto& [lanes, tiles] : launches) {
+                RendererOptions options;
+                options.lanes = lanes;
+                options.tiles = tiles;
+                expectSame(device, scene, options,
+                           "seed " + std::to_string(seed) + ", " + std::to_string(spheres) +
+                               " spheres, lanes " + std::to_string(lanes) +
+                               (tiles == TileMode::Never ? ", all spheres" : ""));
+            }
+        }
+}
+
+TEST(KernelBvh, SameBytesInFp64)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (!deviceSupportsDouble(device))
+        GTEST_SKIP() << "no fp64 on " << device.getInfo<CL_DEVICE_NAME>();
+    test::RandomSceneShape shape;
+    shape.spheres = 60;
+    RendererOptions options;
+    options.arithmetic = KernelArithmetic::Double;
+    expectSame(device, test::randomTracedScene(3, 16, shape), options, "fp64, depth 16");
+}
+
+// The eye inside a mirror sphere that holds the others: every box is entered from inside.
+TEST(KernelBvh, EyeInsideAMirrorSphere)
+{
+    RC_REQUIRE_DEVICE(device);
+    test::RandomSceneShape shape;
+    shape.spheres = 50;
+    shape.eye_inside_one = true;
+    expectSame(device, test::randomTracedScene(4, 8, shape), {}, "eye inside");
+}
+
+} // namespace
+} // namespace rc
