@@ -43,9 +43,7 @@ lvec3 lane_inverse(lvec3 d)
  * box some asking lane meets before its best hit; else occlusion_test for every sphere
  * whose box some lane still unblocked meets before t_max, ending once every asking lane is
  * blocked. Each query calls it with a constant null, so each compiles to its own walk.
- * The two queries are calls, not inlined: a walk is long enough for a call's cost not to
- * show, and inlined at every place a path queries (both drag passes of both frame kernels)
- * it made Intel's compiler take about 50 s per program. */
+ * The queries that call it are calls themselves (RC_QUERY, kernels/trace.cl). */
 RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
                                __global const rc_bvh_node* nodes, __global const uint* order,
                                const lane_ray* ray, vmask asking, vreal t_max, nearest_hit* best,
@@ -79,14 +77,14 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
     }
 }
 
-RC_NEVER_INLINE void bvh_closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+void bvh_closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
                      __global const uint* order, const lane_ray* ray, vmask asking,
                      nearest_hit* best)
 {
     bvh_walk(spheres, nodes, order, ray, asking, best->t, best, 0);
 }
 
-RC_NEVER_INLINE void bvh_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+void bvh_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
                   __global const uint* order, const lane_ray* ray, vreal t_max, vmask asking,
                   vmask* blocked)
 {

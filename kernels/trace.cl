@@ -14,8 +14,8 @@
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, the BVH,
- * where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the tiled kernels'
- * shared work-item can take it: null where a kernel does not trace. */
+ * where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the
+ * tiled kernels' shared work-item can take it: null where a kernel does not trace. */
 typedef struct {
     int sphere_count;
     __global const RC_REAL* mirrors;
@@ -27,11 +27,12 @@ typedef struct {
 } trace_inputs;
 
 /* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
-#define RC_TRACE_INPUTS_OF_ENTRY                                                            \
-    {                                                                                       \
-        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, ray_counts,      \
-            count_rays,                                                                     \
-        {drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass} \
+#define RC_TRACE_INPUTS_OF_ENTRY                                                                   \
+    {                                                                                              \
+        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, ray_counts, count_rays, \
+        {                                                                                          \
+            drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass     \
+        }                                                                                          \
     }
 
 #if RC_TRACE
@@ -69,11 +70,23 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
     atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
 }
 
+/* The two queries are calls where they walk the BVH (inlined at every place a path
+ * queries, the walk made Intel's compiler take about 50 s per program), and at one lane
+ * whichever way they go. Workaround (Intel CPU runtime, opencl-rt 2021.2): at one lane, a query inlined
+ * into the path's arithmetic came out differently from a called one, one pixel in 19,200
+ * 1/255 apart between the BVH's program and the loop's (KernelBvh); at more lanes the two
+ * agree. At more lanes the loop's queries stay inlinable: as calls, PoCL's as4_mirrors
+ * frame took 1.3x as long and its drag 1.7x. */
+#if RC_BVH || RC_LANES == 1
+#define RC_QUERY RC_NEVER_INLINE
+#else
+#define RC_QUERY
+#endif
 
 /* The closest hit with t > 0 of each lane's ray, in the lanes `asking`: through the BVH
  * where the program has one, else testing every sphere in index order. */
-nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
-                        const lane_ray* ray, vmask asking)
+RC_QUERY nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                        const trace_inputs* in, const lane_ray* ray, vmask asking)
 {
     nearest_hit best = nearest_hit_none();
 #if RC_BVH
@@ -87,8 +100,8 @@ nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_in
 
 /* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray, in the
  * lanes `asking`. Stops once every asking lane is blocked. */
-vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
-               const lane_ray* ray, vreal t_max, vmask asking)
+RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
+                               const lane_ray* ray, vreal t_max, vmask asking)
 {
     vmask blocked = (vmask)(0);
 #if RC_BVH
@@ -133,9 +146,8 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
  * what they see of each light is kept there (kernels/traced_drag.cl). */
 lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                    const trace_inputs* in, RC_LIGHT_SPACE const rc_light* lights,
-                   const nearest_hit* hit,
-                   const lane_material* m, lvec3 dir, vmask shading, vmask every_light,
-                   ray_tally* tally, kept_lights* seen)
+                   const nearest_hit* hit, const lane_material* m, lvec3 dir, vmask shading,
+                   vmask every_light, ray_tally* tally, kept_lights* seen)
 {
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
@@ -250,8 +262,8 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
                                          RC_LIGHT_SPACE const rc_light* lights,
                                          const trace_inputs* in, const nearest_hit* hit, lvec3 dir,
                                          real_t first_ksm, real_t first_ksp, uint width,
-                                         uint row_pitch, uint column0, uint row,
-                                         __global uint* out, const int record)
+                                         uint row_pitch, uint column0, uint row, __global uint* out,
+                                         const int record)
 {
     const vmask in_image = lanes_in_image(width, column0);
     ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
@@ -263,8 +275,7 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
                                    in_image, &tally, &edited, record ? &kept : 0);
     store_pixels(path_colour(rest, edited), out);
     if (record)
-        keep_work_item(&in->drag, &kept, rest, drag_item_of(column0, row, row_pitch), column0,
-                       row);
+        keep_work_item(&in->drag, &kept, rest, drag_item_of(column0, row, row_pitch), column0, row);
     if (in->count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
         add_ray_counts(in->ray_counts, &tally);
 }
