@@ -1,21 +1,13 @@
 #include "host/render/frame_memory.h"
 
 #include "host/errors.h"
+#include "host/render/round_up.h"
 
 #include <array>
 #include <cstring>
 #include <string>
 
 namespace rc {
-
-namespace {
-
-unsigned roundUp(unsigned value, unsigned multiple)
-{
-    return (value + multiple - 1) / multiple * multiple;
-}
-
-} // namespace
 
 FrameMemory::FrameMemory(const cl::Context& context, const cl::Device& device, unsigned lanes)
     : context_(context), device_(device), lanes_(lanes)

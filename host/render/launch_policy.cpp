@@ -1,5 +1,7 @@
 #include "host/render/launch_policy.h"
 
+#include "host/render/round_up.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -11,11 +13,6 @@ constexpr unsigned kCpuGroupWidth = 8; // work-items (each RC_LANES pixels wide)
 constexpr unsigned kCpuGroupHeight = 1;
 constexpr unsigned kScalarGroupWidth = 16; // work-items, one pixel each
 constexpr unsigned kScalarGroupHeight = 8;
-
-unsigned roundUp(unsigned value, unsigned multiple)
-{
-    return (value + multiple - 1) / multiple * multiple;
-}
 
 } // namespace
 

@@ -86,7 +86,8 @@ void Renderer::prepareFrame(int width, int height, Image& out)
         tiles_.prepare(scene_.scene(), width, height, scene_.extendedMarks(), kernels_);
         tiles_stale_ = false;
         traced_drag_.forget();
-        if (tiles_.tiled())
+        // a traced program's drags run in its frame kernels (TracedDrag), never the tiles'
+        if (tiles_.tiled() && !program_.config.traced)
             drag_.setTiles(tiles_.grid(), tiles_.firstSphereTiles(), kernels_);
     }
     if (out.width != width || out.height != height)
