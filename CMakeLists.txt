@@ -87,6 +87,7 @@ add_library(raycaster_host STATIC
   host/render/scene_layout.cpp
   host/render/tile_subset.cpp
   host/scene/scene.cpp
+  host/scene/camera_motion.cpp
   host/scene/checked_scene_reader.cpp
   host/scene/fast_scene_reader.cpp
   host/scene/scene_file.cpp

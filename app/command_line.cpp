@@ -34,7 +34,8 @@ std::optional<double> decimalNumber(const std::string& text)
         ++first; // from_chars takes '-' but not '+'
     double value = 0;
     const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
-    if (first == last || end != last || (error != std::errc() && error != std::errc::result_out_of_range))
+    if (first == last || end != last ||
+        (error != std::errc() && error != std::errc::result_out_of_range))
         return std::nullopt;
     if (error == std::errc::result_out_of_range)
         return std::numeric_limits<double>::infinity();
@@ -112,9 +113,9 @@ void refuseEmptyValues(int argc, const char* const* argv)
             return;
         const auto equals = word.find('=');
         if (word.rfind("--", 0) == 0 && equals == word.size() - 1)
-            throw UsageError(quotedEscaped(word) + " has an empty value; allowed: " +
-                             quotedEscaped(word + "VALUE") + " or " +
-                             quotedEscaped(word.substr(0, equals) + " VALUE"));
+            throw UsageError(quotedEscaped(word) +
+                             " has an empty value; allowed: " + quotedEscaped(word + "VALUE") +
+                             " or " + quotedEscaped(word.substr(0, equals) + " VALUE"));
     }
 }
 
@@ -173,6 +174,9 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_option("--scene", o.scene,
                    "scene file (JSON, see scenes/as4.json); default: the "
                    "built-in AS4 scene");
+    app.add_option("--camera", o.camera,
+                   "the camera instead of the scene's: a scene file's \"camera\" object, as "
+                   "JSON text or a file (in the window, s prints the current one)");
     app.add_option("--width", o.width, "image width in pixels (default: the scene's, 512)")
         ->transform(intWithin(1, kMaxImageSide));
     app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
@@ -233,9 +237,12 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
 {
     ParsedCommandLine parsed;
     CommandLine& o = parsed.options;
-    CLI::App app{"raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
-                 "Window: right-drag changes sphere 1 (x: ksm, y: ksp), s saves a BMP, Esc/q quit.",
-                 "raycaster"};
+    CLI::App app{
+        "raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
+        "Window: right-drag changes sphere 1 (x: ksm, y: ksp); left-drag orbits, middle- or\n"
+        "shift+left-drag pans, the wheel dollies, the arrows and Page Up/Down move, r\n"
+        "returns to the starting camera; s saves a BMP and prints the camera; Esc/q quit.",
+        "raycaster"};
     RawWords raw;
     addOptions(app, o, raw);
     refuseEmptyValues(argc, argv);

@@ -21,6 +21,7 @@ struct CommandLine {
     bool headless = false;
     std::optional<std::filesystem::path> output; // headless: default raycaster-NNNN.bmp
     std::optional<std::filesystem::path> scene;  // default: the built-in AS4 scene
+    std::optional<std::string> camera;           // JSON text or a file: replaces the scene's camera
     std::optional<int> width;                    // default: the scene file's, else 512
     std::optional<int> height;
     std::optional<double> ksm; // sphere 1's, overriding the scene's

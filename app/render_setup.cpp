@@ -25,6 +25,8 @@ RenderSetup renderSetupFor(const CommandLine& options)
     }
     setup.width = options.width.value_or(setup.width);
     setup.height = options.height.value_or(setup.height);
+    if (options.camera)
+        setup.scene.camera = loadCameraArgument(*options.camera);
 
     Material& first = setup.scene.spheres.front().material;
     first.ksm = options.ksm.value_or(first.ksm);

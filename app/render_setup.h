@@ -1,5 +1,6 @@
-// What the command line asks to render: the scene (built in or from --scene) with
-// --ksm/--ksp applied to its first sphere, and the image size.
+// What the command line asks to render: the scene (built in or from --scene) with its
+// camera replaced by --camera where given and --ksm/--ksp applied to its first sphere, and
+// the image size.
 #pragma once
 
 #include "app/command_line.h"

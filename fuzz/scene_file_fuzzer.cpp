@@ -1,4 +1,5 @@
-// libFuzzer target for the scene loader: any byte string is a possible --scene file.
+// libFuzzer target for the scene loader: any byte string is a possible --scene file, and a
+// possible --camera text.
 // The loader's contract is "valid scene or UsageError", so UsageError is the only
 // exception caught here; anything else escaping (nlohmann's own exceptions, bad_alloc,
 // std::out_of_range ...), a crash, or a sanitizer report is a finding. So is a file the
@@ -43,6 +44,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         rc::parseSceneFile(text, "fuzz.json");
     } catch (const rc::UsageError&) {
         // A refusal is the expected outcome for almost every input.
+    }
+    try { // the same bytes as --camera's JSON text
+        rc::validateCamera(rc::readCameraChecked(text, "--camera"), "--camera");
+    } catch (const rc::UsageError&) {
     }
     return 0; // libFuzzer reserves non-zero return values
 }

@@ -4,6 +4,7 @@
 #include "host/image/image.h"
 #include "host/reference/reference.h"
 #include "host/render/conditioning.h"
+#include "host/scene/camera_motion.h"
 #include "host/scene/scene.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
@@ -138,8 +139,9 @@ TEST_F(RaycasterProgram, HelpAndVersionExitZero)
 {
     const Outcome help = run("--help");
     EXPECT_EQ(help.status, 0);
-    for (const char* flag : {"--headless", "--output", "--width", "--height", "--ksm", "--ksp",
-                             "--frames", "--platform", "--device", "--type", "--list-devices"})
+    for (const char* flag :
+         {"--headless", "--output", "--width", "--height", "--ksm", "--ksp", "--frames",
+          "--platform", "--device", "--type", "--list-devices", "--camera"})
         EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
     const Outcome version = run("--version");
     EXPECT_EQ(version.status, 0);
@@ -181,13 +183,60 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
     expectUsageError("--no-tune --tune-only", {"--no-tune", "--tune-only"});
 }
 
+// --camera replaces the scene's camera, given as JSON text or a file: the AS4 camera itself
+// gives the default frame's bytes, a moved one another frame, the same from text and file.
+TEST_F(RaycasterProgram, CameraFlagRendersThatCamera)
+{
+    RC_REQUIRE_DEVICE(device);
+    ASSERT_EQ(run("--headless --output plain.bmp").status, 0);
+    const Outcome same =
+        run("--headless --output same.bmp --camera '" + cameraJson(as4Scene().camera) + "'");
+    ASSERT_EQ(same.status, 0) << same.err;
+    const fs::path work = folder_ / "work";
+    EXPECT_EQ(test::fileContent(work / "same.bmp"), test::fileContent(work / "plain.bmp"));
+
+    const Camera moved = orbit(as4Scene().camera, {1.5, -1.5, -10}, {0, 1, 0}, 0.3, 0.1);
+    std::ofstream(folder_ / "camera.json") << cameraJson(moved);
+    const Outcome from_file =
+        run("--headless --output file.bmp --camera '" + (folder_ / "camera.json").string() + "'");
+    ASSERT_EQ(from_file.status, 0) << from_file.err;
+    const Outcome from_text =
+        run("--headless --output text.bmp --camera '" + cameraJson(moved) + "'");
+    ASSERT_EQ(from_text.status, 0) << from_text.err;
+    EXPECT_EQ(test::fileContent(work / "file.bmp"), test::fileContent(work / "text.bmp"));
+    EXPECT_NE(test::fileContent(work / "file.bmp"), test::fileContent(work / "plain.bmp"));
+}
+
+TEST_F(RaycasterProgram, MalformedCamerasAreRefusedLikeSceneFiles)
+{
+    const std::string viewport =
+        R"("viewport": {"ll": [-1, -1, -3], "ul": [-1, 1, -3], "lr": [1, -1, -3], "ur": [1, 1, -3]})";
+    const auto camera = [](const std::string& json) {
+        return "--headless --output a.bmp --camera '" + json + "'";
+    };
+    expectUsageError(camera(R"({"eye": [0, 0, "x"], )" + viewport + "}"),
+                     {"--camera", "camera.eye[2]", "\"x\"", "a number"});
+    expectUsageError(camera(R"({"eye": [0, 0, 0], "viewport": {"ll": [-1, -1, -3]}})"),
+                     {"--camera", "camera.viewport", "\"ul\"", "required"});
+    expectUsageError(camera(R"({"eye": [0, 0, -3], )" + viewport + "}"),
+                     {"--camera", "camera.eye", "viewport's plane"});
+    expectUsageError(camera(R"({"eye": [0, 0, 0], "lens": 1, )" + viewport + "}"),
+                     {"--camera", "\"lens\"", "allowed keys: eye, viewport"});
+    expectUsageError(camera(R"({"eye": [0, 0, 1e999], )" + viewport + "}"),
+                     {"--camera", "1e999", "finite"});
+    expectUsageError(camera("{\"eye\": "), {"--camera", "not valid JSON"});
+    expectUsageError("--headless --output a.bmp --camera no-such-camera.json",
+                     {"--camera", "no-such-camera.json", "cannot be read"});
+}
+
 // Whatever the user typed comes back quoted, with control characters escaped and long
 // values cut, in every message: flag values, unknown flags (in the order given), paths.
 TEST_F(RaycasterProgram, EchoedTextIsEscapedAndCut)
 {
     const std::string escape = "\x1b[31m";
     for (const char* flag : {"--ksp", "--ksm", "--width", "--precision", "--tiles", "-t"}) {
-        const Outcome o = run(std::string("--headless --output a.bmp ") + flag + " '" + escape + "'");
+        const Outcome o =
+            run(std::string("--headless --output a.bmp ") + flag + " '" + escape + "'");
         EXPECT_EQ(o.status, 2) << flag << "\n" << o.err;
         EXPECT_EQ(o.err.find('\x1b'), std::string::npos) << flag << " echoed raw: " << o.err;
         EXPECT_NE(o.err.find("\"\\u001b[31m\""), std::string::npos) << flag << ": " << o.err;
@@ -222,15 +271,16 @@ TEST_F(RaycasterProgram, FailedStandardOutputIsAFailure)
     const std::string args = "--headless --width 4 --height 4 --output a.bmp";
     const fs::path err = folder_ / "full.err";
     const std::string work = "cd '" + (folder_ / "work").string() + "' && ";
-    const int full = std::system((work + "'" RAYCASTER_EXE "' " + args + " >/dev/full 2>'" +
-                                  err.string() + "'").c_str());
+    const int full = std::system(
+        (work + "'" RAYCASTER_EXE "' " + args + " >/dev/full 2>'" + err.string() + "'").c_str());
     EXPECT_EQ(WEXITSTATUS(full), 1);
-    EXPECT_NE(test::fileContent(err).find("standard output could not be written; the image is a.bmp"),
-              std::string::npos)
+    EXPECT_NE(
+        test::fileContent(err).find("standard output could not be written; the image is a.bmp"),
+        std::string::npos)
         << test::fileContent(err);
     // bash, for PIPESTATUS: the program's own status, not the reader's
-    const int closed = std::system(("bash -c \"" + work + "'" RAYCASTER_EXE "' " + args +
-                                    " 2>'" + err.string() + "' | true; exit \\${PIPESTATUS[0]}\"")
+    const int closed = std::system(("bash -c \"" + work + "'" RAYCASTER_EXE "' " + args + " 2>'" +
+                                    err.string() + "' | true; exit \\${PIPESTATUS[0]}\"")
                                        .c_str());
     EXPECT_TRUE(WIFEXITED(closed)) << "killed by a signal";
     EXPECT_EQ(WEXITSTATUS(closed), 1) << test::fileContent(err);
@@ -263,7 +313,8 @@ TEST_F(RaycasterProgram, NumbersHaveOneDecimalGrammar)
     RC_REQUIRE_DEVICE(device);
     (void)device;
     for (const char* good : {"16", "+16", "1.6e1", "16.", "0.5e+2"}) {
-        const Outcome o = run(std::string("--headless --width 4 --height 4 --output a.bmp --ksp ") + good);
+        const Outcome o =
+            run(std::string("--headless --width 4 --height 4 --output a.bmp --ksp ") + good);
         EXPECT_EQ(o.status, 0) << good << "\n" << o.err;
     }
 }
@@ -328,7 +379,8 @@ TEST_F(RaycasterProgram, EmptyValuesAfterAnEqualsSignAreRefused)
     expectUsageError("--precision= --headless --output a.bmp",
                      {"\"--precision=\" has an empty value", "\"--precision=VALUE\""});
     expectUsageError("--headless --scene= --output a.bmp", {"\"--scene=\" has an empty value"});
-    expectUsageError("--headless --\x1b[2J= --output a.bmp", {"\"--\\u001b[2J=\" has an empty value"});
+    expectUsageError("--headless --\x1b[2J= --output a.bmp",
+                     {"\"--\\u001b[2J=\" has an empty value"});
 }
 
 TEST_F(RaycasterProgram, NoOpenClGivesOneClearLine)
@@ -591,7 +643,8 @@ TEST_F(RaycasterProgram, TuneOnlyWithoutACacheFolderSaysWhyBeforeTuning)
     EXPECT_EQ(launch_file.status, 1) << launch_file.err;
     EXPECT_NE(launch_file.err.find("/launch\" is not a folder"), std::string::npos)
         << launch_file.err;
-    EXPECT_EQ(launch_file.err.find("lanes"), std::string::npos) << "tuned first:\n" << launch_file.err;
+    EXPECT_EQ(launch_file.err.find("lanes"), std::string::npos) << "tuned first:\n"
+                                                                << launch_file.err;
 }
 
 // PoCL aborts as it loads with POCL_CACHE_DIR set but empty; the program says so first.

@@ -172,19 +172,29 @@ std::string plainParseMessage(const std::string& what)
     return close == std::string::npos ? what : what.substr(close + 2);
 }
 
-} // namespace
-
-SceneFile readSceneChecked(const std::string& text, const std::string& origin)
+Json parseDocument(const std::string& text, const std::string& origin)
 {
-    Json doc;
     try {
-        doc = parseStrictJson(text, origin);
+        return parseStrictJson(text, origin);
     } catch (const Json::parse_error& e) {
         throw UsageError(origin + ": not valid JSON: " + plainParseMessage(e.what()));
     } catch (const Json::out_of_range& e) { // a number beyond double's range
         throw UsageError(origin + ": " + plainParseMessage(e.what()) + "; allowed: finite numbers");
     }
+}
+
+} // namespace
+
+SceneFile readSceneChecked(const std::string& text, const std::string& origin)
+{
+    const Json doc = parseDocument(text, origin);
     return schema::readDocument(Node(doc, "", origin));
+}
+
+Camera readCameraChecked(const std::string& text, const std::string& origin)
+{
+    const Json doc = parseDocument(text, origin);
+    return schema::readCamera(Node(doc, "camera", origin));
 }
 
 } // namespace rc

@@ -14,4 +14,8 @@ namespace rc {
 // schema (host/scene/scene_schema.h); the values' ranges are not checked. Throws UsageError.
 SceneFile readSceneChecked(const std::string& text, const std::string& origin);
 
+// Parses `text` as a scene file's "camera" object alone (--camera), its fields named
+// "camera.eye" and so on; the values' ranges are not checked. Throws UsageError.
+Camera readCameraChecked(const std::string& text, const std::string& origin);
+
 } // namespace rc

@@ -253,6 +253,11 @@ void checkLight(const SceneChecker& check, const FieldPath& path, const Light& l
 
 } // namespace
 
+void validateCamera(const Camera& camera, const std::string& origin)
+{
+    checkCamera(SceneChecker(origin, nullptr), camera);
+}
+
 void validateScene(const Scene& scene, const std::string& origin,
                    const UnderflowedLiterals* underflowed)
 {

@@ -103,4 +103,7 @@ using UnderflowedLiterals = std::map<std::string, std::string>;
 void validateScene(const Scene& scene, const std::string& origin,
                    const UnderflowedLiterals* underflowed = nullptr);
 
+// The camera's part of validateScene, for a camera given on its own (--camera).
+void validateCamera(const Camera& camera, const std::string& origin);
+
 } // namespace rc

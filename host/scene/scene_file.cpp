@@ -18,12 +18,12 @@ namespace {
 
 // A read that cannot block or grow without bound (host/bounded_file.h): only regular
 // files, at most kMaxSceneFileBytes.
-std::string readSceneText(const std::filesystem::path& path)
+std::string readJsonFile(const std::filesystem::path& path, const std::string& flag)
 {
-    const std::string name = "--scene " + shownPath(path.string());
+    const std::string name = flag + " " + shownPath(path.string());
     BoundedFile file = readBoundedFile(path, kMaxSceneFileBytes, Links::Follow);
-    const std::string bound = "; allowed: at most " + std::to_string(kMaxSceneFileBytes) +
-                              " (64 MiB)";
+    const std::string bound =
+        "; allowed: at most " + std::to_string(kMaxSceneFileBytes) + " (64 MiB)";
     switch (file.refusal) {
     case FileRefusal::None:
         break;
@@ -66,7 +66,18 @@ SceneFile parseSceneFile(const std::string& text, const std::string& origin)
 
 SceneFile loadSceneFile(const std::filesystem::path& path)
 {
-    return parseSceneFile(readSceneText(path), shownPath(path.string()));
+    return parseSceneFile(readJsonFile(path, "--scene"), shownPath(path.string()));
+}
+
+Camera loadCameraArgument(const std::string& value)
+{
+    const std::size_t first = value.find_first_not_of(" \t\n\r");
+    const bool inline_json = first != std::string::npos && value[first] == '{';
+    const std::string origin = inline_json ? "--camera" : "--camera " + shownPath(value);
+    const Camera camera =
+        readCameraChecked(inline_json ? value : readJsonFile(value, "--camera"), origin);
+    validateCamera(camera, origin);
+    return camera;
 }
 
 } // namespace rc

@@ -30,4 +30,9 @@ inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20; // 64 MiB
 // file over kMaxSceneFileBytes is a UsageError too (the user named it). Never blocks.
 SceneFile loadSceneFile(const std::filesystem::path& path);
 
+// A camera given on its own, as a scene file's "camera" object (the viewer's `s` prints
+// one): `value` is the JSON text itself where it starts with '{', else a file read as
+// loadSceneFile reads one. Checked as a scene file's camera is; throws UsageError.
+Camera loadCameraArgument(const std::string& value);
+
 } // namespace rc
