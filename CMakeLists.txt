@@ -110,7 +110,7 @@ target_link_libraries(raycaster_app PUBLIC raycaster_host)
 
 # ---- the program --------------------------------------------------------------------
 if(RAYCASTER_BUILD_VIEWER)
-  add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/background_tuning.cpp viewer/window_title.cpp)
+  add_library(raycaster_viewer STATIC viewer/viewer.cpp viewer/aspect_camera.cpp viewer/drag_mapping.cpp viewer/camera_control.cpp viewer/fitted_renderer.cpp viewer/frame_saving.cpp viewer/glfw_window.cpp viewer/texture_presenter.cpp viewer/viewer_input.cpp viewer/background_tuning.cpp viewer/window_title.cpp)
   target_link_libraries(raycaster_viewer PUBLIC raycaster_app glfw OpenGL::GL PkgConfig::EPOXY)
   set(VIEWER_LIB raycaster_viewer)
 else()

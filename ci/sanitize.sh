@@ -43,7 +43,7 @@ cd "$BUILD"
 # failure fails at once.
 readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
 log=$(mktemp)
-readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning)$'
+readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera)$'
 if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     tee "$log"; then
     grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }

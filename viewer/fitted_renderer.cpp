@@ -15,13 +15,24 @@ void FittedRenderer::setFirstSphereMaterial(MaterialValues material)
     renderer_.setFirstSphereMaterial(material.ksm, material.ksp);
 }
 
+void FittedRenderer::setCamera(const Camera& camera)
+{
+    scene_.camera = camera;
+    renderer_.setCamera(cameraFor(fitted_));
+}
+
+Camera FittedRenderer::cameraFor(Size size) const
+{
+    return cameraForAspect(scene_.camera, reference_.width, reference_.height, size.width,
+                           size.height);
+}
+
 void FittedRenderer::fitTo(Size size)
 {
     if (sameAspect(size.width, size.height, fitted_.width, fitted_.height))
         return;
-    renderer_.setCamera(cameraForAspect(scene_.camera, reference_.width, reference_.height,
-                                        size.width, size.height));
     fitted_ = size;
+    renderer_.setCamera(cameraFor(fitted_));
 }
 
 void FittedRenderer::render(Size size, Image& out)

@@ -1,4 +1,5 @@
-// The interactive window: the kernel's frame on screen, right-drag edits sphere 1, s saves.
+// The interactive window: the kernel's frame on screen, right-drag edits sphere 1, the left
+// and middle buttons, the wheel and the arrow keys move the camera, s saves.
 //
 // One loop iteration: wait for events (GLFW runs the callbacks, which only record what
 // happened in ViewerInput), then render at most one frame for everything that came in, show it,
@@ -11,6 +12,7 @@
 #include "host/opencl/device.h"
 #include "host/render/frame_timer.h"
 #include "host/render/launch_cache.h"
+#include "host/scene/camera_motion.h"
 #include "viewer/background_tuning.h"
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
@@ -78,6 +80,7 @@ public:
         tuning_.reset(); // ends a tuning still running: nothing of it is kept
         logDragLatency();
         logDragFrames();
+        logCameraFrames();
     }
 
 private:
@@ -85,6 +88,7 @@ private:
     {
         const Size size = window_.framebufferSize();
         takeMaterialChange();
+        takeCameraChange();
         const bool resized = Size{image_.width, image_.height} != size;
         if ((stale_ || resized) && !size.empty())
             renderFrame(size, resized);
@@ -115,7 +119,7 @@ private:
                 if (exit->status == 0)
                     remakeIfTunedDifferently();
             }
-        if (remaking_.valid() && !input_.drag.dragging() &&
+        if (remaking_.valid() && !input_.drag.dragging() && !input_.camera.dragging() &&
             remaking_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
             takeRemadeRenderer();
     }
@@ -145,6 +149,7 @@ private:
         try {
             std::unique_ptr<FittedRenderer> remade = remaking_.get();
             remade->setFirstSphereMaterial(input_.drag.values());
+            remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
             stale_ = true; // the next frame is the new renderer's, whole
             log_ << "raycaster: now launching " << describeLaunch(renderer_->renderer())
@@ -173,6 +178,17 @@ private:
         drag_frame_due_ = true;
     }
 
+    // A camera move renders a whole frame (new tile lists and precision marks).
+    void takeCameraChange()
+    {
+        if (!input_.camera_changed)
+            return;
+        renderer_->setCamera(input_.camera.camera());
+        input_.camera_changed = false;
+        stale_ = true;
+        camera_frame_due_ = true;
+    }
+
     // Kernel plus upload: what the title reports.
     void renderFrame(Size size, bool resized)
     {
@@ -190,7 +206,10 @@ private:
             drag_kernels_.add(rendered - start);
             drag_uploads_.add(end - rendered);
         }
+        if (camera_frame_due_ && !resized)
+            camera_frames_.add(end - start);
         drag_frame_due_ = false;
+        camera_frame_due_ = false;
         stale_ = false;
         ++frames_;
         window_.setTitle(windowTitle(device_name_, last_frame_ms_, input_.drag.values()));
@@ -220,6 +239,9 @@ private:
             if (saveFrame(image_, out_, log_)) // the exact values, for --headless to repeat
                 log_ << "raycaster: saved at --ksm " << std::setprecision(17)
                      << input_.drag.values().ksm << " --ksp " << input_.drag.values().ksp
+                     << " --width " << image_.width << " --height " << image_.height
+                     << " --camera '"
+                     << cameraJson(renderer_->cameraFor({image_.width, image_.height})) << "'"
                      << std::endl;
     }
 
@@ -233,6 +255,15 @@ private:
              << drag_frames_.percentileMilliseconds(kTailPercentile)
              << " ms (kernel plus upload); medians: kernel " << drag_kernels_.medianMilliseconds()
              << " ms, upload " << drag_uploads_.medianMilliseconds() << " ms" << std::endl;
+    }
+
+    void logCameraFrames() const
+    {
+        if (camera_frames_.count() == 0)
+            return;
+        log_ << "raycaster: camera frames: " << camera_frames_.count() << ", median " << std::fixed
+             << std::setprecision(2) << camera_frames_.medianMilliseconds()
+             << " ms (kernel plus upload)" << std::endl;
     }
 
     void logDragLatency() const
@@ -265,6 +296,8 @@ private:
     bool drag_frame_due_ = false; // the next frame shows a material change
     FrameTimes drag_frames_;
     FrameTimes drag_kernels_, drag_uploads_; // the two parts of each drag frame
+    bool camera_frame_due_ = false;          // the next frame shows a camera move
+    FrameTimes camera_frames_;
     std::optional<BackgroundTuning> tuning_; // while one runs
     Clock::time_point last_frame_at_;        // when the last frame was on its way to the screen
     // the renderer made again after a tuning, until taken (its destructor waits for it)
@@ -297,7 +330,7 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     });
     GlfwLibrary glfw;
     Window window(glfw, reference, startingWindowTitle(device_name));
-    ViewerInput input(firstSphereMaterial(scene));
+    ViewerInput input(firstSphereMaterial(scene), scene, reference);
     attachInput(window.handle(), input);
 
     ViewerLoop(window, building.get(), make, input, options, device_name, started, out, log).run();

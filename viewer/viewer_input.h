@@ -2,6 +2,7 @@
 // holds a pointer to this object (glfwSetWindowUserPointer), so no state is global.
 #pragma once
 
+#include "viewer/camera_control.h"
 #include "viewer/drag_mapping.h"
 #include "viewer/gl.h"
 
@@ -12,9 +13,14 @@
 namespace rc {
 
 struct ViewerInput {
-    explicit ViewerInput(MaterialValues start) : drag(start) {}
+    ViewerInput(MaterialValues start, const Scene& scene, Size reference)
+        : drag(start), camera(scene, reference)
+    {
+    }
 
     MaterialDrag drag;
+    CameraControl camera;
+    bool camera_changed = false; // since the last frame was rendered
     // The cursor as the last motion event had it: a button press is placed there, in event
     // order, rather than where the pointer is by the time the press is processed.
     std::optional<std::array<double, 2>> cursor;
@@ -26,7 +32,9 @@ struct ViewerInput {
 };
 
 // Points `window`'s callbacks at `input`, which must outlive the window's event processing.
-// Right button: drag; s: save; Esc or q: close. Keys are GLFW's (US-layout) key codes.
+// Right button: the material drag; left: orbit (with shift: pan); middle: pan; the wheel:
+// dolly; arrows, Page Up/Down: travel; r: the starting camera; s: save; Esc or q: close.
+// Keys are GLFW's (US-layout) key codes.
 void attachInput(GLFWwindow* window, ViewerInput& input);
 
 } // namespace rc
