@@ -72,6 +72,10 @@ target_compile_definitions(render_bench PRIVATE RAYCASTER_BASELINE_COMPILER="${B
 add_executable(raytrace_bench raytrace_bench.cpp image_error.cpp)
 target_link_libraries(raytrace_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 
+# A scripted orbit per scene, its steps' stages (issue 28).
+add_executable(camera_bench camera_bench.cpp)
+target_link_libraries(camera_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+
 # One short smoke iteration in ctest: the benchmark builds, runs and finds a device.
 if(RAYCASTER_BUILD_TESTS)
   add_test(NAME render_bench_smoke

@@ -65,4 +65,17 @@ Scene tracedClutter(int count, unsigned seed, double kr)
     return s;
 }
 
+Scene whittedSphereflake(int level)
+{
+    constexpr double kFlakeReflectance = 0.5;
+    const Rgb each_light{0.4, 0.4, 0.4};
+    Scene s = sphereflake(level);
+    s.lights = {AmbientLight{{0.2, 0.2, 0.2}}, PointLight{{4, 3, 2}, each_light, true},
+                PointLight{{1, -4, 4}, each_light, true}, PointLight{{-3, 1, 5}, each_light, true}};
+    for (std::size_t k = 0; k + 1 < s.spheres.size(); ++k) // the last is the ground
+        s.spheres[k].material.kr = {kFlakeReflectance, kFlakeReflectance, kFlakeReflectance};
+    s.max_depth = kAs4MirrorDepth;
+    return s;
+}
+
 } // namespace rc::scenes

@@ -21,4 +21,9 @@ Scene hallOfMirrors();
 // but the ground, max_depth 5 (issue 25's clutter scene at count 1000 and kr 0.3).
 Scene tracedClutter(int count, unsigned seed, double kr);
 
+// Haines' sphereflake of `level` generations (scenes::sphereflake) as SPD's "balls" lights
+// it: three point lights casting shadows, at balls.c's positions; kr 0.5 on the flake (not
+// the ground) and max_depth 5 (issue 25's Whitted scene at level 4, 7,381 spheres).
+Scene whittedSphereflake(int level);
+
 } // namespace rc::scenes

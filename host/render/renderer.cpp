@@ -2,10 +2,22 @@
 
 #include "host/errors.h"
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
 namespace rc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+} // namespace
 
 RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, FirstSphereExponent first)
 {
@@ -81,9 +93,14 @@ void Renderer::prepareFrame(int width, int height, Image& out)
         tiles_stale_ = true;
     }
     if (tiles_stale_) { // before the frame's memory, so lists that do not fit fail fast
+        const Clock::time_point start = Clock::now();
         scene_.markExtended(queue_, width, height, options_.extended_spheres,
                             options_.first_exponent, kernels_);
+        stages_.marks_ms = millisecondsSince(start);
+        const Clock::time_point lists_start = Clock::now();
         tiles_.prepare(scene_.scene(), width, height, scene_.extendedMarks(), kernels_);
+        stages_.binning_ms = tiles_.stats().binning_ms;
+        stages_.lists_ms = millisecondsSince(lists_start) - stages_.binning_ms;
         tiles_stale_ = false;
         traced_drag_.forget();
         // a traced program's drags run in its frame kernels (TracedDrag), never the tiles'
@@ -107,9 +124,15 @@ void Renderer::launchFrame()
 void Renderer::render(int width, int height, Image& out)
 {
     last_frame_ = nullptr; // until this frame is complete
+    stages_ = {};
     prepareFrame(width, height, out);
+    const Clock::time_point launched = Clock::now();
     launchFrame();
+    queue_.finish();
+    stages_.kernel_ms = millisecondsSince(launched);
+    const Clock::time_point finished = Clock::now();
     memory_.read(queue_, out);
+    stages_.read_ms = millisecondsSince(finished);
     last_frame_ = out.rgba.data();
     material_changed_ = false;
 }

@@ -66,6 +66,16 @@ struct RendererOptions {
     SecondaryRays secondary = SecondaryRays::Auto;
 };
 
+// Where the last render()'s host time went, in ms. The camera's stages (marks, binning,
+// lists) run only where the camera or size changed since the frame before: zeros otherwise.
+struct FrameStages {
+    double marks_ms = 0;   // which spheres take the extended path (SceneBuffers::markExtended)
+    double binning_ms = 0; // the eye rays' tile lists, made on the host (host/tiles)
+    double lists_ms = 0;   // the rest of EyeRayTiles::prepare: the lists' split and upload
+    double kernel_ms = 0;  // the frame kernel, enqueued to finished
+    double read_ms = 0;    // the frame back to the host
+};
+
 // The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.
 RendererOptions rendererOptionsFor(const ArithmeticChoice& choice,
                                    FirstSphereExponent first = FirstSphereExponent::AsGiven);
@@ -114,6 +124,7 @@ public:
     RayCounts rayCounts() const;
     // spheres on the extended path in the last frame (all of them with ExtendedSpheres::Every)
     std::size_t extendedSphereCount() const;
+    const FrameStages& lastFrameStages() const { return stages_; }
 
 private:
     void prepareFrame(int width, int height, Image& out);
@@ -135,6 +146,7 @@ private:
     TileDrag drag_;
     TracedDrag traced_drag_;
     GroupShape launched_group_;
+    FrameStages stages_;
     const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed
     bool material_changed_ = true;             // sphere 1's material changed since that frame
     bool tiles_stale_ = true; // the camera or size changed since the lists were made
