@@ -14,6 +14,8 @@
 #include "host/render/conditioning.h"
 #include "host/render/float_range.h"
 #include "host/render/renderer.h"
+#include "host/render/view_precision.h"
+#include "host/scene/camera_motion.h"
 #include "host/scene/scene_file.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
@@ -21,6 +23,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <numbers>
+#include <optional>
+#include <set>
 
 namespace rc {
 namespace {
@@ -150,8 +155,8 @@ TEST(HardCaseConditioning, As4SceneStaysInFloat)
     RC_REQUIRE_DEVICE(device);
     for (const auto first : {FirstSphereExponent::AsGiven, FirstSphereExponent::Draggable}) {
         EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160, first).beyond_float);
-        const auto choice = chooseArithmetic(Precision::Precise, as4Scene(), 3840, 2160, first,
-                                             device);
+        const auto choice =
+            chooseArithmetic(Precision::Precise, as4Scene(), 3840, 2160, first, device);
         EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float);
         EXPECT_EQ(choice.extended, ExtendedPath::None); // the AS4 path stays pure float
     }
@@ -192,6 +197,128 @@ TEST(HardCaseConditioning, HeadlessJudgesSphereOneByTheExponentItRenders)
     Renderer(device, scene, {KernelArithmetic::Float, 0}).render(kSize, kSize, image);
     const auto cmp = test::compareImages(image, renderReference(scene, kSize, kSize), kLevels);
     EXPECT_LE(double(cmp.beyond.size()) / (kSize * kSize), kMaxShareOff) << cmp.max_delta;
+}
+
+// The camera moving as the window moves it (viewer/viewer.cpp): one renderer, its camera set
+// at each step, and a renderer built for the view where the first one's arithmetic does not
+// cover it (precisionTheViewLacks). Each frame against the double reference, as the hard cases.
+class MovingCamera {
+public:
+    MovingCamera(const cl::Device& device, Scene scene, int size)
+        : device_(device), scene_(std::move(scene)), size_(size)
+    {
+    }
+
+    // The frame at `camera`, compared; returns the outcome and the arithmetic it took.
+    Outcome frameAt(const Camera& camera, std::string& arithmetic)
+    {
+        scene_.camera = camera;
+        if (!renderer_)
+            renderer_.emplace(
+                device_, scene_,
+                rendererOptionsFor(chooseArithmetic(Precision::Precise, scene_, size_, size_,
+                                                    FirstSphereExponent::Draggable, device_)));
+        else if (const auto need = precisionTheViewLacks(*renderer_, scene_, size_, size_,
+                                                         FirstSphereExponent::Draggable))
+            renderer_.emplace(device_, scene_, rendererOptionsFor(*need));
+        else
+            renderer_->setCamera(camera);
+        arithmetic = std::string(arithmeticName(renderer_->config().arithmetic)) + ", extended " +
+                     extendedPathName(renderer_->config().extended);
+        Image image;
+        renderer_->render(size_, size_, image);
+        const auto cmp = test::compareImages(image, renderReference(scene_, size_, size_), kLevels);
+        return {double(cmp.beyond.size()) / (double(size_) * size_), cmp.max_delta};
+    }
+
+private:
+    const cl::Device& device_;
+    Scene scene_;
+    int size_;
+    std::optional<Renderer> renderer_;
+};
+
+constexpr int kMovingCameraSize = 160;
+
+Scene shifted(Scene s, Vec3 by)
+{
+    for (Vec3* p : {&s.camera.eye, &s.camera.lower_left, &s.camera.upper_left,
+                    &s.camera.lower_right, &s.camera.upper_right})
+        *p = *p + by;
+    for (Sphere& sphere : s.spheres)
+        sphere.center = sphere.center + by;
+    for (Light& light : s.lights)
+        if (auto* point = std::get_if<PointLight>(&light))
+            point->position = point->position + by;
+    return s;
+}
+
+TEST(HardCaseCameraMoves, AnOrbitFarFromTheOriginStaysWithinTheTolerance)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Vec3 far{3e4, -2e4, 1e4};
+    const Scene scene = shifted(as4Scene(), far);
+    MovingCamera moving(device, scene, kMovingCameraSize);
+    Camera camera = scene.camera;
+    const Vec3 pivot = scene.spheres[2].center;
+    constexpr int kSteps = 8;
+    for (int k = 0; k < kSteps; ++k) {
+        std::string arithmetic;
+        const Outcome o = moving.frameAt(camera, arithmetic);
+        std::cout << "  orbit step " << k << " (" << arithmetic << "): " << o << "\n";
+        EXPECT_LE(o.share_off, kMaxShareOff) << "step " << k << ": " << o;
+        camera = orbit(camera, pivot, {0, 1, 0}, 2 * std::numbers::pi / kSteps, 0.1);
+    }
+}
+
+TEST(HardCaseCameraMoves, ADollyIntoASphereStaysWithinTheTolerance)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = as4Scene();
+    MovingCamera moving(device, scene, kMovingCameraSize);
+    Camera camera = scene.camera;
+    const Sphere& target = scene.spheres[2];
+    for (int k = 0; length(camera.eye - target.center) > 0.5 * target.radius; ++k) {
+        ASSERT_LT(k, 40) << "the dolly does not reach the sphere";
+        std::string arithmetic;
+        const Outcome o = moving.frameAt(camera, arithmetic);
+        std::cout << "  dolly step " << k << ", " << length(camera.eye - target.center)
+                  << " from the centre (" << arithmetic << "): " << o << "\n";
+        EXPECT_LE(o.share_off, kMaxShareOff) << "step " << k << ": " << o;
+        camera = dolly(camera, target.center, 0.3, 1e-3);
+    }
+}
+
+// A view that leaves float's reach on the way: far from the origin, the spheres are small
+// on screen from far away (float is enough) and not from near (the extended path is needed).
+// The moving camera must switch on the way in and stay within the tolerance throughout.
+TEST(HardCaseCameraMoves, AViewThatLeavesFloatsReachGetsTheExtendedPath)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = shifted(as4Scene(), {1e3, 5e2, -1e3});
+    const Sphere& target = scene.spheres[2];
+    Camera camera = travel(scene.camera, {0, 0, -1000}); // back: every sphere a few pixels
+    Scene far_view = scene;
+    far_view.camera = camera;
+    const ArithmeticChoice start =
+        chooseArithmetic(Precision::Precise, far_view, kMovingCameraSize, kMovingCameraSize,
+                         FirstSphereExponent::Draggable, device);
+    ASSERT_EQ(start.extended, ExtendedPath::None) << "the far view needs more than float already";
+    MovingCamera moving(device, scene, kMovingCameraSize);
+    std::set<std::string> taken;
+    for (int k = 0; length(camera.eye - target.center) > 2 * target.radius; ++k) {
+        ASSERT_LT(k, 60) << "the dolly does not reach the sphere";
+        std::string arithmetic;
+        const Outcome o = moving.frameAt(camera, arithmetic);
+        taken.insert(arithmetic);
+        EXPECT_LE(o.share_off, kMaxShareOff)
+            << "step " << k << ", " << length(camera.eye - target.center) << " from the centre ("
+            << arithmetic << "): " << o;
+        camera = dolly(camera, target.center, 0.3, 1e-3);
+    }
+    EXPECT_GE(taken.size(), 2u) << "the dolly never needed more than float";
+    for (const std::string& a : taken)
+        std::cout << "  took " << a << "\n";
 }
 
 // Values beyond float's range (float_range.h), each of which a float kernel rendered

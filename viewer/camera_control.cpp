@@ -47,6 +47,7 @@ CameraControl::CameraControl(const Scene& scene, Size reference)
     const Bounds bounds = boundsOf(scene.spheres);
     scene_centre_ = bounds.centre;
     extent_ = bounds.diagonal;
+    farthest_ = std::max(kFarthestExtents * extent_, 2 * length(home_.eye - scene_centre_));
 }
 
 std::optional<Vec3> CameraControl::surfaceAlong(Vec3 through) const
@@ -85,6 +86,14 @@ double CameraControl::leastStep() const
     return kLeastStepShare * extent_;
 }
 
+bool CameraControl::take(const Camera& next)
+{
+    if (!(length(next.eye - scene_centre_) <= farthest_)) // NaN too
+        return false;
+    camera_ = next;
+    return true;
+}
+
 void CameraControl::press(CameraDrag kind, double x, double y, Size window)
 {
     const Vec3 pivot = surfaceUnder(x, y, window).value_or(viewTarget());
@@ -101,8 +110,7 @@ bool CameraControl::moveTo(double x, double y, Size window)
     if (drag_->kind == CameraDrag::Orbit) {
         const double per_unit = kOrbitRadiansPerWindowHeight / window.height;
         // the scene follows the cursor: a drag to the right carries the eye to the left
-        camera_ = orbit(camera_, drag_->pivot, vertical_, -dx * per_unit, dy * per_unit);
-        return true;
+        return take(orbit(camera_, drag_->pivot, vertical_, -dx * per_unit, dy * per_unit));
     }
     // the pivot's depth stays under the cursor: the viewport's height spans the window's at
     // the viewport's depth, and scales with the depth
@@ -112,23 +120,21 @@ bool CameraControl::moveTo(double x, double y, Size window)
     const double depth_ratio = pivot_depth > 0 ? pivot_depth / viewport_depth : 1.0;
     const double per_unit =
         length(camera_.upper_left - camera_.lower_left) / window.height * depth_ratio;
-    camera_ = rc::travel(camera_, {-dx * per_unit, dy * per_unit, 0});
-    return true;
+    return take(rc::travel(camera_, {-dx * per_unit, dy * per_unit, 0}));
 }
 
-void CameraControl::dolly(double wheel_steps)
+bool CameraControl::dolly(double wheel_steps)
 {
     const double share =
         std::clamp(kDollySharePerStep * wheel_steps, -kMostDollyShare, kMostDollyShare);
-    if (share != 0)
-        camera_ = rc::dolly(camera_, viewTarget(), share, leastStep());
+    return share != 0 && take(rc::dolly(camera_, viewTarget(), share, leastStep()));
 }
 
-void CameraControl::travel(Vec3 steps)
+bool CameraControl::travel(Vec3 steps)
 {
     const double step =
         std::max(kTravelSharePerStep * length(viewTarget() - camera_.eye), leastStep());
-    camera_ = rc::travel(camera_, step * steps);
+    return take(rc::travel(camera_, step * steps));
 }
 
 } // namespace rc

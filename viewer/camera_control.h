@@ -28,6 +28,10 @@ inline constexpr double kTravelSharePerStep = 0.05;
 // The shortest dolly or travel step, as a share of the scene's extent (so a camera at its
 // target, or inside a sphere, still moves).
 inline constexpr double kLeastStepShare = 1e-3;
+// A move that would take the eye farther than this many extents from the scene's centre
+// (or twice as far as the starting eye, if that is farther) is not taken: steps grow with
+// the distance, and held keys would otherwise run it out of float's range, then double's.
+inline constexpr double kFarthestExtents = 1e4;
 
 class CameraControl {
 public:
@@ -42,8 +46,9 @@ public:
     void release() { drag_.reset(); }
     bool dragging() const { return drag_.has_value(); }
 
-    void dolly(double wheel_steps);    // positive: towards the target
-    void travel(Vec3 steps);           // key presses along right, up, forward
+    // Positive: towards the target. Each returns whether the camera moved.
+    bool dolly(double wheel_steps);
+    bool travel(Vec3 steps);           // key presses along right, up, forward
     void goHome() { camera_ = home_; } // the starting camera, to the bit
 
     // At the reference size's shape, as a scene file's camera is.
@@ -62,6 +67,8 @@ private:
     std::optional<Vec3> surfaceUnder(double x, double y, Size window) const;
     Vec3 viewTarget() const;
     double leastStep() const;
+    // Takes `next` where it stays within reach (kFarthestExtents); returns whether it did.
+    bool take(const Camera& next);
 
     const Scene& scene_;
     Size reference_;
@@ -69,6 +76,7 @@ private:
     Vec3 vertical_;     // the starting camera's up: the turntable's axis
     Vec3 scene_centre_; // of the spheres' bounding box
     double extent_;     // its diagonal
+    double farthest_;   // from the scene's centre, for the eye
     std::optional<Drag> drag_;
 };
 

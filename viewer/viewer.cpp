@@ -12,6 +12,7 @@
 #include "host/opencl/device.h"
 #include "host/render/frame_timer.h"
 #include "host/render/launch_cache.h"
+#include "host/render/view_precision.h"
 #include "host/scene/camera_motion.h"
 #include "viewer/background_tuning.h"
 #include "viewer/fitted_renderer.h"
@@ -40,7 +41,7 @@ constexpr double kTailPercentile = 99; // of the drag frames logged at exit
 // This program, for the background tuning to run again with --tune-only.
 constexpr const char* kThisProgram = "/proc/self/exe";
 
-using RendererMaker = std::function<std::unique_ptr<FittedRenderer>()>;
+using RendererMaker = std::function<std::unique_ptr<FittedRenderer>(const RendererOptions&)>;
 
 double millisecondsBetween(Clock::time_point from, Clock::time_point to)
 {
@@ -57,9 +58,11 @@ MaterialValues firstSphereMaterial(const Scene& scene)
 class ViewerLoop {
 public:
     ViewerLoop(Window& window, std::unique_ptr<FittedRenderer> renderer, RendererMaker remake,
+               RendererOptions renderer_options, const Scene& scene, Size reference,
                ViewerInput& input, const CommandLine& options, std::string device_name,
                Clock::time_point started, std::ostream& out, std::ostream& log)
         : window_(window), renderer_(std::move(renderer)), remake_(std::move(remake)),
+          renderer_options_(std::move(renderer_options)), scene_(scene), reference_(reference),
           input_(input), options_(options), device_name_(std::move(device_name)), started_(started),
           out_(out), log_(log)
     {
@@ -134,8 +137,8 @@ private:
             return;
         }
         const Size size = image_.width > 0 ? Size{image_.width, image_.height} : Size{};
-        remaking_ = std::async(std::launch::async, [this, size] {
-            std::unique_ptr<FittedRenderer> remade = remake_(); // lanes 0: the launch cache's
+        remaking_ = std::async(std::launch::async, [this, size, options = renderer_options_] {
+            std::unique_ptr<FittedRenderer> remade = remake_(options); // lanes 0: the cache's
             if (!size.empty()) {
                 Image warm_up; // its first launch at this size compiles on some drivers
                 remade->render(size, warm_up);
@@ -151,7 +154,8 @@ private:
             remade->setFirstSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
-            stale_ = true; // the next frame is the new renderer's, whole
+            coverTheView(); // built for the options of its start, the view may have moved on
+            stale_ = true;  // the next frame is the new renderer's, whole
             log_ << "raycaster: now launching " << describeLaunch(renderer_->renderer())
                  << " (measured in the background)" << std::endl;
         } catch (const std::exception& e) { // the window works on as it was
@@ -185,8 +189,38 @@ private:
             return;
         renderer_->setCamera(input_.camera.camera());
         input_.camera_changed = false;
+        coverTheView();
         stale_ = true;
         camera_frame_due_ = true;
+    }
+
+    // The precise mode's arithmetic depends on the view (spheres far from the eye, or small
+    // on screen, leave float's reach): a view that the renderer's does not cover gets a
+    // renderer built for it before its frame. Other modes are the user's choice.
+    void coverTheView()
+    {
+        if (options_.precision != Precision::Precise)
+            return;
+        const Size size = image_.width > 0 ? Size{image_.width, image_.height} : reference_;
+        Scene view = scene_;
+        view.camera = renderer_->cameraFor(size);
+        try {
+            const std::optional<ArithmeticChoice> need =
+                precisionTheViewLacks(renderer_->renderer(), view, size.width, size.height,
+                                      FirstSphereExponent::Draggable);
+            if (!need)
+                return;
+            const RendererOptions options = withArithmetic(renderer_options_, *need);
+            log_ << "raycaster: this view needs more than the program has: " << need->note
+                 << std::endl;
+            std::unique_ptr<FittedRenderer> remade = remake_(options);
+            remade->setFirstSphereMaterial(input_.drag.values());
+            remade->setCamera(input_.camera.camera());
+            renderer_ = std::move(remade);
+            renderer_options_ = options;
+        } catch (const std::exception& e) { // the window works on as it was
+            log_ << "raycaster: this view keeps the program it has: " << e.what() << std::endl;
+        }
     }
 
     // Kernel plus upload: what the title reports.
@@ -278,6 +312,9 @@ private:
     Window& window_;
     std::unique_ptr<FittedRenderer> renderer_;
     RendererMaker remake_; // the renderer again, as the options and the launch cache say now
+    RendererOptions renderer_options_; // the current renderer's
+    const Scene& scene_;
+    Size reference_;
     ViewerInput& input_;
     const CommandLine& options_;
     TexturePresenter presenter_; // needs the window's context, made current before
@@ -319,11 +356,11 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     // the first run) takes most of a cold start; it runs on a worker thread while this
     // one opens the window and sets up GL.
     const Size reference{setup.width, setup.height};
-    const RendererMaker make = [&] {
-        return std::make_unique<FittedRenderer>(choice.device, scene, device.renderer, reference);
+    const RendererMaker make = [&](const RendererOptions& renderer_options) {
+        return std::make_unique<FittedRenderer>(choice.device, scene, renderer_options, reference);
     };
     auto building = std::async(std::launch::async, [&] {
-        std::unique_ptr<FittedRenderer> renderer = make();
+        std::unique_ptr<FittedRenderer> renderer = make(device.renderer);
         Image warm_up;
         renderer->render(reference, warm_up);
         return renderer;
@@ -333,7 +370,9 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     ViewerInput input(firstSphereMaterial(scene), scene, reference);
     attachInput(window.handle(), input);
 
-    ViewerLoop(window, building.get(), make, input, options, device_name, started, out, log).run();
+    ViewerLoop(window, building.get(), make, device.renderer, scene, reference, input, options,
+               device_name, started, out, log)
+        .run();
 }
 
 } // namespace rc

@@ -40,8 +40,8 @@ void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
 {
     ViewerInput& input = inputOf(window);
     if (const std::optional<Vec3> along = travelOf(key); along && action != GLFW_RELEASE) {
-        input.camera.travel(*along); // held keys repeat
-        input.camera_changed = true;
+        if (input.camera.travel(*along)) // held keys repeat
+            input.camera_changed = true;
         return;
     }
     if (action != GLFW_PRESS)
@@ -110,8 +110,8 @@ void onMouseButton(GLFWwindow* window, int button, int action, int mods)
 void onScroll(GLFWwindow* window, double /*x_offset*/, double y_offset)
 {
     ViewerInput& input = inputOf(window);
-    input.camera.dolly(y_offset);
-    input.camera_changed = true;
+    if (input.camera.dolly(y_offset))
+        input.camera_changed = true;
 }
 
 void onCursorMove(GLFWwindow* window, double x, double y)

@@ -258,4 +258,27 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
     return choosePrecise(scene, width, height, first, device);
 }
 
+namespace {
+
+// fast float < float < float with an extended path < fp64
+int precisionRank(KernelArithmetic arithmetic, ExtendedPath path)
+{
+    switch (arithmetic) {
+    case KernelArithmetic::FastFloat:
+        return 0;
+    case KernelArithmetic::Float:
+        return path == ExtendedPath::None ? 1 : 2;
+    case KernelArithmetic::Double:
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace
+
+bool coversChoice(KernelArithmetic arithmetic, ExtendedPath path, const ArithmeticChoice& need)
+{
+    return precisionRank(arithmetic, path) >= precisionRank(need.arithmetic, need.extended);
+}
+
 } // namespace rc

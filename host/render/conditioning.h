@@ -68,4 +68,10 @@ struct ArithmeticChoice {
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
                                   FirstSphereExponent first, const cl::Device& device);
 
+// Whether a program of `arithmetic` with the extended path `path` renders what `need` asks
+// for at least as precisely: fp64 throughout covers any choice, float with an extended
+// path covers float with or without one (its spheres are marked per camera), float alone
+// only float alone. For a camera that moves: a new view may need more than the first.
+bool coversChoice(KernelArithmetic arithmetic, ExtendedPath path, const ArithmeticChoice& need);
+
 } // namespace rc

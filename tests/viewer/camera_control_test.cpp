@@ -135,5 +135,21 @@ TEST(CameraControl, DolliesThroughASphereStayFiniteAndKeepTheShape)
     EXPECT_LT(control.camera().eye.z, -11) << "through the sphere and beyond";
 }
 
+TEST(CameraControl, ADollyAwayStopsWithinReach)
+{
+    const Scene scene = as4Scene();
+    CameraControl control(scene, kWindow);
+    int moved = 0;
+    for (int i = 0; i < 2000; ++i)
+        moved += control.dolly(-5) ? 1 : 0;
+    const Camera& c = control.camera();
+    EXPECT_GT(moved, 10);
+    EXPECT_LT(moved, 2000) << "the steps grow with the distance: it must stop somewhere";
+    EXPECT_TRUE(std::isfinite(c.eye.z) && std::isfinite(c.upper_right.z));
+    EXPECT_LT(length(c.eye), 2 * kFarthestExtents * 30) << "the AS4 spheres span about 30";
+    EXPECT_FALSE(control.dolly(-5)) << "farther still is refused";
+    EXPECT_TRUE(control.travel({0, 0, 1})) << "back is fine";
+}
+
 } // namespace
 } // namespace rc
