@@ -91,8 +91,10 @@ private:
     {
         const Size size = window_.framebufferSize();
         takeMaterialChange();
-        takeCameraChange();
+        const bool moved = takeCameraChange();
         const bool resized = Size{image_.width, image_.height} != size;
+        if ((moved || resized) && !size.empty())
+            coverTheView(size);
         if ((stale_ || resized) && !size.empty())
             renderFrame(size, resized);
         if (shown_ != frames_ || input_.needs_redraw)
@@ -154,8 +156,10 @@ private:
             remade->setFirstSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
-            coverTheView(); // built for the options of its start, the view may have moved on
-            stale_ = true;  // the next frame is the new renderer's, whole
+            // built for the options of its start: the view may have moved on since
+            const Size shown{image_.width, image_.height};
+            coverTheView(shown.empty() ? reference_ : shown);
+            stale_ = true; // the next frame is the new renderer's, whole
             log_ << "raycaster: now launching " << describeLaunch(renderer_->renderer())
                  << " (measured in the background)" << std::endl;
         } catch (const std::exception& e) { // the window works on as it was
@@ -183,25 +187,26 @@ private:
     }
 
     // A camera move renders a whole frame (new tile lists and precision marks).
-    void takeCameraChange()
+    // Returns whether the camera moved.
+    bool takeCameraChange()
     {
         if (!input_.camera_changed)
-            return;
+            return false;
         renderer_->setCamera(input_.camera.camera());
         input_.camera_changed = false;
-        coverTheView();
         stale_ = true;
         camera_frame_due_ = true;
+        return true;
     }
 
-    // The precise mode's arithmetic depends on the view (spheres far from the eye, or small
-    // on screen, leave float's reach): a view that the renderer's does not cover gets a
-    // renderer built for it before its frame. Other modes are the user's choice.
-    void coverTheView()
+    // The precise mode's arithmetic depends on the view and the size (spheres large on
+    // screen far from the origin leave float's reach): a view at `size` that the renderer's
+    // does not cover gets a renderer built for it before its frame. Other modes are the
+    // user's choice.
+    void coverTheView(Size size)
     {
         if (options_.precision != Precision::Precise)
             return;
-        const Size size = image_.width > 0 ? Size{image_.width, image_.height} : reference_;
         Scene view = scene_;
         view.camera = renderer_->cameraFor(size);
         try {
