@@ -8,6 +8,7 @@
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
+#include "test_lanes.h"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,8 @@ TEST(KernelBvh, SameBytesAsTheAllSpheresLoop)
             shape.spheres = spheres;
             const Scene scene = test::randomTracedScene(seed, 5, shape);
             for (const auto& [lanes, tiles] : launches) {
+                if (!test::laneCountTested(device, lanes, {16, 4, 1}))
+                    continue;
                 RendererOptions options;
                 options.lanes = lanes;
                 options.tiles = tiles;

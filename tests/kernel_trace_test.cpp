@@ -8,18 +8,18 @@
 // float and miss in double (or the other way): those pixels may be far off, and few.
 #include "bench/raytrace_scenes.h"
 #include "host/errors.h"
-#include "host/reference/reference.h"
 #include "host/opencl/device.h"
+#include "host/reference/reference.h"
 #include "host/render/conditioning.h"
 #include "host/render/program_config.h"
-#include "host/scene/scene_file.h"
 #include "host/render/renderer.h"
+#include "host/scene/scene_file.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
+#include "test_lanes.h"
 
 #include <gtest/gtest.h>
-
 
 namespace rc {
 namespace {
@@ -56,7 +56,7 @@ TEST(KernelTrace, TheThreeScenesMatchTheReferenceAtEveryLaneCount)
                                                    {"as4_mirrors", scenes::as4Mirrors()},
                                                    {"hall_of_mirrors", scenes::hallOfMirrors()}};
     for (const auto& [name, scene] : named)
-        for (unsigned lanes : {1u, 4u, 16u})
+        for (unsigned lanes : test::lanesToTest(device, {1, 4, 16}))
             expectTracedMatchesReference(renderTraced(device, scene, 256, 192, lanes), scene,
                                          std::string(name) + " lanes " + std::to_string(lanes));
 }
@@ -96,7 +96,7 @@ TEST(KernelTrace, TiledAndAllSpheresFramesAreBitIdentical)
     RC_REQUIRE_DEVICE(device);
     for (const Scene& scene :
          {scenes::as4Mirrors(), scenes::hallOfMirrors(), test::randomTracedScene(4, 5)})
-        for (unsigned lanes : {1u, 8u, 16u})
+        for (unsigned lanes : test::lanesToTest(device, {1, 8, 16}))
             for (const auto& [width, height] : {std::pair{333, 77}, {256, 256}}) {
                 RendererOptions tiled, every;
                 tiled.lanes = every.lanes = lanes;
@@ -134,7 +134,7 @@ TEST(KernelTrace, RayCountsAreWhatThePathsCast)
         if (auto* p = std::get_if<PointLight>(&light))
             p->shadows = false;
     for (int depth : {1, 5, 16})
-        for (unsigned lanes : {1u, 16u}) {
+        for (unsigned lanes : test::lanesToTest(device, {1, 16})) {
             inside.max_depth = depth;
             RendererOptions options;
             options.lanes = lanes;

@@ -9,6 +9,7 @@
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
+#include "test_lanes.h"
 
 #include <gtest/gtest.h>
 
@@ -95,12 +96,13 @@ TEST(TracedDrag, EveryFrameEqualsAFullRender)
         {"random seed 4 depth 5", test::randomTracedScene(4, 5)}};
     // the eye rays tiled at a vector width and at scalar work-items, and not tiled
     const std::pair<unsigned, TileMode> launches[] = {
-        {16, TileMode::Always}, {1, TileMode::Always}, {4, TileMode::Never}};
+        {16, TileMode::Always}, {1, TileMode::Always}, {16, TileMode::Never}};
     for (const auto& [name, scene] : named)
         for (const auto& [lanes, tiles] : launches)
-            expectDragExact(device, scene, withLanes(lanes, tiles),
-                            std::string(name) + " lanes " + std::to_string(lanes) +
-                                (tiles == TileMode::Always ? " tiled" : " all spheres"));
+            if (test::laneCountTested(device, lanes, {16, 1}))
+                expectDragExact(device, scene, withLanes(lanes, tiles),
+                                std::string(name) + " lanes " + std::to_string(lanes) +
+                                    (tiles == TileMode::Always ? " tiled" : " all spheres"));
 }
 
 // The AS4 mirrors scene: after the record frame, a drag reshades the work-items that meet

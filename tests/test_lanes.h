@@ -1,0 +1,44 @@
+// The lane counts a kernel test runs where it lists several. rusticl's compiler takes 10 to
+// 20 s for each traced program: its tests took 650 of a cold ctest's 1,700 CPU-seconds, most
+// of them the traced tests' lane counts, so there they run at 16 lanes (its fastest) alone.
+// PoCL's three code generations and Intel's runtime run every count a test lists.
+#pragma once
+
+#include "host/opencl/opencl.h"
+
+#include <algorithm>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace rc::test {
+
+inline constexpr unsigned kSlowCompilerLanes = 16;
+
+inline bool compilesSlowly(const cl::Device& device)
+{
+    const std::string platform =
+        cl::Platform(device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
+    return platform.find("rusticl") != std::string::npos;
+}
+
+// `all`, or on a slow compiler kSlowCompilerLanes alone (the largest of `all` if it lacks it).
+inline std::vector<unsigned> lanesToTest(const cl::Device& device,
+                                         std::initializer_list<unsigned> all)
+{
+    if (!compilesSlowly(device))
+        return all;
+    if (std::find(all.begin(), all.end(), kSlowCompilerLanes) != all.end())
+        return {kSlowCompilerLanes};
+    return {std::max(all)};
+}
+
+// Whether `lanes` is one of those lanesToTest keeps of `all`.
+inline bool laneCountTested(const cl::Device& device, unsigned lanes,
+                            std::initializer_list<unsigned> all)
+{
+    const std::vector<unsigned> kept = lanesToTest(device, all);
+    return std::find(kept.begin(), kept.end(), lanes) != kept.end();
+}
+
+} // namespace rc::test
