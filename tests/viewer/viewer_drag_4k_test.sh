@@ -17,10 +17,6 @@ readonly TEST_NAME=viewer_drag_4k_test
 source "$(dirname "$0")/xvfb_session.sh"
 xvfb_session_begin "$@"
 
-viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died: $(cat viewer.log)"; }
-title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
-saved() { viewer_alive && [[ -f $1 ]]; }
-exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
 
 start_xvfb "${WIDTH}x${HEIGHT}"
 

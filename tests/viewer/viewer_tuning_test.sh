@@ -14,10 +14,7 @@ readonly TEST_NAME=viewer_tuning_test
 source "$(dirname "$0")/xvfb_session.sh"
 xvfb_session_begin "$@"
 
-viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died early"; }
 logged() { viewer_alive && grep -q -- "$1" "$log"; }
-title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
-exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
 state_of() { sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1; }
 nice_of() { sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f17; }
 launch_entries() { find "$1/raycaster/launch" -name '*.txt' 2>/dev/null | wc -l; }

@@ -13,10 +13,6 @@ readonly TEST_NAME=viewer_xvfb_test
 source "$(dirname "$0")/xvfb_session.sh"
 xvfb_session_begin "$@" python3
 
-viewer_alive() { kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died early"; }
-saved() { viewer_alive && [[ -f $1 ]]; }
-title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
-exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
 
 # ---- no display: exit 1 with a message that points at --headless ----------------------
 set +e

@@ -62,6 +62,16 @@ wait_seconds_for() {
     done
 }
 
+# The viewer under test, once the caller has set viewer_pid (and wid, its window): whether
+# it still runs (failing the test, with its log, if not), its title holds TEXT, a file was
+# saved, it has exited.
+viewer_alive() {
+    kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer died: $(cat viewer.log 2>/dev/null)"
+}
+title_has() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) == *"$1"* ]]; }
+saved() { viewer_alive && [[ -f $1 ]]; }
+exited() { ! kill -0 "$viewer_pid" 2>/dev/null; }
+
 # start_xvfb WIDTHxHEIGHT: a display of that size, exported as DISPLAY.
 start_xvfb() {
     Xvfb -displayfd 3 -nolisten tcp -screen 0 "$1x24" 3>display.txt >xvfb.txt 2>&1 &
