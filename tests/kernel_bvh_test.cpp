@@ -3,6 +3,8 @@
 // (every shadow and reflected ray starts on a sphere's surface), at every lane count, with
 // the eye rays tiled and not, in float and fp64 where the device has it. That the BVH's
 // scenes match the double reference is kernel_trace_test's (its random scenes take it).
+#include "host/accel/bvh.h"
+#include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
@@ -97,6 +99,36 @@ TEST(KernelBvh, EyeInsideAMirrorSphere)
     shape.spheres = 50;
     shape.eye_inside_one = true;
     expectSame(device, test::randomTracedScene(4, 8, shape), {}, "eye inside");
+}
+
+// The BVH's memory: stated for 400,000 spheres, and a scene whose BVH does not fit the
+// device's largest allocation refused with what it needs (the program exits 1 on it).
+TEST(KernelBvh, ABvhBeyondTheLargestAllocationIsRefused)
+{
+    RC_REQUIRE_DEVICE(device);
+    constexpr std::size_t kNodeBytes = sizeof(rc_bvh_node), kIndexBytes = sizeof(std::uint32_t);
+    EXPECT_EQ(bvhBytesFor(400000), (2 * 400000 - 1) * kNodeBytes + 400000 * kIndexBytes);
+    EXPECT_LT(bvhBytesFor(400000), std::size_t(26) << 20) << "docs: 25.6 MB at 400,000";
+
+    test::RandomSceneShape shape;
+    shape.spheres = 300;
+    const Scene scene = test::randomTracedScene(8, 2, shape);
+    RendererOptions options;
+    options.secondary = SecondaryRays::Bvh;
+    options.max_allocation = bvhBytesFor(scene.spheres.size()) - 1; // the spheres fit
+    try {
+        Renderer renderer(device, scene, options);
+        ADD_FAILURE() << "a BVH beyond the largest allocation was built";
+    } catch (const RuntimeFailure& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("the BVH of the scene's 300 spheres needs up to"), std::string::npos)
+            << what;
+        EXPECT_NE(what.find("MiB, more than this device allocates at once"), std::string::npos)
+            << what;
+    }
+    options.max_allocation = bvhBytesFor(scene.spheres.size());
+    Image image;
+    Renderer(device, scene, options).render(32, 24, image); // it fits: no refusal
 }
 
 } // namespace

@@ -32,7 +32,7 @@ RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, FirstSphereEx
 Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options)
     : device_(device), context_(device), queue_(context_, device), options_(options),
       program_(buildRendererProgram(context_, device_, scene, options)), kernels_(program_.program),
-      scene_(context_, device_, scene, program_.config, kernels_),
+      scene_(context_, device_, scene, program_.config, options.max_allocation, kernels_),
       tiles_(context_, device_, program_.config, options.tiles, options.tile_size,
              options.max_tile_entries, kernels_),
       memory_(context_, device_, program_.config.lanes),

@@ -42,6 +42,9 @@ struct RendererOptions {
     TileSize tile_size = kDefaultTileSize;
     std::size_t constant_memory_limit = 0; // 0: the device's; tests simulate a small one
     std::size_t max_tile_entries = 0;      // 0: what the device allocates, up to kMaxTileEntries
+    // the largest buffer the scene's arrays and BVH may take; 0: the device's
+    // CL_DEVICE_MAX_MEM_ALLOC_SIZE. Tests simulate a small one.
+    std::size_t max_allocation = 0;
     // where built programs are kept (the user's cache folder by default); empty: nowhere
     std::filesystem::path cache_folder = processCacheFolder();
     // with lanes 0: a launch shape just measured (--tune), used whether or not it could be kept

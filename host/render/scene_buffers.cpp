@@ -6,13 +6,18 @@
 #include "host/render/scene_layout.h"
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace rc {
 
 SceneBuffers::SceneBuffers(const cl::Context& context, const cl::Device& device, const Scene& scene,
-                           const ProgramConfig& config, FrameKernels& kernels)
-    : context_(context), device_(device), scene_(scene), config_(config)
+                           const ProgramConfig& config, std::size_t max_allocation,
+                           FrameKernels& kernels)
+    : context_(context), device_(device), scene_(scene), config_(config),
+      max_allocation_(max_allocation ? max_allocation
+                                     : std::size_t(device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>()))
 {
     if (config_.arithmetic == KernelArithmetic::Double)
         upload<double>(kernels);
@@ -25,11 +30,8 @@ SceneBuffers::SceneBuffers(const cl::Context& context, const cl::Device& device,
 template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
 {
     DeviceScene<Real> laid_out = layOutScene<Real>(scene_);
-    const std::size_t sphere_bytes = sizeof(laid_out.spheres[0]) * laid_out.spheres.size();
-    if (sphere_bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
-        throw RuntimeFailure("the scene's " + std::to_string(laid_out.spheres.size()) +
-                             " spheres need " + std::to_string(sphere_bytes >> 20) +
-                             " MiB, more than this device allocates at once");
+    checkFits(sizeof(laid_out.spheres[0]) * laid_out.spheres.size(),
+              "the scene's " + std::to_string(laid_out.spheres.size()) + " spheres need");
     camera_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(laid_out.camera),
                          &laid_out.camera);
     spheres_ = readOnlyBuffer(context_, laid_out.spheres);
@@ -43,17 +45,27 @@ template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
     uploadBvh(kernels);
 }
 
+void SceneBuffers::checkFits(std::size_t bytes, const std::string& what) const
+{
+    if (bytes <= max_allocation_)
+        return;
+    constexpr double kMiB = 1 << 20;
+    std::ostringstream message;
+    message << what << " " << std::fixed << std::setprecision(1) << double(bytes) / kMiB
+            << " MiB, more than this device allocates at once (" << double(max_allocation_) / kMiB
+            << " MiB)";
+    throw RuntimeFailure(message.str());
+}
+
 // The secondary rays' BVH, camera-independent: built once per scene, where the program walks
 // one (placeholders otherwise, since every entry kernel takes it).
 void SceneBuffers::uploadBvh(FrameKernels& kernels)
 {
     Bvh bvh;
     if (config_.bvh) {
-        const std::size_t bytes = bvhBytesFor(scene_.spheres.size());
-        if (bytes > device_.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>())
-            throw RuntimeFailure("the BVH of the scene's " + std::to_string(scene_.spheres.size()) +
-                                 " spheres needs up to " + std::to_string(bytes >> 20) +
-                                 " MiB, more than this device allocates at once");
+        checkFits(bvhBytesFor(scene_.spheres.size()), "the BVH of the scene's " +
+                                                          std::to_string(scene_.spheres.size()) +
+                                                          " spheres needs up to");
         bvh = buildBvh(scene_.spheres);
     }
     bvh_nodes_ = readOnlyBuffer(context_, bvh.nodes);

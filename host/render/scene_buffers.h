@@ -10,16 +10,17 @@
 #include "host/scene/scene.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace rc {
 
 class SceneBuffers {
 public:
-    // Uploads `scene` and binds it to `kernels`; throws RuntimeFailure where its spheres do
-    // not fit one allocation of `device`.
+    // Uploads `scene` and binds it to `kernels`; throws RuntimeFailure where its spheres, or
+    // its BVH, do not fit one allocation of `device` (of `max_allocation` bytes, if not 0).
     SceneBuffers(const cl::Context& context, const cl::Device& device, const Scene& scene,
-                 const ProgramConfig& config, FrameKernels& kernels);
+                 const ProgramConfig& config, std::size_t max_allocation, FrameKernels& kernels);
 
     // A new eye and viewport: the camera blocks only.
     void setCamera(const cl::CommandQueue& queue, const Camera& camera);
@@ -36,6 +37,8 @@ public:
 
 private:
     template <class Real> void upload(FrameKernels& kernels);
+    // Throws RuntimeFailure naming `what` where `bytes` exceed the largest allocation.
+    void checkFits(std::size_t bytes, const std::string& what) const;
     void uploadBvh(FrameKernels& kernels);
     void uploadRemainders(FrameKernels& kernels);
     void setExtendedList(const std::vector<std::uint32_t>& spheres, FrameKernels& kernels);
@@ -44,6 +47,7 @@ private:
     cl::Device device_;
     Scene scene_; // as given, with the camera setCamera last set
     ProgramConfig config_;
+    std::size_t max_allocation_;
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
     cl::Buffer bvh_nodes_, bvh_spheres_;            // its BVH, where it walks one (kernels/bvh.cl)
