@@ -43,7 +43,11 @@ cd "$BUILD"
 # test has passed ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
 # error": google/sanitizers#1353, seen once in five CI runs here). Only when that signature
 # is in the log are the failed tests run once more, and they must pass then; any other
-# failure fails at once.
+# failure fails at once. One test's process crashes the tracer every time (its log shows a
+# dynamic-TLS range of the main thread, 0x83a to 0x8000193c, that is no memory:
+# HardCaseConditioning.HeadlessJudgesSphereOneByTheExponentItRenders on the Intel Xeon, at
+# -O0 and -O1): a test whose second run crashes the tracer too runs a third time with the
+# leak check alone off, its ASan and UBSan checks on, and must pass then.
 readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
 log=$(mktemp)
 readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera)$'
@@ -51,7 +55,13 @@ if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     tee "$log"; then
     grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }
     echo "sanitize: LeakSanitizer's tracer crashed at exit; running the failed tests once more"
-    ctest --output-on-failure --timeout 900 --rerun-failed
+    if ! ctest --output-on-failure --timeout 900 --rerun-failed | tee "$log"; then
+        grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }
+        echo "sanitize: the tracer crashed again; those tests once more without the leak" \
+             "check (ASan and UBSan on)"
+        ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 900 \
+            --rerun-failed
+    fi
 fi
 rm -f "$log"
 # The real windows (viewer_xvfb, viewer_drag_4k and _mirrors, viewer_tuning), ASan and UBSan still on, but LeakSanitizer
