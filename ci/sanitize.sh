@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the host code, the viewer and the
-# tests in build-asan/ (Debug, GCC like the main build), then ctest there. Not at -O1: there
-# LeakSanitizer's tracer crashed at the exit of a test that had passed (signal 11 in the
-# tracer, twice in a row, HardCaseConditioning.HeadlessJudgesSphereOneByTheExponentItRenders
-# on the Intel Xeon), though its tests took 0.7x the CPU time. Any ASan, LSan
+# tests in build-asan/ (Debug, GCC like the main build), then ctest there. At -O1 the tests
+# took 0.7x the CPU time; that build has not yet had a whole run beside the tracer's
+# fallback below, so it stays at -O0 for now. Any ASan, LSan
 # or UBSan report fails the test that triggered it: UBSan does not recover, ASan aborts.
 # Reports that belong to PoCL/LLVM/the ICD loader are suppressed in
 # ci/sanitizer-suppressions/, each entry commented; none names our code.
