@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the host code, the viewer and the
-# tests in build-asan/ (Debug, GCC like the main build), then ctest there. At -O1 the tests
-# took 0.7x the CPU time; that build has not yet had a whole run beside the tracer's
-# fallback below, so it stays at -O0 for now. Any ASan, LSan
+# tests in build-asan/ (Debug at -O1, the level ASan recommends: the tests take 0.7x the CPU
+# time they did at -O0; GCC like the main build), then ctest there. Any ASan, LSan
 # or UBSan report fails the test that triggered it: UBSan does not recover, ASan aborts.
 # Reports that belong to PoCL/LLVM/the ICD loader are suppressed in
 # ci/sanitizer-suppressions/, each entry commented; none names our code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 readonly BUILD=build-asan
-readonly SAN_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+readonly SAN_FLAGS="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Debug \
       -DCMAKE_CXX_FLAGS="$SAN_FLAGS" -DCMAKE_C_FLAGS="$SAN_FLAGS" \

@@ -16,6 +16,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace rc {
 namespace {
@@ -60,7 +61,10 @@ TEST(KernelBvh, SameBytesAsTheAllSpheresLoop)
     RC_REQUIRE_DEVICE(device);
     const std::pair<unsigned, TileMode> launches[] = {
         {16, TileMode::Auto}, {4, TileMode::Auto}, {1, TileMode::Auto}, {16, TileMode::Never}};
-    for (unsigned seed : {1u, 2u})
+    // a slow compiler builds a program per scene structure: one seed's scenes there
+    const std::vector<unsigned> seeds =
+        test::compilesSlowly(device) ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2};
+    for (unsigned seed : seeds)
         for (int spheres : {8, 40, 200}) {
             test::RandomSceneShape shape;
             shape.spheres = spheres;
@@ -106,6 +110,8 @@ TEST(KernelBvh, EyeInsideAMirrorSphere)
 TEST(KernelBvh, ABvhBeyondTheLargestAllocationIsRefused)
 {
     RC_REQUIRE_DEVICE(device);
+    if (test::compilesSlowly(device))
+        GTEST_SKIP() << "a host check, which PoCL's run holds: not worth a slow compiler's build";
     constexpr std::size_t kNodeBytes = sizeof(rc_bvh_node), kIndexBytes = sizeof(std::uint32_t);
     EXPECT_EQ(bvhBytesFor(400000), (2 * 400000 - 1) * kNodeBytes + 400000 * kIndexBytes);
     EXPECT_LT(bvhBytesFor(400000), std::size_t(26) << 20) << "docs: 25.6 MB at 400,000";
