@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the host code, the viewer and the
-# tests in build-asan/ (Debug at -O1, the level ASan recommends: the tests take 0.7x the CPU
-# time they did at -O0; GCC like the main build), then ctest there. Any ASan, LSan
+# tests in build-asan/ (Debug at -O1, the level ASan recommends; GCC like the main build),
+# then ctest there. At -O1 the tests took 0.7x the CPU time of -O0 in one run, but the build
+# took longer: the whole phase was 458 s against 428 at -O0, no gain. Any ASan, LSan
 # or UBSan report fails the test that triggered it: UBSan does not recover, ASan aborts.
 # Reports that belong to PoCL/LLVM/the ICD loader are suppressed in
 # ci/sanitizer-suppressions/, each entry commented; none names our code.
