@@ -62,7 +62,7 @@ public:
                ViewerInput& input, const CommandLine& options, std::string device_name,
                Clock::time_point started, std::ostream& out, std::ostream& log)
         : window_(window), renderer_(std::move(renderer)), remake_(std::move(remake)),
-          renderer_options_(std::move(renderer_options)), scene_(scene), reference_(reference),
+          renderer_options_(std::move(renderer_options)), view_(scene), reference_(reference),
           input_(input), options_(options), device_name_(std::move(device_name)), started_(started),
           out_(out), log_(log)
     {
@@ -207,11 +207,10 @@ private:
     {
         if (options_.precision != Precision::Precise)
             return;
-        Scene view = scene_;
-        view.camera = renderer_->cameraFor(size);
+        view_.camera = renderer_->cameraFor(size);
         try {
             const std::optional<ArithmeticChoice> need =
-                precisionTheViewLacks(renderer_->renderer(), view, size.width, size.height,
+                precisionTheViewLacks(renderer_->renderer(), view_, size.width, size.height,
                                       FirstSphereExponent::Draggable);
             if (!need)
                 return;
@@ -318,7 +317,7 @@ private:
     std::unique_ptr<FittedRenderer> renderer_;
     RendererMaker remake_; // the renderer again, as the options and the launch cache say now
     RendererOptions renderer_options_; // the current renderer's
-    const Scene& scene_;
+    Scene view_; // the scene at the current view, for its precision: copied once, not per move
     Size reference_;
     ViewerInput& input_;
     const CommandLine& options_;

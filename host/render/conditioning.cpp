@@ -3,6 +3,7 @@
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/render/float_range.h"
+#include "host/scene/camera_motion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +39,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 double angularPixelSize(const Camera& c, int width, int height)
 {
-    const Vec3 centre = 0.25 * (c.lower_left + c.lower_right + c.upper_left + c.upper_right);
-    const double distance = length(centre - c.eye);
+    const double distance = length(viewportCentre(c) - c.eye);
     const double across = length(c.lower_right - c.lower_left) / width;
     const double up = length(c.upper_left - c.lower_left) / height;
     return std::min(across, up) / distance;
