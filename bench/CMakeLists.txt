@@ -20,7 +20,8 @@ target_link_libraries(reference_render PRIVATE raycaster_host)
 find_package(embree 3 QUIET)
 if(embree_FOUND)
   find_package(OpenMP REQUIRED)
-  add_library(raycaster_embree_baseline STATIC embree_baseline.cpp)
+  add_library(raycaster_embree_baseline STATIC embree_spheres.cpp embree_baseline.cpp
+                                               embree_tracer.cpp)
   target_link_libraries(raycaster_embree_baseline PUBLIC raycaster_host embree
                         PRIVATE OpenMP::OpenMP_CXX)
   target_compile_options(raycaster_embree_baseline PRIVATE -O3 -march=native -fno-math-errno
@@ -138,4 +139,24 @@ if(RAYCASTER_BUILD_TESTS)
   set_tests_properties(precision_bench_smoke PROPERTIES TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "precision/as4/precise/960x540.*share_off_gt2"
                        FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()
+
+# Secondary rays at scale, ours beside the Embree tracer (issue 25).
+add_executable(whitted_bench whitted_bench.cpp)
+target_link_libraries(whitted_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
+if(TARGET raycaster_embree_baseline)
+  target_link_libraries(whitted_bench PRIVATE raycaster_embree_baseline)
+  target_compile_definitions(whitted_bench PRIVATE RAYCASTER_HAVE_EMBREE=1)
+endif()
+if(RAYCASTER_BUILD_TESTS)
+  add_test(NAME whitted_bench_smoke
+           COMMAND whitted_bench --benchmark_filter=/as4_mirrors/1920x1080
+                   --benchmark_min_time=0.01)
+  set(WHITTED_SIDES "ours/as4_mirrors/1920x1080.*shadow_Mrays_per_s")
+  if(TARGET raycaster_embree_baseline)
+    set(WHITTED_SIDES "embree_single/as4_mirrors/1920x1080.*reflected_Mrays_per_s")
+  endif()
+  set_tests_properties(whitted_bench_smoke PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "${WHITTED_SIDES}"
+                       FAIL_REGULAR_EXPRESSION "Failed to match;ERROR OCCURRED")
 endif()

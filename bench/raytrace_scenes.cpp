@@ -78,4 +78,29 @@ Scene whittedSphereflake(int level)
     return s;
 }
 
+Scene shadowedField(int count, bool directional_too)
+{
+    Scene s = sphereField(count);
+    for (Light& light : s.lights) {
+        if (auto* d = std::get_if<DirectionalLight>(&light))
+            d->shadows = directional_too;
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = true;
+    }
+    return s;
+}
+
+Scene withoutTracing(Scene scene)
+{
+    for (Light& light : scene.lights) {
+        if (auto* d = std::get_if<DirectionalLight>(&light))
+            d->shadows = false;
+        if (auto* p = std::get_if<PointLight>(&light))
+            p->shadows = false;
+    }
+    for (Sphere& sphere : scene.spheres)
+        sphere.material.kr = {0, 0, 0};
+    return scene;
+}
+
 } // namespace rc::scenes

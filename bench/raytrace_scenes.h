@@ -26,4 +26,13 @@ Scene tracedClutter(int count, unsigned seed, double kr);
 // the ground) and max_depth 5 (issue 25's Whitted scene at level 4, 7,381 spheres).
 Scene whittedSphereflake(int level);
 
+// scenes::sphereField(count) with shadows from its point light and, where
+// `directional_too`, from its directional light (issue 25's grid field at 10,000 spheres
+// with both, and at 100,000 with the point light's alone).
+Scene shadowedField(int count, bool directional_too);
+
+// `scene` as a raycaster sees it: no light casts shadows and nothing reflects. The eye-ray
+// frame the traced scenes' costs are measured against.
+Scene withoutTracing(Scene scene);
+
 } // namespace rc::scenes

@@ -89,6 +89,9 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
     raycaster_gtest(embree_baseline_test embree_baseline_test.cpp)
     target_link_libraries(embree_baseline_test PRIVATE raycaster_embree_baseline
                                                        raycaster_scene_generators)
+    raycaster_gtest(embree_tracer_test embree_tracer_test.cpp)
+    target_link_libraries(embree_tracer_test PRIVATE raycaster_embree_baseline
+                                                     raycaster_scene_generators)
   endif()
 endif()
 # In a LeakSanitizer build: a leak of ours is still reported, with PoCL loaded and the

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <variant>
+
 namespace rc {
 namespace {
 
@@ -67,6 +70,36 @@ TEST(RaytraceScenes, TheHallRepeatsTheSphereBetweenItsMirrors)
         for (int i = 0; i < kSize; ++i)
             greener += mirrored.pixel(i, j)[1] > flat.pixel(i, j)[1] + kGain;
     EXPECT_GT(greener, 20);
+}
+
+// The field's shadows come from the lights asked for; withoutTracing leaves a scene that
+// renders as the raycaster's, and the same scene as before otherwise.
+TEST(RaytraceScenes, TheShadowedFieldAndTheUntracedSceneAskForWhatTheySay)
+{
+    const auto shadowing = [](const Scene& s) {
+        int directional = 0, point = 0;
+        for (const Light& l : s.lights) {
+            if (const auto* d = std::get_if<DirectionalLight>(&l))
+                directional += d->shadows;
+            if (const auto* p = std::get_if<PointLight>(&l))
+                point += p->shadows;
+        }
+        return std::pair{directional, point};
+    };
+    EXPECT_EQ(shadowing(scenes::shadowedField(100, true)), std::pair(1, 1));
+    EXPECT_EQ(shadowing(scenes::shadowedField(100, false)), std::pair(0, 1));
+    const Scene flake = scenes::whittedSphereflake(1);
+    const Scene plain = scenes::withoutTracing(flake);
+    EXPECT_FALSE(castsShadows(plain));
+    EXPECT_FALSE(reflects(plain));
+    ASSERT_EQ(plain.spheres.size(), flake.spheres.size());
+    EXPECT_EQ(plain.spheres[0].center.x, flake.spheres[0].center.x);
+    EXPECT_EQ(plain.spheres[0].radius, flake.spheres[0].radius);
+    EXPECT_EQ(plain.lights.size(), flake.lights.size());
+    const Image traced = renderReference(flake, kSize, kSize);
+    const Image untraced = renderReference(plain, kSize, kSize);
+    const Change c = changeFrom(untraced, traced);
+    EXPECT_GT(c.darker + c.brighter, 100);
 }
 
 } // namespace
