@@ -16,8 +16,20 @@
  * found to miss it (a wider box only costs a few more tests). */
 #define RC_BOX_SLACK ((real_t)1e-5)
 
-/* Whether each lane's ray, from `origin` with componentwise reciprocal direction `inverse`,
- * meets the box of `node` at a t in [0, t_max]. */
+/* Plain minimum and maximum, one instruction each on a CPU (fmin and fmax must take the
+ * number where the other is NaN, three): the slab parameters below are never NaN. */
+vreal lane_min(vreal a, vreal b)
+{
+    return select(b, a, a < b);
+}
+
+vreal lane_max(vreal a, vreal b)
+{
+    return select(b, a, a > b);
+}
+
+/* Whether each lane's ray, from `origin` with reciprocal direction `inverse`
+ * (lane_inverse), meets the box of `node` at a t in [0, t_max]. */
 vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin, lvec3 inverse, vreal t_max)
 {
     const vreal tx0 = ((real_t)node->lo[0] - origin.x) * inverse.x;
@@ -26,16 +38,26 @@ vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin, lvec3 inver
     const vreal ty1 = ((real_t)node->hi[1] - origin.y) * inverse.y;
     const vreal tz0 = ((real_t)node->lo[2] - origin.z) * inverse.z;
     const vreal tz1 = ((real_t)node->hi[2] - origin.z) * inverse.z;
-    /* fmin and fmax take the number where the other is NaN (0 x infinity: an origin on a
-     * slab's plane, parallel to it), so such a slab limits nothing */
-    const vreal enter = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), (vreal)(0)));
-    const vreal leave = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), t_max));
+    const vreal enter = lane_max(lane_max(lane_min(tx0, tx1), lane_min(ty0, ty1)),
+                                 lane_max(lane_min(tz0, tz1), (vreal)(0)));
+    const vreal leave = lane_min(lane_min(lane_max(tx0, tx1), lane_max(ty0, ty1)),
+                                 lane_min(lane_max(tz0, tz1), t_max));
     return enter <= leave + RC_BOX_SLACK * fabs(leave);
 }
 
+/* A large finite number: a zero direction component's reciprocal. */
+#define RC_FLAT_RECIPROCAL ((real_t)1e30)
+
+/* The componentwise reciprocal of each lane's direction, a zero component's made
+ * RC_FLAT_RECIPROCAL of its sign: then no slab parameter is 0 x infinity (NaN) where an
+ * origin lies on a slab's plane, and a parallel ray's slab limits nothing unless the origin
+ * lies outside it, as with the infinite reciprocal. */
 lvec3 lane_inverse(lvec3 d)
 {
-    const lvec3 r = {(real_t)1 / d.x, (real_t)1 / d.y, (real_t)1 / d.z};
+    const vreal flat = (vreal)(RC_FLAT_RECIPROCAL);
+    const lvec3 r = {select((real_t)1 / d.x, copysign(flat, d.x), d.x == (real_t)0),
+                     select((real_t)1 / d.y, copysign(flat, d.y), d.y == (real_t)0),
+                     select((real_t)1 / d.z, copysign(flat, d.z), d.z == (real_t)0)};
     return r;
 }
 
