@@ -66,6 +66,7 @@ add_library(raycaster_host STATIC
   host/opencl/program_cache.cpp
   host/reference/reference.cpp
   host/accel/bvh.cpp
+  host/accel/light_lists.cpp
   host/render/conditioning.cpp
   host/render/view_precision.cpp
   host/render/float_range.cpp

@@ -3,9 +3,9 @@
 // as single rays) and beside our own frame of the same scene untraced (no shadows, no
 // mirrors: what a traced frame's cost is measured against), all in the same run. Then the
 // cost against sphere count, shadows and mirrors, ours and Embree's, for the log-log plot
-// (docs/make_whitted_plot.sh); the drag on the sphereflake; and the BVH's build against an
-// eye-ray frame of 100,000 spheres. Counters: rays per second by kind; where Embree's
-// frame is timed, its BVH build.
+// (docs/make_whitted_plot.sh); the sphereflake's shadows and mirrors apart; the drag on
+// the sphereflake; and the BVH's build against an eye-ray frame of 100,000 spheres. Counters: rays
+// per second by kind; where Embree's frame is timed, its BVH build.
 //
 //   POCL_AFFINITY=1 build/bench/whitted_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
@@ -25,6 +25,7 @@
 
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace rc::bench {
@@ -210,6 +211,23 @@ void registerAll()
                             }),
                       kScalingSize, false);
     }
+    // the sphereflake's cost split: its shadows alone (max_depth 0), its mirrors alone
+    registerSides(scene("sphereflake_4_shadows_only",
+                        [] {
+                            Scene s = scenes::whittedSphereflake(4);
+                            s.max_depth = 0;
+                            return s;
+                        }),
+                  kSizes[0], false);
+    registerSides(scene("sphereflake_4_mirrors_only",
+                        [] {
+                            Scene s = scenes::whittedSphereflake(4);
+                            for (Light& l : s.lights)
+                                if (auto* p = std::get_if<PointLight>(&l))
+                                    p->shadows = false;
+                            return s;
+                        }),
+                  kSizes[0], false);
     const auto hundred_thousand = issue_scenes[3];
     benchmark::RegisterBenchmark(
         "bvh_build/field_100000",

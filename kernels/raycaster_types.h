@@ -92,6 +92,9 @@ typedef struct rc_bvh_node {
     float hi[3];
     unsigned int count;
 } rc_bvh_node;
+/* The words before the point lights' cell offsets, per light (host/accel/light_lists.h):
+ * its cells a side (0: no lists) and where its offsets start. */
+#define RC_LIGHT_HEADER_WORDS 2
 /* The traversal stack's entries: the deepest tree the builder makes. */
 #define RC_BVH_STACK 64
 

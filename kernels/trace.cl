@@ -9,18 +9,21 @@
  * has one (RC_BVH), through the BVH (kernels/bvh.cl); the same hits either way. */
 
 #include "bvh.cl"
+#include "light_lists.cl"
 #include "pixels.cl"
 #include "traced_drag.cl"
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, the BVH,
- * where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the
+ * the point lights' cell lists, where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the
  * tiled kernels' shared work-item can take it: null where a kernel does not trace. */
 typedef struct {
     int sphere_count;
     __global const RC_REAL* mirrors;
     __global const rc_bvh_node* bvh_nodes; /* host/accel/bvh.h, where RC_BVH */
     __global const uint* bvh_spheres;
+    __global const uint* light_offsets; /* host/accel/light_lists.h, where RC_LIGHT_LISTS */
+    __global const rc_tile_entry* light_entries;
     __global uint* ray_counts;
     uint count_rays;
     drag_memory drag;
@@ -29,7 +32,8 @@ typedef struct {
 /* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
 #define RC_TRACE_INPUTS_OF_ENTRY                                                                   \
     {                                                                                              \
-        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, ray_counts, count_rays, \
+        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, light_offsets,         \
+            light_entries, ray_counts, count_rays,                                                 \
         {                                                                                          \
             drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass     \
         }                                                                                          \
@@ -70,14 +74,14 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
     atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
 }
 
-/* The two queries are calls where they walk the BVH (inlined at every place a path
+/* The two queries are calls where they walk the BVH or the lights' lists (inlined at every place a path
  * queries, the walk made Intel's compiler take about 50 s per program), and at one lane
  * whichever way they go. Workaround (Intel CPU runtime, opencl-rt 2021.2): at one lane, a query inlined
  * into the path's arithmetic came out differently from a called one, one pixel in 19,200
  * 1/255 apart between the BVH's program and the loop's (KernelBvh); at more lanes the two
  * agree. At more lanes the loop's queries stay inlinable: as calls, PoCL's as4_mirrors
  * frame took 1.3x as long and its drag 1.7x. */
-#if RC_BVH || RC_LANES == 1
+#if RC_BVH || RC_LIGHT_LISTS || RC_LANES == 1
 #define RC_QUERY RC_NEVER_INLINE
 #else
 #define RC_QUERY
@@ -114,6 +118,21 @@ RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_in
     }
 #endif
     return blocked;
+}
+
+/* occluded(), for light k: through its cell lists where it is a point light that has them. */
+RC_QUERY vmask light_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
+                              int k, const lane_ray* ray, vreal t_max, vmask asking)
+{
+#if RC_LIGHT_LISTS
+    const int point = k - RC_DIRECTIONAL_COUNT;
+    if (point >= 0 && light_cells_of(in->light_offsets, point) != 0) {
+        const lvec3 from_light = lvec3_scale(ray->dir, (vreal)(-1));
+        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, ray,
+                                   t_max, from_light, asking);
+    }
+#endif
+    return occluded(spheres, in, ray, t_max, asking);
 }
 
 /* Light k seen from each lane's hit: the unit vector towards it, and how far along it the
@@ -160,7 +179,7 @@ lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sph
         vmask hidden = (vmask)(0);
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere};
-            hidden = occluded(spheres, in, &shadow, path.distance, lit);
+            hidden = light_occluded(spheres, in, k, &shadow, path.distance, lit);
             tally->shadow += lanes_set(lit);
         }
         if (seen) {

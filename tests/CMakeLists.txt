@@ -68,6 +68,7 @@ raycaster_gtest(fast_scene_reader_test fast_scene_reader_test.cpp)
 target_compile_definitions(fast_scene_reader_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 raycaster_gtest(float_float_test float_float_test.cpp)
 raycaster_gtest(bvh_test bvh_test.cpp)
+raycaster_gtest(light_lists_test light_lists_test.cpp)
 raycaster_gtest(camera_motion_test camera_motion_test.cpp)
 raycaster_gtest(kernel_bvh_test kernel_bvh_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)
@@ -80,6 +81,8 @@ if(RAYCASTER_BUILD_BENCH) # the generators and the Embree baseline live in bench
   raycaster_gtest(kernel_trace_test kernel_trace_test.cpp)
   target_link_libraries(kernel_trace_test PRIVATE raycaster_scene_generators)
   target_compile_definitions(kernel_trace_test PRIVATE RAYCASTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  raycaster_gtest(kernel_light_lists_test kernel_light_lists_test.cpp)
+  target_link_libraries(kernel_light_lists_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(traced_drag_test traced_drag_test.cpp)
   target_link_libraries(traced_drag_test PRIVATE raycaster_scene_generators)
   raycaster_gtest(tile_kernel_scenes_test tile_kernel_scenes_test.cpp)
@@ -122,7 +125,8 @@ foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test ke
                     incremental_frames_test program_cache_test launch_tuning_test)
   raycaster_on_every_implementation(${kernel_test})
 endforeach()
-foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test traced_drag_test)
+foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test traced_drag_test
+                          kernel_light_lists_test)
   if(TARGET ${bench_kernel_test})
     raycaster_on_every_implementation(${bench_kernel_test})
   endif()
@@ -151,7 +155,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND RAYCASTER_OPENCL_ENV_pocl)
   foreach(generation IN LISTS RAYCASTER_POCL_CODE_GENERATIONS)
     foreach(kernel_test kernel_vs_reference_test hard_cases_test tile_kernel_test kernel_path_test
                         float_float_test kernel_bvh_test incremental_frames_test tile_kernel_scenes_test
-                        kernel_trace_test traced_drag_test)
+                        kernel_trace_test traced_drag_test kernel_light_lists_test)
       if(TARGET ${kernel_test})
         gtest_discover_tests(${kernel_test} TEST_PREFIX "pocl_${generation}."
                              DISCOVERY_TIMEOUT 60

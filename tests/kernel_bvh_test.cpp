@@ -32,6 +32,7 @@ Frame renderWith(const cl::Device& device, const Scene& scene, RendererOptions o
                  SecondaryRays secondary)
 {
     options.secondary = secondary;
+    options.shadow_lists = ShadowLists::Off; // shadow rays through the BVH too
     Renderer renderer(device, scene, options);
     EXPECT_EQ(renderer.config().bvh, secondary == SecondaryRays::Bvh);
     renderer.countRays(true);

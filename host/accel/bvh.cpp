@@ -1,5 +1,7 @@
 #include "host/accel/bvh.h"
 
+#include "host/scene/float_bounds.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,23 +52,6 @@ Box boundsOf(const Sphere& s)
     b.grow(s.center - r);
     b.grow(s.center + r);
     return b;
-}
-
-// A double bound as a float no nearer the box's inside: rounded down for lo, up for hi.
-float floatBelow(double v)
-{
-    float f = float(v);
-    if (double(f) > v)
-        f = std::nextafter(f, -INFINITY);
-    return f;
-}
-
-float floatAbove(double v)
-{
-    float f = float(v);
-    if (double(f) < v)
-        f = std::nextafter(f, INFINITY);
-    return f;
 }
 
 rc_bvh_node deviceNode(const Box& b)

@@ -31,6 +31,8 @@ enum EntryArg : cl_uint {
     kArgMirrors,
     kArgBvhNodes,
     kArgBvhSpheres,
+    kArgLightOffsets,
+    kArgLightEntries,
     kArgRayCounts,
     kArgCountRays,
     kArgDragSlotOfItem, // a traced drag's memory (host/render/traced_drag.h)

@@ -1,5 +1,6 @@
 #include "host/render/program_config.h"
 
+#include "host/accel/light_lists.h"
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/opencl/kernel_path.h"
@@ -92,6 +93,12 @@ void placeSceneArrays(ProgramConfig& c, const SceneBytes& bytes, std::size_t lim
     c.spheres_in_constant = bytes.camera + lights_there + bytes.spheres <= limit;
 }
 
+bool castsPointShadows(const Scene& scene)
+{
+    const auto points = lightsOf<PointLight>(scene);
+    return std::any_of(points.begin(), points.end(), [](const PointLight& l) { return l.shadows; });
+}
+
 } // namespace
 
 ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
@@ -138,6 +145,10 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.bvh = traced &&
             (request.secondary == SecondaryRays::Bvh ||
              (request.secondary == SecondaryRays::Auto && scene.spheres.size() >= kBvhFromSpheres));
+    c.light_lists = traced && castsPointShadows(scene) &&
+                    (request.shadow_lists == ShadowLists::On ||
+                     (request.shadow_lists == ShadowLists::Auto &&
+                      scene.spheres.size() >= kLightListsFromSpheres));
     const std::size_t limit =
         request.constant_memory_limit
             ? request.constant_memory_limit
@@ -168,6 +179,8 @@ std::string buildOptions(const ProgramConfig& config)
     if (config.traced) // a scene without shadows or mirrors builds no tracing code
         o << " -DRC_TRACE=1 -DRC_MAX_DEPTH=" << config.max_depth
           << " -DRC_BVH=" << (config.bvh ? 1 : 0);
+    if (config.light_lists)
+        o << " -DRC_LIGHT_LISTS=1";
     return o.str();
 }
 

@@ -38,6 +38,9 @@ struct ProgramConfig {
     bool traced = false;
     unsigned max_depth = 0;
     bool bvh = false; // a tracing program's secondary rays walk the BVH (kernels/bvh.cl)
+    // a tracing program's shadow rays towards point lights take the lights' cell lists
+    // (kernels/light_lists.cl)
+    bool light_lists = false;
     // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
     // false: the portable code everywhere
     bool avx512_allowed = true;
@@ -69,6 +72,18 @@ enum class SecondaryRays {
 // sphere*, has the measurement.
 inline constexpr std::size_t kBvhFromSpheres = 32;
 
+// Whether shadow rays towards point lights take the lights' cell lists
+// (host/accel/light_lists.h) or the secondary rays' query (the BVH or every sphere).
+enum class ShadowLists {
+    Auto, // the lists from kLightListsFromSpheres spheres on
+    Off,
+    On, // whatever the scene (the tests compare the ways)
+};
+
+// Where Auto takes the lights' lists: docs/performance.md, *Shadow rays: the lights' cell
+// lists*, has the measurement.
+inline constexpr std::size_t kLightListsFromSpheres = 32;
+
 struct ProgramRequest {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
     unsigned lanes = 0;                    // 0: startingLaneGuess()
@@ -77,6 +92,7 @@ struct ProgramRequest {
     TileSize tile{};
     bool avx512 = true; // false: the portable code even where AVX-512 is there
     SecondaryRays secondary = SecondaryRays::Auto;
+    ShadowLists shadow_lists = ShadowLists::Auto;
 };
 
 // The configuration for `scene` on `device`. Double, or an fp64 extended path, throws

@@ -67,6 +67,9 @@ struct RendererOptions {
     bool avx512 = true;
     // shadow and reflected rays through the BVH or every sphere (host/accel/bvh.h)
     SecondaryRays secondary = SecondaryRays::Auto;
+    // shadow rays towards point lights through the lights' cell lists or that query
+    // (host/accel/light_lists.h)
+    ShadowLists shadow_lists = ShadowLists::Auto;
 };
 
 // Where the last render()'s host time went, in ms. The camera's stages (marks, binning,

@@ -14,7 +14,8 @@ RendererProgram buildRendererProgram(const cl::Context& context, const cl::Devic
     p.config =
         configureProgram(scene, device,
                          {options.arithmetic, options.lanes, options.constant_memory_limit,
-                          options.extended, options.tile_size, options.avx512, options.secondary});
+                          options.extended, options.tile_size, options.avx512, options.secondary,
+                          options.shadow_lists});
     std::string launch_note;
     if (options.lanes == 0) {
         const auto measured = options.measured_launch

@@ -1,6 +1,7 @@
 #include "host/render/scene_buffers.h"
 
 #include "host/accel/bvh.h"
+#include "host/accel/light_lists.h"
 #include "host/errors.h"
 #include "host/opencl/read_only_buffer.h"
 #include "host/render/scene_layout.h"
@@ -43,6 +44,7 @@ template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
     kernels.set(kArgLights, lights_);
     kernels.set(kArgMirrors, mirrors_);
     uploadBvh(kernels);
+    uploadLightLists(kernels);
 }
 
 void SceneBuffers::checkFits(std::size_t bytes, const std::string& what) const
@@ -72,6 +74,23 @@ void SceneBuffers::uploadBvh(FrameKernels& kernels)
     bvh_spheres_ = readOnlyBuffer(context_, bvh.spheres);
     kernels.set(kArgBvhNodes, bvh_nodes_);
     kernels.set(kArgBvhSpheres, bvh_spheres_);
+}
+
+// The point lights' cell lists for shadow rays, camera-independent like the BVH
+// (placeholders where the program has none).
+void SceneBuffers::uploadLightLists(FrameKernels& kernels)
+{
+    LightLists lists;
+    if (config_.light_lists) {
+        // a light whose lists would not fit one allocation keeps the other query
+        lists = buildLightLists(scene_, max_allocation_);
+        checkFits(lists.offsets.size() * sizeof(lists.offsets[0]),
+                  "the shadow lists' cells of the scene's point lights need");
+    }
+    light_offsets_ = readOnlyBuffer(context_, lists.offsets);
+    light_entries_ = readOnlyBuffer(context_, lists.entries);
+    kernels.set(kArgLightOffsets, light_offsets_);
+    kernels.set(kArgLightEntries, light_entries_);
 }
 
 // The extended path's inputs, no sphere marked yet: the marks follow per camera and size

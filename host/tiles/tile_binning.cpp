@@ -1,6 +1,7 @@
 #include "host/tiles/tile_binning.h"
 
 #include "host/errors.h"
+#include "host/scene/float_bounds.h"
 #include "host/tiles/tile_cone_tree.h"
 
 #include <algorithm>
@@ -36,14 +37,6 @@ double safeLength(Vec3 v)
     return m * length((1 / m) * v);
 }
 
-float roundedDown(double x)
-{
-    float f = float(x);
-    if (double(f) > x)
-        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
-}
-
 // What the cone test needs of a sphere: the direction of its centre from the eye and the
 // angular radius of its (slack-widened) silhouette.
 struct SphereBound {
@@ -76,7 +69,7 @@ SphereBound boundOf(const Sphere& s, Vec3 eye, const BinningTolerance& tol)
     b.direction = (1 / d) * to_center;
     b.sin_radius = r / d;
     b.cos_radius = std::sqrt((d - r) / d * ((d + r) / d));
-    b.nearest_t = roundedDown(d - r - tol.depth_relative * (d + s.radius));
+    b.nearest_t = floatBelow(d - r - tol.depth_relative * (d + s.radius));
     return b;
 }
 

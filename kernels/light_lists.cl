@@ -1,0 +1,80 @@
+/* Shadow rays towards a point light through its cell lists (host/accel/light_lists.h): a
+ * cube map around the light, n cells a side on each of its six faces (n per light), each
+ * cell listing the spheres that can meet a segment from the light in a direction of the
+ * cell, ascending by their nearest distance from the light. A lane's shadow ray tests the
+ * spheres of the cell its direction from the light falls in, with occlusion_test, until
+ * the list's next sphere lies farther from the light than the lane's hit: the spheres of
+ * every-sphere loop that can block it are all there, so either way gives the same lanes
+ * blocked, bit for bit. A light whose lists the host did not build (its budget,
+ * light_lists.h) has n = 0, and its shadow rays take the BVH or the loop.
+ * Built only where RC_LIGHT_LISTS. */
+
+#include "ray_queries.cl"
+
+#if RC_LIGHT_LISTS
+
+#define to_vmask RC_CAT(convert_, RC_VTYPE(RC_MASK))
+
+/* Cell index along one face axis, of n, of face coordinate s in [-1, 1]. */
+vmask light_cell_column(vreal s, int n)
+{
+    const vreal scaled = floor((s + (real_t)1) * ((real_t)0.5 * (real_t)n));
+    return clamp(to_vmask(scaled), (vmask)(0), (vmask)(n - 1));
+}
+
+/* The cell each lane's direction `d` from the light falls in: the face of its largest
+ * component (x before y before z where they are equal; 2 axis + 1 where negative), then
+ * the other two components over that one's magnitude, as the host's faceDirection. */
+vmask light_cell(lvec3 d, int n)
+{
+    const vreal ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
+    const vmask on_x = (ax >= ay) & (ax >= az);
+    const vmask on_y = ~on_x & (ay >= az);
+    const vreal major = select(select(az, ay, on_y), ax, on_x);
+    const vreal u = select(d.x, d.y, on_x);
+    const vreal v = select(select(d.y, d.z, on_y), d.z, on_x);
+    const vreal sign = select(select(d.z, d.y, on_y), d.x, on_x);
+    const vmask face = select(select((vmask)(4), (vmask)(2), on_y), (vmask)(0), on_x) +
+                       select((vmask)(0), (vmask)(1), sign < (real_t)0);
+    /* a zero direction (a hit at the light) takes cell 0: its segment is empty */
+    const vmask empty = major == (real_t)0;
+    const vreal scale = select((real_t)1 / major, (vreal)(0), empty);
+    const vmask column = light_cell_column(u * scale, n), row = light_cell_column(v * scale, n);
+    return (face * n + row) * n + column;
+}
+
+/* Point light `point`'s cells a side, 0 where it has no lists. */
+int light_cells_of(__global const uint* offsets, int point)
+{
+    return (int)offsets[RC_LIGHT_HEADER_WORDS * point];
+}
+
+/* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray towards
+ * point light `point`, in the lanes `asking`; `from_light` is each lane's direction from
+ * the light towards its ray's origin. One pass per distinct cell among the lanes. */
+vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const uint* offsets,
+                          __global const rc_tile_entry* entries, int point, const lane_ray* ray,
+                          vreal t_max, lvec3 from_light, vmask asking)
+{
+    const int n = light_cells_of(offsets, point);
+    __global const uint* light = offsets + offsets[RC_LIGHT_HEADER_WORDS * point + 1];
+    const vmask cell = light_cell(from_light, n);
+    vmask blocked = (vmask)(0);
+    vmask pending = asking != (vmask)(0);
+    while (RC_ANY(pending)) {
+        const RC_MASK c = lanes_max(select((vmask)(-1), cell, pending));
+        const vmask here = pending & (cell == (vmask)(c));
+        const uint end = light[c + 1];
+        for (uint j = light[c]; j < end; ++j) {
+            const rc_tile_entry e = entries[j];
+            const vmask open = here & ~blocked & (t_max > (real_t)e.nearest_t);
+            if (!RC_ANY(open))
+                break;
+            occlusion_test(spheres, (int)e.sphere, ray, t_max, open, &blocked);
+        }
+        pending &= ~here;
+    }
+    return blocked;
+}
+
+#endif

@@ -1,0 +1,141 @@
+// Shadow rays towards point lights through their cell lists (kernels/light_lists.cl)
+// against the every-sphere loop, bit for bit: the same image and the same ray counts on
+// seeded random scenes of shadows and mirrors, on the Whitted sphereflake, with a light
+// inside a sphere and one on a sphere's surface, and where a light's lists would pass the
+// budget (it keeps the loop), at 16 lanes and one, with the BVH for the other rays too.
+#include "bench/raytrace_scenes.h"
+#include "host/accel/light_lists.h"
+#include "host/opencl/device.h"
+#include "host/render/renderer.h"
+#include "image_compare.h"
+#include "opencl_test_device.h"
+#include "random_scenes.h"
+#include "test_lanes.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace rc {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+
+struct Frame {
+    Image image;
+    RayCounts rays;
+};
+
+Frame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
+                 ShadowLists lists, SecondaryRays secondary)
+{
+    options.shadow_lists = lists;
+    options.secondary = secondary;
+    Renderer renderer(device, scene, options);
+    EXPECT_EQ(renderer.config().light_lists, lists == ShadowLists::On);
+    renderer.countRays(true);
+    Frame f;
+    renderer.render(kWidth, kHeight, f.image);
+    f.rays = renderer.rayCounts();
+    return f;
+}
+
+void expectSame(const cl::Device& device, const Scene& scene, const std::string& what,
+                unsigned lanes = 16, SecondaryRays secondary = SecondaryRays::AllSpheres)
+{
+    RendererOptions options;
+    options.lanes = lanes;
+    const Frame loop =
+        renderWith(device, scene, options, ShadowLists::Off, SecondaryRays::AllSpheres);
+    const Frame lists = renderWith(device, scene, options, ShadowLists::On, secondary);
+    const auto cmp = test::compareImages(lists.image, loop.image, 0);
+    EXPECT_TRUE(cmp.beyond.empty())
+        << what << ": " << cmp.beyond.size() << " pixels differ, the first "
+        << test::describe(cmp.beyond.front());
+    EXPECT_EQ(lists.rays.shadow, loop.rays.shadow) << what;
+    EXPECT_EQ(lists.rays.reflected, loop.rays.reflected) << what;
+    EXPECT_GT(loop.rays.shadow, 0u) << what << ": no shadow ray";
+}
+
+// The scene's point light at `position`.
+Scene withPointLightAt(Scene scene, Vec3 position)
+{
+    for (Light& l : scene.lights)
+        if (auto* p = std::get_if<PointLight>(&l))
+            p->position = position;
+    return scene;
+}
+
+TEST(KernelLightLists, SameBytesAsTheAllSpheresLoop)
+{
+    RC_REQUIRE_DEVICE(device);
+    // a slow compiler builds a program per scene structure: the larger scene alone there
+    const std::vector<int> counts =
+        test::compilesSlowly(device) ? std::vector<int>{200} : std::vector<int>{8, 200};
+    for (unsigned lanes : test::lanesToTest(device, {16, 1}))
+        for (int spheres : counts) {
+            test::RandomSceneShape shape;
+            shape.spheres = spheres;
+            expectSame(device, test::randomTracedScene(1, 5, shape),
+                       std::to_string(spheres) + " spheres, lanes " + std::to_string(lanes), lanes);
+        }
+}
+
+TEST(KernelLightLists, TheTracedClutterAndTheShadowedField)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (test::compilesSlowly(device))
+        GTEST_SKIP() << "the lists' cells at 32 and 64 a side: the same kernel code as the "
+                        "random scenes', which a slow compiler runs";
+    expectSame(device, scenes::tracedClutter(300, 3, 0.3), "clutter of 300");
+    expectSame(device, scenes::shadowedField(2000, true), "field of 2000");
+}
+
+TEST(KernelLightLists, TheWhittedSphereflakeWithTheBvh)
+{
+    RC_REQUIRE_DEVICE(device);
+    expectSame(device, scenes::whittedSphereflake(2), "sphereflake 2, loop");
+    expectSame(device, scenes::whittedSphereflake(2), "sphereflake 2, BVH", 16, SecondaryRays::Bvh);
+}
+
+// The light inside a sphere (every cell lists it) and on one's surface (its own point).
+TEST(KernelLightLists, LightsInsideAndOnSpheres)
+{
+    RC_REQUIRE_DEVICE(device);
+    test::RandomSceneShape shape;
+    shape.spheres = 60;
+    const Scene scene = test::randomTracedScene(6, 3, shape);
+    const Sphere& s = scene.spheres[7];
+    expectSame(device, withPointLightAt(scene, s.center + Vec3{0.3 * s.radius, 0, 0}),
+               "inside a sphere");
+    expectSame(device, withPointLightAt(scene, s.center + Vec3{0, s.radius, 0}),
+               "on a sphere's surface");
+}
+
+// Spheres all around the light fill every cell, past the budget: the light has no lists,
+// and its shadow rays take the loop.
+TEST(KernelLightLists, ALightPastTheBudgetKeepsTheLoop)
+{
+    RC_REQUIRE_DEVICE(device);
+    if (test::compilesSlowly(device))
+        GTEST_SKIP() << "the fallback is the loop every traced test runs on a slow compiler";
+    test::RandomSceneShape shape;
+    shape.spheres = 40;
+    Scene scene = test::randomTracedScene(2, 2, shape);
+    Vec3 light{};
+    for (const Light& l : scene.lights)
+        if (const auto* p = std::get_if<PointLight>(&l))
+            light = p->position;
+    for (int k = 0; k < 70; ++k) { // shells about the light, wider than the rest
+        Sphere shell = scene.spheres[1];
+        shell.center = light + Vec3{1e-3 * k, 0, 0};
+        shell.radius = 40 + k;
+        scene.spheres.push_back(shell);
+    }
+    ASSERT_EQ(buildLightLists(scene).offsets[0], 0u) << "the light's lists were made";
+    expectSame(device, scene, "lights inside every shell");
+}
+
+} // namespace
+} // namespace rc
