@@ -81,8 +81,9 @@ void secondaryFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer,
     renderer->countRays(false);
 }
 
-// The secondary rays' BVH against every sphere, by sphere count: the traced clutter scene
-// at 960x540, for the cost rule (kBvhFromSpheres).
+// The secondary rays' BVH against every sphere, each with and without the point lights'
+// cell lists for shadow rays, by sphere count: the traced clutter scene at 960x540, for the
+// cost rules (kBvhFromSpheres, kLightListsFromSpheres).
 void registerSecondaryRays(const cl::Device& device, const std::string& device_name)
 {
     constexpr unsigned kSeed = 1;
@@ -90,10 +91,19 @@ void registerSecondaryRays(const cl::Device& device, const std::string& device_n
     const FrameSize size{960, 540};
     for (int count : {2, 4, 8, 16, 32, 100, 1000}) {
         const Scene scene = scenes::tracedClutter(count, kSeed, kReflectance);
-        for (const auto& [name, secondary] :
-             {std::pair{"loop", SecondaryRays::AllSpheres}, std::pair{"bvh", SecondaryRays::Bvh}}) {
+        struct Way {
+            const char* name;
+            SecondaryRays secondary;
+            ShadowLists lists;
+        };
+        for (const Way& way : {Way{"loop", SecondaryRays::AllSpheres, ShadowLists::Off},
+                               Way{"loop_lists", SecondaryRays::AllSpheres, ShadowLists::On},
+                               Way{"bvh", SecondaryRays::Bvh, ShadowLists::Off},
+                               Way{"bvh_lists", SecondaryRays::Bvh, ShadowLists::On}}) {
+            const std::string name = way.name;
             RendererOptions options;
-            options.secondary = secondary;
+            options.secondary = way.secondary;
+            options.shadow_lists = way.lists;
             auto renderer = std::make_shared<Renderer>(device, scene, options);
             registerFrameBenchmark(
                 "secondary/" + device_name + "/clutter_" + std::to_string(count) + "/" + name +

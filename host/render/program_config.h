@@ -70,7 +70,7 @@ enum class SecondaryRays {
 
 // Where Auto takes the BVH: docs/performance.md, *Secondary rays: the BVH against every
 // sphere*, has the measurement.
-inline constexpr std::size_t kBvhFromSpheres = 32;
+inline constexpr std::size_t kBvhFromSpheres = 16;
 
 // Whether shadow rays towards point lights take the lights' cell lists
 // (host/accel/light_lists.h) or the secondary rays' query (the BVH or every sphere).
@@ -82,7 +82,7 @@ enum class ShadowLists {
 
 // Where Auto takes the lights' lists: docs/performance.md, *Shadow rays: the lights' cell
 // lists*, has the measurement.
-inline constexpr std::size_t kLightListsFromSpheres = 32;
+inline constexpr std::size_t kLightListsFromSpheres = 16;
 
 struct ProgramRequest {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
