@@ -22,8 +22,10 @@ supp="$PWD/ci/sanitizer-suppressions"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=1"
 export ASAN_OPTIONS="${ASAN_OPTIONS_EXTRA:-}strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-# Its own kernel cache: a Debug/ASan host must not depend on what build/ compiled.
-export POCL_CACHE_DIR="$PWD/$BUILD/pocl-cache"
+# PoCL's kernel cache: the one ci/test.sh hands on to the main build's tests, so that
+# the kernels compiled here (the same source and options on the same device, whatever
+# instruments the host) are not compiled again there; its own where run alone.
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/$BUILD/pocl-cache}"
 # PoCL alone in every test process, through the build's own ICD folder: these tests run
 # on PoCL only, and the loader would otherwise load every implementation registered in
 # /etc/OpenCL/vendors. LeakSanitizer's fast unwinder cannot walk the frames of Mesa's

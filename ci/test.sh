@@ -6,9 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash ci/build.sh
+# One PoCL kernel cache for the sanitizer run and the main ctest: the second finds the
+# default device's kernels the first compiled.
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}"
 bash ci/sanitize.sh
 bash ci/fuzz.sh
-export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}"
 # The program's own cache (built kernels, measured lanes) for the tests: the build's, not
 # the user's.
 export XDG_CACHE_HOME="${XDG_CACHE_HOME_FOR_TESTS:-$PWD/build/test-cache}"
