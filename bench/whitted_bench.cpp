@@ -4,8 +4,8 @@
 // mirrors: what a traced frame's cost is measured against), all in the same run. Then the
 // cost against sphere count, shadows and mirrors, ours and Embree's, for the log-log plot
 // (docs/make_whitted_plot.sh); the sphereflake's shadows and mirrors apart; the drag on
-// the sphereflake; and the BVH's build against an eye-ray frame of 100,000 spheres. Counters: rays
-// per second by kind; where Embree's frame is timed, its BVH build.
+// the sphereflake; and the BVH's and the lights' lists' builds against an eye-ray frame. Counters:
+// rays per second by kind; where Embree's frame is timed, its BVH build.
 //
 //   POCL_AFFINITY=1 build/bench/whitted_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
@@ -15,6 +15,7 @@
 #include "bench/raytrace_scenes.h"
 #include "bench/scene_generators.h"
 #include "host/accel/bvh.h"
+#include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
 #ifdef RAYCASTER_HAVE_EMBREE
@@ -149,6 +150,19 @@ void bvhBuild(benchmark::State& state, WhittedScene& s)
     state.counters["spheres"] = double(s.scene().spheres.size());
 }
 
+// The point lights' cell lists' host build, once per iteration (once per scene).
+void lightListsBuild(benchmark::State& state, WhittedScene& s)
+{
+    std::size_t entries = 0;
+    for (auto _ : state) {
+        const LightLists lists = buildLightLists(s.scene());
+        entries = lists.entries.size();
+        benchmark::DoNotOptimize(lists.entries.data());
+    }
+    state.counters["spheres"] = double(s.scene().spheres.size());
+    state.counters["entries"] = double(entries);
+}
+
 void registerSides(const std::shared_ptr<WhittedScene>& s, FrameSize size, bool untraced)
 {
     const std::string suffix = "/" + s->name() + "/" + size.name();
@@ -234,6 +248,11 @@ void registerAll()
         [hundred_thousand](benchmark::State& st) { bvhBuild(st, *hundred_thousand); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    for (const auto& s : {issue_scenes[0], hundred_thousand})
+        benchmark::RegisterBenchmark(("light_lists_build/" + s->name()).c_str(),
+                                     [s](benchmark::State& st) { lightListsBuild(st, *s); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
 }
 
 } // namespace

@@ -56,8 +56,8 @@ for (scene, size), by in sorted(rows.items()):
         d = by["ours_drag"]["real_time"]
         print(f'drag on {scene} at {size}: {d:.3g} ms a step, {d / by["ours"]["real_time"]:.2f} x its frame')
 for r in json.load(open(sys.argv[1]))["benchmarks"]:
-    if r["run_name"].startswith("bvh_build/") and r.get("aggregate_name") == "median":
-        print(f'{r["run_name"]}: {r["real_time"]:.3g} ms for {r["spheres"]:.0f} spheres')
+    if r["run_name"].split("/")[0] in ("bvh_build", "light_lists_build") and r.get("aggregate_name") == "median":
+        print(f'{r["run_name"].replace("/real_time", "")}: {r["real_time"]:.3g} ms for {r["spheres"]:.0f} spheres')
 PY
 
 gnuplot <<GP
