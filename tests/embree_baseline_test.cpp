@@ -4,8 +4,7 @@
 // such pixel is allowed beyond that share.
 #include "bench/embree_baseline.h"
 #include "bench/scene_generators.h"
-#include "host/reference/reference.h"
-#include "image_compare.h"
+#include "near_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -21,14 +20,7 @@ void expectMatchesReference(const Scene& scene, int width, int height)
     const bench::EmbreeBaseline embree(scene);
     Image image;
     embree.render(width, height, image);
-    ASSERT_EQ(image.width, width);
-    ASSERT_EQ(image.height, height);
-    const Image reference = renderReference(scene, width, height);
-    const test::ImageComparison c = test::compareImages(image, reference, kTolerance);
-    const double share = double(c.beyond.size()) / (double(width) * height);
-    EXPECT_LE(share, kMaxShareBeyond)
-        << c.beyond.size() << " pixels beyond " << kTolerance << "/255, the first "
-        << test::describe(c.beyond.front()) << "; largest difference " << c.max_delta;
+    test::expectNearReference(image, scene, width, height, kTolerance, kMaxShareBeyond);
 }
 
 TEST(EmbreeBaseline, As4SceneMatchesReference)

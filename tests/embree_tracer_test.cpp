@@ -5,8 +5,7 @@
 // parents), may find another sphere than the reference does; a mirror repeats such pixels.
 #include "bench/embree_tracer.h"
 #include "bench/raytrace_scenes.h"
-#include "host/reference/reference.h"
-#include "image_compare.h"
+#include "near_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -26,14 +25,7 @@ void expectMatchesReference(const Scene& scene, EmbreeSecondary mode, int width,
     const bench::EmbreeTracer embree(scene, mode);
     Image image;
     embree.render(width, height, image);
-    ASSERT_EQ(image.width, width);
-    ASSERT_EQ(image.height, height);
-    const Image reference = renderReference(scene, width, height);
-    const test::ImageComparison c = test::compareImages(image, reference, kTolerance);
-    const double share = double(c.beyond.size()) / (double(width) * height);
-    EXPECT_LE(share, kMaxShareBeyond)
-        << c.beyond.size() << " pixels beyond " << kTolerance << "/255, the first "
-        << test::describe(c.beyond.front()) << "; largest difference " << c.max_delta;
+    test::expectNearReference(image, scene, width, height, kTolerance, kMaxShareBeyond);
 }
 
 TEST_P(EmbreeTracerTest, As4WithoutShadowsMatchesReference)

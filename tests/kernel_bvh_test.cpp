@@ -7,10 +7,10 @@
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
-#include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
 #include "test_lanes.h"
+#include "traced_frames.h"
 
 #include <gtest/gtest.h>
 
@@ -23,37 +23,22 @@ namespace {
 
 constexpr int kWidth = 160, kHeight = 120;
 
-struct Frame {
-    Image image;
-    RayCounts rays;
-};
-
-Frame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
-                 SecondaryRays secondary)
+test::TracedFrame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
+                             SecondaryRays secondary)
 {
     options.secondary = secondary;
     options.shadow_lists = ShadowLists::Off; // shadow rays through the BVH too
     Renderer renderer(device, scene, options);
     EXPECT_EQ(renderer.config().bvh, secondary == SecondaryRays::Bvh);
-    renderer.countRays(true);
-    Frame f;
-    renderer.render(kWidth, kHeight, f.image);
-    f.rays = renderer.rayCounts();
-    return f;
+    return test::renderCounted(renderer, kWidth, kHeight);
 }
 
 void expectSame(const cl::Device& device, const Scene& scene, const RendererOptions& options,
                 const std::string& what)
 {
-    const Frame loop = renderWith(device, scene, options, SecondaryRays::AllSpheres);
-    const Frame bvh = renderWith(device, scene, options, SecondaryRays::Bvh);
-    const auto cmp = test::compareImages(bvh.image, loop.image, 0);
-    EXPECT_TRUE(cmp.beyond.empty())
-        << what << ": " << cmp.beyond.size() << " pixels differ, the first "
-        << test::describe(cmp.beyond.front());
-    EXPECT_EQ(bvh.rays.eye, loop.rays.eye) << what;
-    EXPECT_EQ(bvh.rays.shadow, loop.rays.shadow) << what;
-    EXPECT_EQ(bvh.rays.reflected, loop.rays.reflected) << what;
+    const auto loop = renderWith(device, scene, options, SecondaryRays::AllSpheres);
+    const auto bvh = renderWith(device, scene, options, SecondaryRays::Bvh);
+    test::expectSameFrames(bvh, loop, what);
     EXPECT_GT(loop.rays.shadow + loop.rays.reflected, 0u) << what << ": nothing traced";
 }
 

@@ -7,10 +7,10 @@
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
-#include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
 #include "test_lanes.h"
+#include "traced_frames.h"
 
 #include <gtest/gtest.h>
 
@@ -22,23 +22,14 @@ namespace {
 
 constexpr int kWidth = 160, kHeight = 120;
 
-struct Frame {
-    Image image;
-    RayCounts rays;
-};
-
-Frame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
-                 ShadowLists lists, SecondaryRays secondary)
+test::TracedFrame renderWith(const cl::Device& device, const Scene& scene, RendererOptions options,
+                             ShadowLists lists, SecondaryRays secondary)
 {
     options.shadow_lists = lists;
     options.secondary = secondary;
     Renderer renderer(device, scene, options);
     EXPECT_EQ(renderer.config().light_lists, lists == ShadowLists::On);
-    renderer.countRays(true);
-    Frame f;
-    renderer.render(kWidth, kHeight, f.image);
-    f.rays = renderer.rayCounts();
-    return f;
+    return test::renderCounted(renderer, kWidth, kHeight);
 }
 
 void expectSame(const cl::Device& device, const Scene& scene, const std::string& what,
@@ -46,15 +37,10 @@ void expectSame(const cl::Device& device, const Scene& scene, const std::string&
 {
     RendererOptions options;
     options.lanes = lanes;
-    const Frame loop =
+    const auto loop =
         renderWith(device, scene, options, ShadowLists::Off, SecondaryRays::AllSpheres);
-    const Frame lists = renderWith(device, scene, options, ShadowLists::On, secondary);
-    const auto cmp = test::compareImages(lists.image, loop.image, 0);
-    EXPECT_TRUE(cmp.beyond.empty())
-        << what << ": " << cmp.beyond.size() << " pixels differ, the first "
-        << test::describe(cmp.beyond.front());
-    EXPECT_EQ(lists.rays.shadow, loop.rays.shadow) << what;
-    EXPECT_EQ(lists.rays.reflected, loop.rays.reflected) << what;
+    const auto lists = renderWith(device, scene, options, ShadowLists::On, secondary);
+    test::expectSameFrames(lists, loop, what);
     EXPECT_GT(loop.rays.shadow, 0u) << what << ": no shadow ray";
 }
 
