@@ -20,9 +20,15 @@ function(raycaster_on_every_implementation name)
   endif()
   foreach(implementation IN LISTS RAYCASTER_OPENCL_IMPLEMENTATIONS)
     if(NOT implementation STREQUAL "pocl")
+      # rusticl's tests are the longest (its compiler): started first, so that a fresh
+      # clone's ctest -j (no cost data yet) ends on short tests rather than on them
+      set(cost "")
+      if(implementation STREQUAL "rusticl")
+        set(cost COST 10)
+      endif()
       gtest_discover_tests(${name} TEST_PREFIX "${implementation}."
                            DISCOVERY_TIMEOUT 60
-                           PROPERTIES TIMEOUT 300 LABELS ${implementation}
+                           PROPERTIES TIMEOUT 300 ${cost} LABELS ${implementation}
                                       ENVIRONMENT "${RAYCASTER_OPENCL_ENV_${implementation}}"
                                       ENVIRONMENT_MODIFICATION
                                       "${RAYCASTER_OPENCL_SWITCH_${implementation}}")
@@ -116,7 +122,9 @@ find_program(OCLGRIND_EXECUTABLE oclgrind)
 if(OCLGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME oclgrind COMMAND bash ${CMAKE_SOURCE_DIR}/ci/oclgrind.sh $<TARGET_FILE:raycaster>
                                  $<TARGET_FILE:incremental_frames_test>)
-  set_tests_properties(oclgrind PROPERTIES TIMEOUT 400 ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
+  # the longest single test (about two minutes in a fresh clone's run): started first
+  set_tests_properties(oclgrind PROPERTIES TIMEOUT 400 COST 100
+                                           ENVIRONMENT OCLGRIND=${OCLGRIND_EXECUTABLE})
 endif()
 # The kernel against the reference, the hard cases, the tiled kernel against the
 # all-spheres one and the randomized scenes, on every implementation.

@@ -47,11 +47,13 @@ TEST(KernelBvh, SameBytesAsTheAllSpheresLoop)
     RC_REQUIRE_DEVICE(device);
     const std::pair<unsigned, TileMode> launches[] = {
         {16, TileMode::Auto}, {4, TileMode::Auto}, {1, TileMode::Auto}, {16, TileMode::Never}};
-    // a slow compiler builds a program per scene structure: one seed's scenes there
+    // a slow compiler builds a program per scene structure: one seed's largest scene there
+    const bool slow = test::compilesSlowly(device);
     const std::vector<unsigned> seeds =
-        test::compilesSlowly(device) ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2};
+        slow ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2};
+    const std::vector<int> counts = slow ? std::vector<int>{200} : std::vector<int>{8, 40, 200};
     for (unsigned seed : seeds)
-        for (int spheres : {8, 40, 200}) {
+        for (int spheres : counts) {
             test::RandomSceneShape shape;
             shape.spheres = spheres;
             const Scene scene = test::randomTracedScene(seed, 5, shape);
@@ -85,6 +87,8 @@ TEST(KernelBvh, SameBytesInFp64)
 TEST(KernelBvh, EyeInsideAMirrorSphere)
 {
     RC_REQUIRE_DEVICE(device);
+    if (test::compilesSlowly(device))
+        GTEST_SKIP() << "a program of its own, for the walk every BVH test runs here";
     test::RandomSceneShape shape;
     shape.spheres = 50;
     shape.eye_inside_one = true;

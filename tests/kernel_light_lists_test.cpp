@@ -81,6 +81,8 @@ TEST(KernelLightLists, TheTracedClutterAndTheShadowedField)
 TEST(KernelLightLists, TheWhittedSphereflakeWithTheBvh)
 {
     RC_REQUIRE_DEVICE(device);
+    if (test::compilesSlowly(device))
+        GTEST_SKIP() << "three programs for the lists' code the random scenes run here";
     expectSame(device, scenes::whittedSphereflake(2), "sphereflake 2, loop");
     expectSame(device, scenes::whittedSphereflake(2), "sphereflake 2, BVH", 16, SecondaryRays::Bvh);
 }

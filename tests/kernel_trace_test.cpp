@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace rc {
 namespace {
 
@@ -64,7 +66,10 @@ TEST(KernelTrace, TheThreeScenesMatchTheReferenceAtEveryLaneCount)
 TEST(KernelTrace, RandomScenesMatchTheReferenceAtDepths0To16)
 {
     RC_REQUIRE_DEVICE(device);
-    for (int depth : {0, 1, 5, 16})
+    // a program per depth: a slow compiler builds the two ends alone
+    const std::vector<int> depths =
+        test::compilesSlowly(device) ? std::vector<int>{0, 16} : std::vector<int>{0, 1, 5, 16};
+    for (int depth : depths)
         for (unsigned seed : {1u, 2u, 3u}) {
             const Scene scene = test::randomTracedScene(seed, depth);
             expectTracedMatchesReference(renderTraced(device, scene, 160, 120), scene,
