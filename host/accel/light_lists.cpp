@@ -8,7 +8,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numbers>
 
 namespace rc {
 
@@ -37,26 +36,26 @@ Vec3 faceDirection(int face, double s, double t)
     }
 }
 
-double angleBetween(Vec3 unit_a, Vec3 unit_b)
-{
-    return std::acos(std::clamp(dot(unit_a, unit_b), -1.0, 1.0));
-}
-
+// A cone by its axis and the cosine and sine of its half-angle (0 to pi).
 struct Cone {
     Vec3 axis;
-    double half = 0, cos_half = 1, sin_half = 0;
+    double cos_half = 1, sin_half = 0;
 };
 
-Cone coneOf(Vec3 axis, double half)
+// The cone of half-angle acos(cos_half) + `widen` (both under pi / 2), without acos.
+Cone widenedCone(Vec3 axis, double cos_half, double widen)
 {
-    return {axis, half, std::cos(half), std::sin(half)};
+    const double sin_half = std::sqrt(std::max(0.0, 1 - cos_half * cos_half));
+    const double c = std::cos(widen), s = std::sin(widen);
+    return {axis, cos_half * c - sin_half * s, sin_half * c + cos_half * s};
 }
 
 // Whether two cones share a direction: the angle between their axes is at most the sum of
-// their half-angles, as cosines.
+// their half-angles alpha + beta, as cosines: cos(alpha + beta) where the sum is under pi,
+// and always where it is not (alpha >= pi - beta, cos alpha <= -cos beta).
 bool overlap(const Cone& a, const Cone& b)
 {
-    if (a.half + b.half >= std::numbers::pi)
+    if (a.cos_half + b.cos_half <= 0)
         return true;
     return dot(a.axis, b.axis) >= a.cos_half * b.cos_half - a.sin_half * b.sin_half;
 }
@@ -92,11 +91,12 @@ private:
     static Cone blockCone(int face, double s0, double t0, double size)
     {
         const Vec3 centre = normalize(faceDirection(face, s0 + size / 2, t0 + size / 2));
-        double half = 0;
+        double cos_farthest = 1;
         for (double s : {s0, s0 + size})
             for (double t : {t0, t0 + size})
-                half = std::max(half, angleBetween(centre, normalize(faceDirection(face, s, t))));
-        return coneOf(centre, half + kCellSlack);
+                cos_farthest =
+                    std::min(cos_farthest, dot(centre, normalize(faceDirection(face, s, t))));
+        return widenedCone(centre, std::clamp(cos_farthest, -1.0, 1.0), kCellSlack);
     }
 
     int levels_;
@@ -135,9 +135,9 @@ bool lightEntries(const Scene& scene, Vec3 light, const FaceTrees& trees, int ce
         const double d = length(to_centre);
         const double slack = kRadiusSlack * (d + s.radius);
         const double r = s.radius + slack;
-        // around the light (or at it): every direction
-        const Cone cone = d > r ? coneOf((1 / d) * to_centre, std::asin(r / d))
-                                : coneOf({0, 0, 1}, std::numbers::pi);
+        // its silhouette's cone, sin = r / d; around the light (or at it): every direction
+        const Cone cone = d > r ? Cone{(1 / d) * to_centre, std::sqrt((d - r) * (d + r)) / d, r / d}
+                                : Cone{{0, 0, 1}, -1, 0};
         const rc_tile_entry entry{std::uint32_t(k), floatBelow(std::max(0.0, d - r - slack))};
         for (int face = 0; face < kCubeFaces; ++face)
             coverFace(trees, cone, face, 0, 0, 0, cells_per_side, entry, out);
