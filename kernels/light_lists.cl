@@ -4,7 +4,7 @@
  * cell, ascending by their nearest distance from the light. A lane's shadow ray tests the
  * spheres of the cell its direction from the light falls in, with occlusion_test, until
  * the list's next sphere lies farther from the light than the lane's hit: the spheres of
- * every-sphere loop that can block it are all there, so either way gives the same lanes
+ * the every-sphere loop that can block it are all there, so either way gives the same lanes
  * blocked, bit for bit. A light whose lists the host did not build (its budget,
  * light_lists.h) has n = 0, and its shadow rays take the BVH or the loop.
  * Built only where RC_LIGHT_LISTS. */

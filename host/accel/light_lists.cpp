@@ -15,7 +15,7 @@ namespace {
 
 // Room for the kernel's float rounding, far beyond it (a few roundings of |p| and |L| at
 // 6e-8 each): each sphere's radius widened by kRadiusSlack of |c - L| + r, each cell's cone
-// by kCellSlack radians (a cell of 64 a side spans about 0.03), and each sphere's nearest
+// by kCellSlack radians (a cell of 256 a side spans about 0.008), and each sphere's nearest
 // distance lowered by kRadiusSlack of |c - L| + r.
 constexpr double kRadiusSlack = 1e-4;
 constexpr double kCellSlack = 1e-4;
