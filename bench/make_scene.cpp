@@ -2,6 +2,8 @@
 //   make_scene field 1000 field.json          (a grid of 1000 spheres)
 //   make_scene stack 1000 stack.json          (1000 spheres along the view axis)
 //   make_scene sphereflake 4 flake.json       (7381 spheres and a ground)
+//   make_scene whitted_sphereflake 4 w.json   (the same, traced: SPD's three lights with
+//                                              shadows, kr 0.5, max_depth 5)
 //   make_scene clutter 1000 clutter.json --seed 7
 // then `build/raycaster --scene field.json` renders it.
 #include "bench/raytrace_scenes.h"
@@ -52,6 +54,8 @@ rc::Scene generate(const Request& r)
         return rc::scenes::clutter(r.count, r.seed);
     if (r.count > kMaxFlakeLevel)
         throw rc::UsageError("a sphereflake's level is at most " + std::to_string(kMaxFlakeLevel));
+    if (r.kind == "whitted_sphereflake")
+        return rc::scenes::whittedSphereflake(r.count);
     return rc::scenes::sphereflake(r.count);
 }
 
@@ -62,13 +66,14 @@ int main(int argc, char** argv)
     CLI::App app{"Writes a generated many-sphere scene as a raycaster scene file"};
     Request r;
     app.add_option("kind", r.kind,
-                   "field | stack | sphereflake | clutter | as4_shadows | as4_mirrors | "
-                   "hall_of_mirrors")
+                   "field | stack | sphereflake | whitted_sphereflake | clutter | as4_shadows | "
+                   "as4_mirrors | hall_of_mirrors")
         ->required()
-        ->check(CLI::IsMember({"field", "stack", "sphereflake", "clutter", "as4_shadows",
-                               "as4_mirrors", "hall_of_mirrors"}));
-    app.add_option("count", r.count,
-                   "spheres (field, stack, clutter), level (sphereflake), 0 (the fixed scenes)")
+        ->check(CLI::IsMember({"field", "stack", "sphereflake", "whitted_sphereflake", "clutter",
+                               "as4_shadows", "as4_mirrors", "hall_of_mirrors"}));
+    app.add_option(
+           "count", r.count,
+           "spheres (field, stack, clutter), level (both sphereflakes), 0 (the fixed scenes)")
         ->required()
         ->check(CLI::Range(0, kMaxCount));
     app.add_option("output", r.output, "the scene file to write (JSON)")->required();
