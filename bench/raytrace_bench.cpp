@@ -10,6 +10,7 @@
 #include "bench/frame_size.h"
 #include "bench/image_error.h"
 #include "bench/raytrace_scenes.h"
+#include "bench/traced_frame_timing.h"
 #include "host/opencl/device.h"
 #include "host/reference/reference.h"
 #include "host/render/renderer.h"
@@ -33,33 +34,11 @@ struct NamedScene {
     KernelArithmetic arithmetic = KernelArithmetic::Float; // --precision: precise, fast, double
 };
 
-void reportRays(benchmark::State& state, const Renderer& renderer, FrameSize size)
-{
-    const RayCounts rays = renderer.rayCounts();
-    const double eye =
-        renderer.config().traced ? double(rays.eye) : double(size.width) * size.height;
-    const auto rate = [](double count) {
-        return benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-    };
-    state.counters["eye_Mrays_per_s"] = rate(eye);
-    state.counters["shadow_Mrays_per_s"] = rate(double(rays.shadow));
-    state.counters["reflected_Mrays_per_s"] = rate(double(rays.reflected));
-    state.counters["all_Mrays_per_s"] = rate(eye + double(rays.shadow) + double(rays.reflected));
-}
-
 void tracedFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer,
                  std::shared_ptr<const Scene> scene, FrameSize size)
 {
     Image image;
-    renderer->render(size.width, size.height, image); // warm-up: allocation, first run
-    for (auto _ : state) {
-        renderer->render(size.width, size.height, image);
-        benchmark::DoNotOptimize(image.rgba.data());
-    }
-    renderer->countRays(true); // one more frame, untimed, for the counts
-    renderer->render(size.width, size.height, image);
-    reportRays(state, *renderer, size);
-    renderer->countRays(false);
+    timeCountedFrames(state, *renderer, size, image);
     const ImageError e = measureError(image, renderReference(*scene, size.width, size.height));
     state.counters["max_abs_err"] = e.max_abs;
     state.counters["share_off_gt2"] = e.share_off_by_more_than_2;
@@ -70,15 +49,7 @@ void tracedFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer,
 void secondaryFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
 {
     Image image;
-    renderer->render(size.width, size.height, image);
-    for (auto _ : state) {
-        renderer->render(size.width, size.height, image);
-        benchmark::DoNotOptimize(image.rgba.data());
-    }
-    renderer->countRays(true);
-    renderer->render(size.width, size.height, image);
-    reportRays(state, *renderer, size);
-    renderer->countRays(false);
+    timeCountedFrames(state, *renderer, size, image);
 }
 
 // The secondary rays' BVH against every sphere, each with and without the point lights'
@@ -110,21 +81,6 @@ void registerSecondaryRays(const cl::Device& device, const std::string& device_n
                     "/" + size.name(),
                 [renderer, size](benchmark::State& st) { secondaryFrame(st, renderer, size); });
         }
-    }
-}
-
-// A drag on sphere 1 (Renderer::renderChanges), alternating two materials.
-void tracedDrag(benchmark::State& state, std::shared_ptr<Renderer> renderer, FrameSize size)
-{
-    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
-    Image image;
-    renderer->render(size.width, size.height, image);
-    bool flip = false;
-    for (auto _ : state) {
-        flip = !flip;
-        renderer->setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
-        renderer->renderChanges(size.width, size.height, image);
-        benchmark::DoNotOptimize(image.rgba.data());
     }
 }
 
@@ -163,7 +119,7 @@ void registerScenes()
         for (const FrameSize& s : kSizes)
             registerFrameBenchmark(
                 "trace/" + device_name + "/as4_mirrors_drag/" + s.name(),
-                [dragged, s](benchmark::State& st) { tracedDrag(st, dragged, s); });
+                [dragged, s](benchmark::State& st) { timeDrag(st, *dragged, s); });
         registerSecondaryRays(device, device_name);
     });
 }

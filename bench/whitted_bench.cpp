@@ -14,6 +14,7 @@
 #include "bench/lazy_scene.h"
 #include "bench/raytrace_scenes.h"
 #include "bench/scene_generators.h"
+#include "bench/traced_frame_timing.h"
 #include "host/accel/bvh.h"
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
@@ -36,19 +37,6 @@ const FrameSize kSizes[] = {{1920, 1080}, {3840, 2160}};
 const FrameSize kScalingSize{960, 540};
 constexpr unsigned kClutterSeed = 1;
 constexpr double kClutterReflectance = 0.3;
-
-benchmark::Counter rate(double count)
-{
-    return benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-}
-
-void reportRays(benchmark::State& state, double eye, double shadow, double reflected)
-{
-    state.counters["eye_Mrays_per_s"] = rate(eye);
-    state.counters["shadow_Mrays_per_s"] = rate(shadow);
-    state.counters["reflected_Mrays_per_s"] = rate(reflected);
-    state.counters["all_Mrays_per_s"] = rate(eye + shadow + reflected);
-}
 
 // A scene and what renders it, each made on first use, so that a filtered run pays for
 // nothing else.
@@ -96,34 +84,8 @@ using Scenes = std::vector<std::shared_ptr<WhittedScene>>;
 void oursFrame(benchmark::State& state, Renderer& renderer, FrameSize size)
 {
     Image image;
-    renderer.render(size.width, size.height, image); // warm-up: allocation, first run
-    for (auto _ : state) {
-        renderer.render(size.width, size.height, image);
-        benchmark::DoNotOptimize(image.rgba.data());
-    }
-    renderer.countRays(true); // one more frame, untimed, for the counts
-    renderer.render(size.width, size.height, image);
-    const RayCounts rays = renderer.rayCounts();
-    renderer.countRays(false);
-    const double eye =
-        renderer.config().traced ? double(rays.eye) : double(size.width) * size.height;
-    reportRays(state, eye, double(rays.shadow), double(rays.reflected));
+    timeCountedFrames(state, renderer, size, image);
     state.counters["bvh"] = renderer.config().bvh ? 1 : 0;
-}
-
-// A drag on sphere 1 (Renderer::renderChanges), alternating two materials.
-void oursDrag(benchmark::State& state, Renderer& renderer, FrameSize size)
-{
-    constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200;
-    Image image;
-    renderer.render(size.width, size.height, image);
-    bool flip = false;
-    for (auto _ : state) {
-        flip = !flip;
-        renderer.setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
-        renderer.renderChanges(size.width, size.height, image);
-        benchmark::DoNotOptimize(image.rgba.data());
-    }
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
@@ -135,7 +97,7 @@ void embreeFrame(benchmark::State& state, const EmbreeTracer& embree, FrameSize 
         rays = embree.render(size.width, size.height, image);
         benchmark::DoNotOptimize(image.rgba.data());
     }
-    reportRays(state, double(rays.eye), double(rays.shadow), double(rays.reflected));
+    reportRayRates(state, double(rays.eye), double(rays.shadow), double(rays.reflected));
     state.counters["build_ms"] = embree.buildMilliseconds();
 }
 #endif
@@ -209,7 +171,7 @@ void registerAll()
     for (const FrameSize& size : kSizes)
         registerFrameBenchmark("ours_drag/sphereflake_4/" + size.name(),
                                [s = issue_scenes.front(), size](benchmark::State& st) {
-                                   oursDrag(st, s->ours(), size);
+                                   timeDrag(st, s->ours(), size);
                                });
     // cost against sphere count: shadows alone (the field, both lights), and mirrors with
     // shadows (the clutter)
@@ -243,16 +205,12 @@ void registerAll()
                         }),
                   kSizes[0], false);
     const auto hundred_thousand = issue_scenes[3];
-    benchmark::RegisterBenchmark(
-        "bvh_build/field_100000",
-        [hundred_thousand](benchmark::State& st) { bvhBuild(st, *hundred_thousand); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    registerFrameBenchmark("bvh_build/field_100000", [hundred_thousand](benchmark::State& st) {
+        bvhBuild(st, *hundred_thousand);
+    });
     for (const auto& s : {issue_scenes[0], hundred_thousand})
-        benchmark::RegisterBenchmark(("light_lists_build/" + s->name()).c_str(),
-                                     [s](benchmark::State& st) { lightListsBuild(st, *s); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+        registerFrameBenchmark("light_lists_build/" + s->name(),
+                               [s](benchmark::State& st) { lightListsBuild(st, *s); });
 }
 
 } // namespace
