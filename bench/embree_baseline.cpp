@@ -25,7 +25,7 @@ struct alignas(64) Packet {
 };
 
 // The hit point, normal, view vector and material of each lane's nearest sphere.
-void packetSurfaces(const FlatCamera& c, const FlatSphere* spheres, Packet& p)
+void packetSurfaces(const FlatSphere* spheres, Packet& p)
 {
     const RTCRay16& r = p.rays.ray;
 #pragma omp simd
@@ -34,27 +34,7 @@ void packetSurfaces(const FlatCamera& c, const FlatSphere* spheres, Packet& p)
             p.valid[l] == kLaneValid && p.rays.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
         p.hit[l] = hit;
         const FlatSphere& s = spheres[hit ? p.rays.hit.primID[l] : 0];
-        const float t = hit ? r.tfar[l] : 0.0f;
-        p.px[l] = c.eye[0] + t * r.dir_x[l];
-        p.py[l] = c.eye[1] + t * r.dir_y[l];
-        p.pz[l] = c.eye[2] + t * r.dir_z[l];
-        p.nx[l] = (p.px[l] - s.cx) * s.inv_r;
-        p.ny[l] = (p.py[l] - s.cy) * s.inv_r;
-        p.nz[l] = (p.pz[l] - s.cz) * s.inv_r;
-        // v = normalize(e - p) = -normalize(d), as t > 0
-        const float inv_d = 1.0f / std::sqrt(r.dir_x[l] * r.dir_x[l] + r.dir_y[l] * r.dir_y[l] +
-                                             r.dir_z[l] * r.dir_z[l]);
-        p.vx[l] = -r.dir_x[l] * inv_d;
-        p.vy[l] = -r.dir_y[l] * inv_d;
-        p.vz[l] = -r.dir_z[l] * inv_d;
-        p.cr[l] = s.cr;
-        p.cg[l] = s.cg;
-        p.cb[l] = s.cb;
-        p.ka[l] = s.ka;
-        p.kd[l] = s.kd;
-        p.ks[l] = s.ks;
-        p.ksp[l] = s.ksp;
-        p.ksm[l] = s.ksm;
+        takeSurface(r, l, hit ? r.tfar[l] : 0.0f, s, p);
         for (int a = 0; a < 3; ++a)
             p.diff[a][l] = p.spec[a][l] = 0.0f;
     }
@@ -128,7 +108,7 @@ void EmbreeBaseline::render(int width, int height, Image& out) const
             const int i0 = int(k % columns) * kPacketSide, j0 = int(k / columns) * kPacketSide;
             eyeRays16(camera, i0, j0, width, height, p.rays, p.valid);
             rtcIntersect16(p.valid, spheres_.scene(), &context, &p.rays);
-            packetSurfaces(camera, flat_.spheres.data(), p);
+            packetSurfaces(flat_.spheres.data(), p);
             for (const FlatLight& l : flat_.directional)
                 packetDirectional(l, p);
             for (const FlatLight& l : flat_.point)

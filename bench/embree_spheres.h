@@ -9,6 +9,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -64,6 +65,35 @@ inline constexpr int kLaneValid = -1, kLaneInvalid = 0; // rtcIntersect16's lane
 // invalid.
 void eyeRays16(const FlatCamera& c, int i0, int j0, int width, int height, RTCRayHit16& rays,
                int* valid);
+
+// Lane l's hit at t along ray `r` on sphere `s`: the point, the unit normal, the unit
+// vector back along the ray (v = -normalize(d), as t > 0) and the sphere's Phong material,
+// into the lane arrays px..pz, nx..nz, vx..vz, cr, cg, cb, ka, kd, ks, ksp, ksm of `p`.
+// Inline, so the callers' `omp simd` loops stay vector.
+template <class Lanes>
+[[gnu::always_inline]] inline void takeSurface(const RTCRay16& r, int l, float t,
+                                               const FlatSphere& s, Lanes& p)
+{
+    p.px[l] = r.org_x[l] + t * r.dir_x[l];
+    p.py[l] = r.org_y[l] + t * r.dir_y[l];
+    p.pz[l] = r.org_z[l] + t * r.dir_z[l];
+    p.nx[l] = (p.px[l] - s.cx) * s.inv_r;
+    p.ny[l] = (p.py[l] - s.cy) * s.inv_r;
+    p.nz[l] = (p.pz[l] - s.cz) * s.inv_r;
+    const float inv_d = 1.0f / std::sqrt(r.dir_x[l] * r.dir_x[l] + r.dir_y[l] * r.dir_y[l] +
+                                         r.dir_z[l] * r.dir_z[l]);
+    p.vx[l] = -r.dir_x[l] * inv_d;
+    p.vy[l] = -r.dir_y[l] * inv_d;
+    p.vz[l] = -r.dir_z[l] * inv_d;
+    p.cr[l] = s.cr;
+    p.cg[l] = s.cg;
+    p.cb[l] = s.cb;
+    p.ka[l] = s.ka;
+    p.kd[l] = s.kd;
+    p.ks[l] = s.ks;
+    p.ksp[l] = s.ksp;
+    p.ksm[l] = s.ksm;
+}
 
 // The colour packed as the image stores it: each channel clamped to [0, 1] and rounded.
 // Inline, so the shading loops that call it stay SIMD.

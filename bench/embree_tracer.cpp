@@ -1,6 +1,6 @@
 #include "bench/embree_tracer.h"
 
-#include "bench/highlight_power.h"
+#include "bench/light_terms.h"
 
 #include <algorithm>
 #include <cmath>
@@ -61,26 +61,7 @@ void hitSurfaces(const FlatCamera& c, const FlatSphere* spheres, PathPacket& p)
         const bool hit = traced && p.rays.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
         p.valid[l] = hit ? kLaneValid : kLaneInvalid;
         const FlatSphere& s = spheres[hit ? p.rays.hit.primID[l] : 0];
-        const float t = hit ? r.tfar[l] : 0.0f;
-        p.px[l] = r.org_x[l] + t * r.dir_x[l];
-        p.py[l] = r.org_y[l] + t * r.dir_y[l];
-        p.pz[l] = r.org_z[l] + t * r.dir_z[l];
-        p.nx[l] = (p.px[l] - s.cx) * s.inv_r;
-        p.ny[l] = (p.py[l] - s.cy) * s.inv_r;
-        p.nz[l] = (p.pz[l] - s.cz) * s.inv_r;
-        const float inv_d = 1.0f / std::sqrt(r.dir_x[l] * r.dir_x[l] + r.dir_y[l] * r.dir_y[l] +
-                                             r.dir_z[l] * r.dir_z[l]);
-        p.vx[l] = -r.dir_x[l] * inv_d;
-        p.vy[l] = -r.dir_y[l] * inv_d;
-        p.vz[l] = -r.dir_z[l] * inv_d;
-        p.cr[l] = s.cr;
-        p.cg[l] = s.cg;
-        p.cb[l] = s.cb;
-        p.ka[l] = s.ka;
-        p.kd[l] = s.kd;
-        p.ks[l] = s.ks;
-        p.ksp[l] = s.ksp;
-        p.ksm[l] = s.ksm;
+        takeSurface(r, l, hit ? r.tfar[l] : 0.0f, s, p);
         p.kr[0][l] = s.krr;
         p.kr[1][l] = s.krg;
         p.kr[2][l] = s.krb;
@@ -98,7 +79,7 @@ void hitSurfaces(const FlatCamera& c, const FlatSphere* spheres, PathPacket& p)
 
 // One light's Lambert and highlight factors at each traced lane's hit, which lanes it adds
 // something to, and where it casts shadows, their shadow rays towards it.
-void lightFactors(const FlatLight& light, bool is_point, PathPacket& p)
+void prepareLight(const FlatLight& light, bool is_point, PathPacket& p)
 {
     RTCRay16& s = p.shadow;
 #pragma omp simd
@@ -114,12 +95,9 @@ void lightFactors(const FlatLight& light, bool is_point, PathPacket& p)
             ly *= inv;
             lz *= inv;
         }
-        const float n_dot_v = p.nx[l] * p.vx[l] + p.ny[l] * p.vy[l] + p.nz[l] * p.vz[l];
-        const float l_dot_n = lx * p.nx[l] + ly * p.ny[l] + lz * p.nz[l];
-        const float r_dot_v =
-            2.0f * l_dot_n * n_dot_v - (lx * p.vx[l] + ly * p.vy[l] + lz * p.vz[l]);
-        p.lambert[l] = std::max(l_dot_n, 0.0f);
-        p.spec[l] = highlightPower(r_dot_v, p.ksp[l]);
+        const LightFactors f = lightFactors(lx, ly, lz, p.vx[l], p.vy[l], p.vz[l], l, p);
+        p.lambert[l] = f.lambert;
+        p.spec[l] = f.spec;
         const bool adds = p.valid[l] == kLaneValid && (p.lambert[l] > 0.0f || p.spec[l] > 0.0f);
         p.shadow_valid[l] = adds ? kLaneValid : kLaneInvalid;
         s.org_x[l] = p.px[l];
@@ -277,7 +255,7 @@ EmbreeRayCounts EmbreeTracer::render(int width, int height, Image& out) const
                 if (validLanes(p.valid) == 0)
                     break;
                 for (const FlatLight& light : flat_.directional) {
-                    lightFactors(light, false, p);
+                    prepareLight(light, false, p);
                     if (light.shadows) {
                         shadow += validLanes(p.shadow_valid);
                         occluded(secondary_, scene, incoherent, p);
@@ -285,7 +263,7 @@ EmbreeRayCounts EmbreeTracer::render(int width, int height, Image& out) const
                     addLight(light, p);
                 }
                 for (const FlatLight& light : flat_.point) {
-                    lightFactors(light, true, p);
+                    prepareLight(light, true, p);
                     if (light.shadows) {
                         shadow += validLanes(p.shadow_valid);
                         occluded(secondary_, scene, incoherent, p);
