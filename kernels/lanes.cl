@@ -75,6 +75,7 @@ typedef RC_VTYPE(uint) vuint;
 
 #define to_vreal RC_CAT(convert_, RC_VTYPE(RC_REAL))
 #define to_vuint RC_CAT(convert_, RC_VTYPE(uint))
+#define to_vmask RC_CAT(convert_, RC_VTYPE(RC_MASK))
 
 /* Lane k holds k: the column offset of each lane within the work-item's run. */
 #if RC_LANES == 1

@@ -13,8 +13,6 @@
 
 #if RC_LIGHT_LISTS
 
-#define to_vmask RC_CAT(convert_, RC_VTYPE(RC_MASK))
-
 /* Cell index along one face axis, of n, of face coordinate s in [-1, 1]. */
 vmask light_cell_column(vreal s, int n)
 {
@@ -50,13 +48,13 @@ int light_cells_of(__global const uint* offsets, int point)
 }
 
 /* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray towards
- * point light `point`, in the lanes `asking`; `from_light` is each lane's direction from
- * the light towards its ray's origin. One pass per distinct cell among the lanes. */
+ * point light `point`, whose map has n cells a side (n > 0), in the lanes `asking`;
+ * `from_light` is each lane's direction from the light towards its ray's origin. One pass
+ * per distinct cell among the lanes. */
 vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const uint* offsets,
-                          __global const rc_tile_entry* entries, int point, const lane_ray* ray,
-                          vreal t_max, lvec3 from_light, vmask asking)
+                          __global const rc_tile_entry* entries, int point, int n,
+                          const lane_ray* ray, vreal t_max, lvec3 from_light, vmask asking)
 {
-    const int n = light_cells_of(offsets, point);
     __global const uint* light = offsets + offsets[RC_LIGHT_HEADER_WORDS * point + 1];
     const vmask cell = light_cell(from_light, n);
     vmask blocked = (vmask)(0);

@@ -15,8 +15,9 @@
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, the BVH,
- * the point lights' cell lists, where the rays are counted, if asked, and a drag's memory. Declared in every build, so that the
- * tiled kernels' shared work-item can take it: null where a kernel does not trace. */
+ * the point lights' cell lists, where the rays are counted, if asked, and a drag's memory.
+ * Declared in every build, so that the tiled kernels' shared work-item can take it: null
+ * where a kernel does not trace. */
 typedef struct {
     int sphere_count;
     __global const RC_REAL* mirrors;
@@ -74,13 +75,13 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
     atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
 }
 
-/* The two queries are calls where they walk the BVH or the lights' lists (inlined at every place a path
- * queries, the walk made Intel's compiler take about 50 s per program), and at one lane
- * whichever way they go. Workaround (Intel CPU runtime, opencl-rt 2021.2): at one lane, a query inlined
- * into the path's arithmetic came out differently from a called one, one pixel in 19,200
- * 1/255 apart between the BVH's program and the loop's (KernelBvh); at more lanes the two
- * agree. At more lanes the loop's queries stay inlinable: as calls, PoCL's as4_mirrors
- * frame took 1.3x as long and its drag 1.7x. */
+/* The two queries are calls where they walk the BVH or the lights' lists (inlined at every
+ * place a path queries, the walk made Intel's compiler take about 50 s per program), and at
+ * one lane whichever way they go. Workaround (Intel CPU runtime, opencl-rt 2021.2): at one
+ * lane, a query inlined into the path's arithmetic came out differently from a called one,
+ * one pixel in 19,200 1/255 apart between the BVH's program and the loop's (KernelBvh); at
+ * more lanes the two agree. At more lanes the loop's queries stay inlinable: as calls,
+ * PoCL's as4_mirrors frame took 1.3x as long and its drag 1.7x. */
 #if RC_BVH || RC_LIGHT_LISTS || RC_LANES == 1
 #define RC_QUERY RC_NEVER_INLINE
 #else
@@ -126,9 +127,10 @@ RC_QUERY vmask light_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const tr
 {
 #if RC_LIGHT_LISTS
     const int point = k - RC_DIRECTIONAL_COUNT;
-    if (point >= 0 && light_cells_of(in->light_offsets, point) != 0) {
+    const int n = point >= 0 ? light_cells_of(in->light_offsets, point) : 0;
+    if (n != 0) {
         const lvec3 from_light = lvec3_scale(ray->dir, (vreal)(-1));
-        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, ray,
+        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, n, ray,
                                    t_max, from_light, asking);
     }
 #endif
