@@ -1,11 +1,13 @@
 // The secondary rays' BVH (host/accel/bvh.h): every sphere in exactly one leaf, every box
 // holding what lies below it (in the device's float boxes), leaves of at most
 // kMaxLeafSpheres, the depth within the kernel's stack; on random scenes and the degenerate
-// ones: all spheres at one point, one sphere, 400,000 spheres, huge and tiny radii together.
+// ones: all spheres at one point, one sphere, 400,000 spheres, huge and tiny radii together;
+// the same tree on one thread and on several.
 #include "host/accel/bvh.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -123,6 +125,28 @@ TEST(Bvh, FourHundredThousandSpheres)
     expectWellFormed(bvh, many, "400,000 spheres");
     EXPECT_LE(bvhBytesFor(many.size()), std::size_t(32)
                                             << 20); // 25.6 MB of nodes, 1.6 MB of indices
+}
+
+// Subtrees built on threads of their own are renumbered as they join their parent: the
+// nodes and the leaves' order are the same for one thread and for several.
+TEST(Bvh, ThreadsBuildTheSameTree)
+{
+    const auto spheres = randomSpheres(8, 100000, 0.01, 0.5);
+    const Bvh one = buildBvh(spheres, 1);
+    for (unsigned threads : {2u, 3u, 8u}) {
+        const Bvh several = buildBvh(spheres, threads);
+        expectWellFormed(several, spheres, std::to_string(threads) + " threads");
+        ASSERT_EQ(several.nodes.size(), one.nodes.size()) << threads << " threads";
+        for (std::size_t i = 0; i < one.nodes.size(); ++i) {
+            const rc_bvh_node& a = one.nodes[i];
+            const rc_bvh_node& b = several.nodes[i];
+            ASSERT_TRUE(a.first == b.first && a.count == b.count &&
+                        std::equal(a.lo, a.lo + 3, b.lo) && std::equal(a.hi, a.hi + 3, b.hi))
+                << threads << " threads: node " << i;
+        }
+        EXPECT_EQ(several.spheres, one.spheres) << threads << " threads";
+        EXPECT_EQ(several.depth, one.depth) << threads << " threads";
+    }
 }
 
 } // namespace

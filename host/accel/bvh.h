@@ -2,7 +2,8 @@
 // (shadow and reflected rays): camera-independent, built once per scene. Binned SAH (Wald,
 // "On fast Construction of SAH-based Bounding Volume Hierarchies", 2007) over the spheres'
 // centroids, O(n log n), with a median split past kSahDepth levels so that the depth, and
-// the kernel's traversal stack, stay bounded for any input. Laid out for the device
+// the kernel's traversal stack, stay bounded for any input. Large subtrees build on threads
+// of their own. Laid out for the device
 // (kernels/raycaster_types.h's rc_bvh_node): depth first, a node's left child right after
 // it; float boxes rounded outwards, so that each holds its spheres exactly.
 #pragma once
@@ -30,7 +31,8 @@ inline constexpr std::size_t kMaxLeafSpheres = 4;
 // spheres): the kernel's traversal stack holds this many nodes (RC_BVH_STACK).
 inline constexpr unsigned kMaxBvhDepth = RC_BVH_STACK;
 
-Bvh buildBvh(const std::vector<Sphere>& spheres);
+// On `threads` threads (0: the hardware's), the same tree for any number.
+Bvh buildBvh(const std::vector<Sphere>& spheres, unsigned threads = 0);
 
 // The bytes a BVH over `sphere_count` spheres takes on the device, at most.
 std::size_t bvhBytesFor(std::size_t sphere_count);
