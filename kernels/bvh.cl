@@ -4,7 +4,8 @@
  * same per-sphere tests as the all-spheres loop (kernels/trace.cl), so either way gives the
  * same hits, bit for bit: a sphere a ray can hit lies inside its leaf's box and every box
  * above, which the ray therefore meets, and the closest-hit test breaks ties by index.
- * A short stack of the right children still to visit, RC_BVH_STACK deep (the deepest tree
+ * Children are entered in an order chosen by the way the packet's rays run along the node's
+ * axis; a short stack holds the others still to visit, RC_BVH_STACK deep (the deepest tree
  * the builder makes). Built only where RC_BVH. */
 
 #include "ray_queries.cl"
@@ -61,6 +62,30 @@ lvec3 lane_inverse(lvec3 d)
     return r;
 }
 
+/* A bit an axis, set where the asking lanes' rays run on the whole towards that axis's
+ * minus side (their directions' sum is negative): there a node's right child, the upper,
+ * is the nearer. Decided once a walk: shadow rays share an end and reflected rays stay
+ * close for a while, so the packet mostly agrees. */
+#define RC_ADD(a, b) ((a) + (b))
+
+int lanes_run_negative(vreal d, vmask asking)
+{
+    const vreal s = select((vreal)(0), d, asking);
+#if RC_LANES > 1
+    const RC_CAT(RC_REAL, 2) s2 = RC_FOLD_TO_2(s, RC_ADD);
+    return s2.x + s2.y < (real_t)0;
+#else
+    return s < (real_t)0;
+#endif
+}
+
+uint negative_axes(const lane_ray* ray, vmask asking)
+{
+    return (uint)lanes_run_negative(ray->dir.x, asking) |
+           (uint)lanes_run_negative(ray->dir.y, asking) << 1 |
+           (uint)lanes_run_negative(ray->dir.z, asking) << 2;
+}
+
 /* The walk of both queries: with `blocked` null, closest_hit_test for every sphere whose
  * box some asking lane meets before its best hit; else occlusion_test for every sphere
  * whose box some lane still unblocked meets before t_max, ending once every asking lane is
@@ -72,6 +97,11 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
                                vmask* blocked)
 {
     const lvec3 inverse = lane_inverse(ray->dir);
+    /* closest hit: the nearer child first, so that its hit culls the farther; occlusion:
+     * the child towards the light first, which finds the blockers of the Whitted scenes
+     * sooner than either the nearer or the left child first (docs/performance.md) */
+    const uint negative = negative_axes(ray, asking);
+    const uint upper_first = blocked ? ~negative : negative;
     uint stack[RC_BVH_STACK];
     int top = 0;
     uint at = 0;
@@ -79,9 +109,10 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
         __global const rc_bvh_node* node = &nodes[at];
         const vmask open = blocked ? asking & ~*blocked : asking;
         if (RC_ANY(open & lane_box_meets(node, ray->origin, inverse, blocked ? t_max : best->t))) {
-            if (node->count == 0u) {
-                stack[top++] = node->first; /* the left child is the next node */
-                at += 1u;
+            if (node->count == 0u) { /* the left child is the next node */
+                const int upper = (upper_first >> node->axis) & 1u;
+                stack[top++] = upper ? at + 1u : node->first;
+                at = upper ? node->first : at + 1u;
                 continue;
             }
             for (uint j = node->first; j < node->first + node->count; ++j) {

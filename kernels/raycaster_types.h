@@ -84,13 +84,15 @@ typedef struct rc_tile_entry {
 } rc_tile_entry;
 
 /* A node of the secondary rays' BVH (host/accel/bvh.h): its box, and either its right
- * child (an inner node, count 0; the left child is the node after it) or the first of its
- * spheres in the leaf order and their count (a leaf). */
+ * child (an inner node, count 0; the left child is the node after it, and lies lower along
+ * `axis`, 0 to 2, than the right) or the first of its spheres in the leaf order and their
+ * count (a leaf). */
 typedef struct rc_bvh_node {
     float lo[3];
     unsigned int first;
     float hi[3];
-    unsigned int count;
+    unsigned short count;
+    unsigned short axis;
 } rc_bvh_node;
 /* The words before the point lights' cell offsets, per light (host/accel/light_lists.h):
  * its cells a side (0: no lists) and where its offsets start. */

@@ -2,7 +2,8 @@
 // holding what lies below it (in the device's float boxes), leaves of at most
 // kMaxLeafSpheres, the depth within the kernel's stack; on random scenes and the degenerate
 // ones: all spheres at one point, one sphere, 400,000 spheres, huge and tiny radii together;
-// the same tree on one thread and on several.
+// inner nodes' children ordered along their axis; the same tree on one thread and on
+// several.
 #include "host/accel/bvh.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace rc {
 namespace {
@@ -64,6 +66,42 @@ void expectWellFormed(const Bvh& bvh, const std::vector<Sphere>& spheres, const 
         ASSERT_EQ(seen[k], 1) << what << ": sphere " << k << " is in " << seen[k] << " leaves";
 }
 
+// The leaf order's range [first, second) of the spheres below node `i`.
+std::pair<std::size_t, std::size_t> sphereRange(const Bvh& bvh, std::size_t i)
+{
+    const rc_bvh_node& n = bvh.nodes[i];
+    if (n.count != 0)
+        return {n.first, n.first + n.count};
+    return {sphereRange(bvh, i + 1).first, sphereRange(bvh, n.first).second};
+}
+
+double meanCentre(const Bvh& bvh, const std::vector<Sphere>& spheres,
+                  std::pair<std::size_t, std::size_t> range, int axis)
+{
+    double sum = 0;
+    for (std::size_t j = range.first; j < range.second; ++j) {
+        const Vec3 c = spheres[bvh.spheres[j]].center;
+        sum += axis == 0 ? c.x : axis == 1 ? c.y : c.z;
+    }
+    return sum / double(range.second - range.first);
+}
+
+// The walk enters an inner node's children nearer first by its axis: its left child's
+// spheres lie lower along it, on average, than its right child's.
+void expectChildrenOrderedByAxis(const Bvh& bvh, const std::vector<Sphere>& spheres,
+                                 const std::string& what)
+{
+    for (std::size_t i = 0; i < bvh.nodes.size(); ++i) {
+        const rc_bvh_node& n = bvh.nodes[i];
+        if (n.count != 0)
+            continue;
+        ASSERT_LT(n.axis, 3u) << what << ": node " << i;
+        EXPECT_LE(meanCentre(bvh, spheres, sphereRange(bvh, i + 1), n.axis),
+                  meanCentre(bvh, spheres, sphereRange(bvh, n.first), n.axis))
+            << what << ": node " << i;
+    }
+}
+
 std::vector<Sphere> randomSpheres(unsigned seed, std::size_t n, double min_radius,
                                   double max_radius)
 {
@@ -82,9 +120,11 @@ TEST(Bvh, RandomScenesAreWellFormed)
     for (unsigned seed : {1u, 2u, 3u})
         for (std::size_t n : {2u, 5u, 17u, 1000u}) {
             const auto spheres = randomSpheres(seed, n, 0.1, 2);
-            expectWellFormed(buildBvh(spheres), spheres,
-                             "seed " + std::to_string(seed) + ", " + std::to_string(n) +
-                                 " spheres");
+            const std::string what =
+                "seed " + std::to_string(seed) + ", " + std::to_string(n) + " spheres";
+            const Bvh bvh = buildBvh(spheres);
+            expectWellFormed(bvh, spheres, what);
+            expectChildrenOrderedByAxis(bvh, spheres, what);
         }
 }
 
@@ -115,7 +155,9 @@ TEST(Bvh, HugeAndTinyRadiiTogether)
     mixed[17].radius = 1e5; // a ground
     mixed[17].center = {0, -1e5 - 2, -10};
     mixed[900].radius = 1e-6;
-    expectWellFormed(buildBvh(mixed), mixed, "huge and tiny radii");
+    const Bvh bvh = buildBvh(mixed);
+    expectWellFormed(bvh, mixed, "huge and tiny radii");
+    expectChildrenOrderedByAxis(bvh, mixed, "huge and tiny radii");
 }
 
 TEST(Bvh, FourHundredThousandSpheres)
@@ -140,7 +182,7 @@ TEST(Bvh, ThreadsBuildTheSameTree)
         for (std::size_t i = 0; i < one.nodes.size(); ++i) {
             const rc_bvh_node& a = one.nodes[i];
             const rc_bvh_node& b = several.nodes[i];
-            ASSERT_TRUE(a.first == b.first && a.count == b.count &&
+            ASSERT_TRUE(a.first == b.first && a.count == b.count && a.axis == b.axis &&
                         std::equal(a.lo, a.lo + 3, b.lo) && std::equal(a.hi, a.hi + 3, b.hi))
                 << threads << " threads: node " << i;
         }

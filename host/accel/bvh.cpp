@@ -154,11 +154,13 @@ public:
         const std::size_t index = out.size();
         out.push_back(deviceNode(range.box));
         Range left, right;
-        if (!split(range, depth, left, right)) {
+        int axis = 0;
+        if (!split(range, depth, left, right, axis)) {
             out[index].first = std::uint32_t(range.begin);
-            out[index].count = std::uint32_t(range.count());
+            out[index].count = static_cast<unsigned short>(range.count());
             return depth;
         }
+        out[index].axis = static_cast<unsigned short>(axis);
         unsigned deepest = 0;
         if (threads > 1 && right.count() >= kSpheresPerThread) {
             // the right side into nodes of its own, renumbered as it is appended
@@ -186,16 +188,16 @@ public:
     }
 
 private:
-    // Splits `range` into `left` and `right` (partitioning its items), or returns false
-    // for a leaf: the SAH's plane where it beats a leaf (or the spheres are too many for
-    // one), else the median where they are too many.
-    bool split(const Range& range, unsigned depth, Range& left, Range& right)
+    // Splits `range` into `left` and `right` (partitioning its items; `left` the lower
+    // along `axis`), or returns false for a leaf: the SAH's plane where it beats a leaf (or
+    // the spheres are too many for one), else the median where they are too many.
+    bool split(const Range& range, unsigned depth, Range& left, Range& right, int& axis)
     {
         const std::size_t count = range.count();
         if (count <= 1)
             return false;
         if (count == 2)
-            return depth < kSahDepth && splitPair(range, left, right);
+            return depth < kSahDepth && splitPair(range, left, right, axis);
         const bool may_be_leaf = count <= kMaxLeafSpheres;
         if (depth < kSahDepth) {
             // a bin a sphere, up to kBins: a small node's bins cost more than its spheres
@@ -209,30 +211,39 @@ private:
                 if (may_be_leaf && split_cost >= kSphereCost * double(count))
                     return false;
                 partition(range, axes[sah.axis], sah, left, right);
+                axis = sah.axis;
                 return true;
             }
         }
         if (may_be_leaf)
             return false;
-        medianSplit(range, left, right);
+        axis = medianSplit(range, left, right);
         return true;
     }
 
     // Two spheres: the SAH's only split (one each side) against a leaf of both, without
     // bins, since nearly half of a tree's inner nodes hold two. No split for spheres with
-    // one centroid, as binning finds no plane between them.
-    bool splitPair(const Range& range, Range& left, Range& right) const
+    // one centroid, as binning finds no plane between them; the axis is the one their
+    // centroids lie farthest apart along.
+    bool splitPair(const Range& range, Range& left, Range& right, int& axis)
     {
-        const Item& first = items_[range.begin];
-        const Item& second = items_[range.begin + 1];
-        bool apart = false;
-        for (int a = 0; a < 3; ++a)
-            apart = apart || first.centroid(a) != second.centroid(a);
+        Item& first = items_[range.begin];
+        Item& second = items_[range.begin + 1];
+        float apart = 0;
+        for (int a = 0; a < 3; ++a) {
+            const float gap = std::abs(first.centroid(a) - second.centroid(a));
+            if (gap > apart) {
+                apart = gap;
+                axis = a;
+            }
+        }
         const double split_cost = kTraversalCost + kSphereCost *
                                                        (first.box.area() + second.box.area()) /
                                                        range.box.area();
-        if (!apart || split_cost >= 2 * kSphereCost)
+        if (!(apart > 0) || split_cost >= 2 * kSphereCost)
             return false;
+        if (second.centroid(axis) < first.centroid(axis))
+            std::swap(first, second);
         boundSides(range, range.begin + 1, left, right);
         return true;
     }
@@ -316,8 +327,8 @@ private:
     }
 
     // Half the spheres each side along the centroids' longest axis (index order where they
-    // all coincide): what keeps the depth logarithmic.
-    void medianSplit(const Range& range, Range& left, Range& right)
+    // all coincide), which it returns: what keeps the depth logarithmic.
+    int medianSplit(const Range& range, Range& left, Range& right)
     {
         std::array<double, 3> extent;
         for (int a = 0; a < 3; ++a)
@@ -334,6 +345,7 @@ private:
                              return ca < cb || (ca == cb && a.sphere < b.sphere);
                          });
         boundSides(range, middle, left, right);
+        return axis;
     }
 
     // `range` split at `middle` into `left` and `right`, with their bounds.

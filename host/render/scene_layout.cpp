@@ -10,6 +10,7 @@ static_assert(sizeof(rc_sphere_f64) == 12 * sizeof(double));
 static_assert(sizeof(rc_light_f64) == 8 * sizeof(double));
 static_assert(sizeof(rc_camera_lo) == 5 * 4 * sizeof(float));
 static_assert(sizeof(rc_sphere_lo) == 5 * sizeof(float));
+static_assert(sizeof(rc_bvh_node) == 8 * sizeof(float));
 static_assert(sizeof(rc_light_lo) == 4 * sizeof(float));
 
 namespace {
