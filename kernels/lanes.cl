@@ -202,7 +202,8 @@ typedef RC_CAT(RC_MASK, 8) rc_mask8;
 /* RC_MASK_REDUCTIONS (from the host, on PoCL): use clang's reductions where it has them.
  * Not on drivers that go through SPIR-V (rusticl): its translator refuses them. */
 #if RC_MASK_REDUCTIONS && defined(__has_builtin)
-#if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and) && \
+    __has_builtin(__builtin_reduce_max)
 #define RC_REDUCE_BUILTINS 1
 #endif
 #endif
@@ -210,7 +211,7 @@ typedef RC_CAT(RC_MASK, 8) rc_mask8;
 #ifdef RC_REDUCE_BUILTINS
 /* Clang's reductions (clang 14 and later): of a comparison's mask, LLVM tests the mask
  * register itself (kortestw on AVX-512), where the fold below moves it to a vector and
- * takes ten instructions. */
+ * takes ten instructions; its largest lane in fewer steps than the fold's. */
 int lanes_any(vmask m)
 {
     return __builtin_reduce_or(m) < 0;
@@ -219,6 +220,11 @@ int lanes_any(vmask m)
 int lanes_all(vmask m)
 {
     return __builtin_reduce_and(m) < 0;
+}
+
+RC_MASK lanes_max(vmask m)
+{
+    return __builtin_reduce_max(m);
 }
 #else
 int lanes_any(vmask m)
@@ -232,13 +238,13 @@ int lanes_all(vmask m)
     const rc_mask2 m2 = RC_FOLD_TO_2(m, RC_AND);
     return (m2.x & m2.y) < 0;
 }
-#endif
 
 RC_MASK lanes_max(vmask m)
 {
     const rc_mask2 m2 = RC_FOLD_TO_2(m, max);
     return max(m2.x, m2.y);
 }
+#endif
 #define RC_ALL(mask) lanes_all(mask)
 #else
 #define RC_ALL(mask) ((mask) != 0)
