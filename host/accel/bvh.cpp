@@ -20,8 +20,9 @@ constexpr std::size_t kMostBinnedSpheres = 2048;
 // SAH costs, relative: a box test against a sphere test (about the same arithmetic).
 constexpr double kTraversalCost = 1.0;
 constexpr double kSphereCost = 1.0;
-// A subtree over fewer spheres than this is built on its parent's thread: below it, a
-// thread's start costs more than half the subtree's build.
+// A subtree over fewer spheres than this stays on its parent's thread, so that a small
+// scene's build starts no thread at all (the halving budget of threads already keeps the
+// large ones to the tree's top splits).
 constexpr std::size_t kSpheresPerThread = 8192;
 
 constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
@@ -64,9 +65,11 @@ struct Item {
     float centroid(int axis) const { return box.lo[axis] + box.hi[axis]; }
 };
 
-// Items [begin, end), their boxes' bounds and their (doubled) centroids' bounds.
+// Items [begin, end) of the buffer `items`, their boxes' bounds and their (doubled)
+// centroids' bounds.
 struct Range {
     std::size_t begin = 0, end = 0;
+    Item* items = nullptr;
     FloatBox box = FloatBox::empty();
     FloatBox centroids = FloatBox::empty();
 
@@ -141,8 +144,10 @@ rc_bvh_node deviceNode(const FloatBox& b)
 
 class Builder {
 public:
-    Builder(Item* items, std::size_t count)
-        : items_(items), scratch_(std::make_unique_for_overwrite<Item[]>(count))
+    // Items move between `items` and `scratch` (of the same size) as they are partitioned;
+    // each leaf writes its spheres' indices to `order`, at the leaf's positions.
+    Builder(Item* items, Item* scratch, std::uint32_t* order)
+        : buffers_{items, scratch}, order_(order)
     {
     }
 
@@ -156,6 +161,8 @@ public:
         Range left, right;
         int axis = 0;
         if (!split(range, depth, left, right, axis)) {
+            for (std::size_t i = range.begin; i < range.end; ++i)
+                order_[i] = range.items[i].sphere;
             out[index].first = std::uint32_t(range.begin);
             out[index].count = static_cast<unsigned short>(range.count());
             return depth;
@@ -227,8 +234,8 @@ private:
     // centroids lie farthest apart along.
     bool splitPair(const Range& range, Range& left, Range& right, int& axis)
     {
-        Item& first = items_[range.begin];
-        Item& second = items_[range.begin + 1];
+        Item& first = range.items[range.begin];
+        Item& second = range.items[range.begin + 1];
         float apart = 0;
         for (int a = 0; a < 3; ++a) {
             const float gap = std::abs(first.centroid(a) - second.centroid(a));
@@ -244,7 +251,7 @@ private:
             return false;
         if (second.centroid(axis) < first.centroid(axis))
             std::swap(first, second);
-        boundSides(range, range.begin + 1, left, right);
+        boundSides(range, range.begin + 1, range.items, left, right);
         return true;
     }
 
@@ -263,7 +270,7 @@ private:
         // saves is most of the binning
         const std::size_t step = std::max<std::size_t>(1, range.count() / kMostBinnedSpheres);
         for (std::size_t i = range.begin; i < range.end; i += step) {
-            const Item& item = items_[i];
+            const Item& item = range.items[i];
             for (int a = 0; a < 3; ++a) {
                 if (!usable[a])
                     continue;
@@ -307,23 +314,24 @@ private:
         }
     }
 
-    // The items whose bin on the split's axis is before its plane first, then each side's
-    // bounds. Out of place and without branches (each item is written to both ends, and
-    // one end moves on), since which side an item takes is a coin toss to the predictor.
+    // The items whose bin on the split's axis is before its plane first, into the other
+    // buffer, then each side's bounds. Without branches (each item is written to both
+    // ends, and one end moves on), since which side an item takes is a coin toss to the
+    // predictor.
     void partition(const Range& range, const AxisBins& axis, const Split& split, Range& left,
                    Range& right)
     {
+        Item* const to = range.items == buffers_[0] ? buffers_[1] : buffers_[0];
         std::size_t low = range.begin, high = range.end;
         for (std::size_t i = range.begin; i < range.end; ++i) {
-            const Item& item = items_[i];
+            const Item& item = range.items[i];
             const bool goes_left = axis.of(item.centroid(split.axis)) < split.bin;
-            scratch_[low] = item;
-            scratch_[high - 1] = item;
+            to[low] = item;
+            to[high - 1] = item;
             low += goes_left;
             high -= !goes_left;
         }
-        std::copy(&scratch_[range.begin], &scratch_[range.end], items_ + range.begin);
-        boundSides(range, low, left, right);
+        boundSides(range, low, to, left, right);
     }
 
     // Half the spheres each side along the centroids' longest axis (index order where they
@@ -337,33 +345,36 @@ private:
                          : extent[1] >= extent[2]                         ? 1
                                                                           : 2;
         const std::size_t middle = range.begin + range.count() / 2;
-        Item* const first = items_;
+        Item* const first = range.items;
         std::nth_element(first + range.begin, first + middle, first + range.end,
                          [axis](const Item& a, const Item& b) {
                              const float ca = orderable(a.centroid(axis));
                              const float cb = orderable(b.centroid(axis));
                              return ca < cb || (ca == cb && a.sphere < b.sphere);
                          });
-        boundSides(range, middle, left, right);
+        boundSides(range, middle, range.items, left, right);
         return axis;
     }
 
-    // `range` split at `middle` into `left` and `right`, with their bounds.
-    void boundSides(const Range& range, std::size_t middle, Range& left, Range& right) const
+    // `range` split at `middle` into `left` and `right`, whose items are in `items` now,
+    // with their bounds.
+    static void boundSides(const Range& range, std::size_t middle, Item* items, Range& left,
+                           Range& right)
     {
         left = Range{};
         right = Range{};
+        left.items = right.items = items;
         left.begin = range.begin;
         left.end = right.begin = middle;
         right.end = range.end;
         for (std::size_t i = left.begin; i < left.end; ++i)
-            left.grow(items_[i]);
+            left.grow(items[i]);
         for (std::size_t i = right.begin; i < right.end; ++i)
-            right.grow(items_[i]);
+            right.grow(items[i]);
     }
 
-    Item* items_;
-    std::unique_ptr<Item[]> scratch_; // where partition writes before copying back
+    std::array<Item*, 2> buffers_;
+    std::uint32_t* order_;
 };
 
 // The spheres as items, and their bounds, in `threads` slices at once.
@@ -391,6 +402,7 @@ Range itemsOf(const std::vector<Sphere>& spheres, Item* items, unsigned threads)
     }
     all.begin = 0;
     all.end = count;
+    all.items = items;
     return all;
 }
 
@@ -404,12 +416,12 @@ Bvh buildBvh(const std::vector<Sphere>& spheres, unsigned threads)
     if (threads == 0)
         threads = std::max(1u, std::thread::hardware_concurrency());
     const auto items = std::make_unique_for_overwrite<Item[]>(spheres.size());
+    const auto scratch = std::make_unique_for_overwrite<Item[]>(spheres.size());
     const Range all = itemsOf(spheres, items.get(), threads);
     bvh.nodes.reserve(2 * spheres.size() - 1);
-    bvh.depth = Builder(items.get(), spheres.size()).subtree(all, 1, threads, bvh.nodes);
     bvh.spheres.resize(spheres.size());
-    for (std::size_t i = 0; i < spheres.size(); ++i)
-        bvh.spheres[i] = items[i].sphere;
+    Builder builder(items.get(), scratch.get(), bvh.spheres.data());
+    bvh.depth = builder.subtree(all, 1, threads, bvh.nodes);
     return bvh;
 }
 
