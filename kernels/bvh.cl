@@ -62,23 +62,16 @@ lvec3 lane_inverse(lvec3 d)
     return r;
 }
 
-/* A bit an axis, set where the asking lanes' rays run on the whole towards that axis's
- * minus side (their directions' sum is negative): there a node's right child, the upper,
- * is the nearer. Decided once a walk: shadow rays share an end and reflected rays stay
- * close for a while, so the packet mostly agrees. */
-#define RC_ADD(a, b) ((a) + (b))
-
+/* Whether the asking lanes' direction components `d` along one axis sum to less than 0. */
 int lanes_run_negative(vreal d, vmask asking)
 {
-    const vreal s = select((vreal)(0), d, asking);
-#if RC_LANES > 1
-    const RC_CAT(RC_REAL, 2) s2 = RC_FOLD_TO_2(s, RC_ADD);
-    return s2.x + s2.y < (real_t)0;
-#else
-    return s < (real_t)0;
-#endif
+    return lanes_sum(select((vreal)(0), d, asking)) < (real_t)0;
 }
 
+/* A bit an axis, set where the asking lanes' rays run on the whole towards that axis's
+ * minus side: there a node's right child, the upper, is the nearer. Decided once a walk:
+ * shadow rays share an end and reflected rays stay close for a while, so the packet
+ * mostly agrees. */
 uint negative_axes(const lane_ray* ray, vmask asking)
 {
     return (uint)lanes_run_negative(ray->dir.x, asking) |

@@ -174,9 +174,9 @@ lvec3 lvec3_uniform(uvec3 a)
 }
 
 #if RC_LANES > 1
-/* Whether any lane's mask is set (its sign bit, as any() reads it), whether all are, and
- * the largest lane. PoCL's any() and all() move every lane to a scalar register and test
- * it; folding halves takes four vector steps instead. */
+/* Whether any lane's mask is set (its sign bit, as any() reads it), whether all are, the
+ * largest lane and the lanes' sum. PoCL's any() and all() move every lane to a scalar
+ * register and test it; folding halves takes four vector steps instead. */
 typedef RC_CAT(RC_MASK, 2) rc_mask2;
 typedef RC_CAT(RC_MASK, 4) rc_mask4;
 typedef RC_CAT(RC_MASK, 8) rc_mask8;
@@ -245,10 +245,19 @@ RC_MASK lanes_max(vmask m)
     return max(m2.x, m2.y);
 }
 #endif
+#define RC_ADD(a, b) ((a) + (b))
+
+/* The sum of the lanes, folded in halves: the same order on every driver. */
+real_t lanes_sum(vreal v)
+{
+    const RC_CAT(RC_REAL, 2) v2 = RC_FOLD_TO_2(v, RC_ADD);
+    return v2.x + v2.y;
+}
 #define RC_ALL(mask) lanes_all(mask)
 #else
 #define RC_ALL(mask) ((mask) != 0)
 #define lanes_max(m) (m)
+#define lanes_sum(v) (v)
 #endif
 
 /* 1/sqrt(x) without a division. PoCL's rsqrt and native_rsqrt are both a square root and
