@@ -93,6 +93,37 @@ TEST(ProgramCache, HoldsAtMostItsLimitDroppingTheLeastRecentlyUsed)
     fs::remove_all(folder);
 }
 
+// The bytes bound: where the entries together would pass it, the least recently used go
+// until they fit, however few are left, but the one just stored stays.
+TEST(ProgramCache, HoldsAtMostItsBytesDroppingTheLeastRecentlyUsed)
+{
+    const fs::path folder = test::freshTestFolder("program-cache");
+    const ProgramBinary large(1000, 0x5a);
+    const ProgramCache measure(folder / "measure");
+    ASSERT_TRUE(measure.store("a", large));
+    const std::uintmax_t entry_bytes = fs::file_size(measure.entryPath("a"));
+    const ProgramCache cache(folder, ProgramCacheLimits{100, 3 * entry_bytes});
+    const auto now = fs::file_time_type::clock::now();
+    for (const char* key : {"a", "b", "c"}) {
+        ASSERT_TRUE(cache.store(key, large));
+        ASSERT_EQ(fs::file_size(cache.entryPath(key)), entry_bytes);
+    }
+    fs::last_write_time(cache.entryPath("a"), now - std::chrono::minutes(3));
+    fs::last_write_time(cache.entryPath("b"), now - std::chrono::minutes(2));
+    fs::last_write_time(cache.entryPath("c"), now - std::chrono::minutes(1));
+    ASSERT_TRUE(cache.load("a")); // a use: "b" is now the oldest
+    ASSERT_TRUE(cache.store("d", large));
+    EXPECT_EQ(entriesIn(folder), 3u);
+    EXPECT_EQ(cache.load("b"), std::nullopt);
+    EXPECT_TRUE(cache.load("a") && cache.load("c") && cache.load("d"));
+
+    const ProgramCache tiny(folder, ProgramCacheLimits{100, entry_bytes / 2});
+    ASSERT_TRUE(tiny.store("e", large));
+    EXPECT_EQ(entriesIn(folder), 1u) << "only the newest entry, larger than the bound, stays";
+    EXPECT_TRUE(tiny.load("e"));
+    fs::remove_all(folder);
+}
+
 TEST(ProgramCache, RemovesPartialFilesOfKilledRunsOnly)
 {
     const fs::path folder = test::freshTestFolder("program-cache");

@@ -26,8 +26,8 @@ std::string entryHeader(const std::string& key, std::string_view binary)
 
 } // namespace
 
-ProgramCache::ProgramCache(fs::path folder)
-    : folder_(folder.empty() ? fs::path() : folder / kProgramsSubfolder)
+ProgramCache::ProgramCache(fs::path folder, ProgramCacheLimits limits)
+    : folder_(folder.empty() ? fs::path() : folder / kProgramsSubfolder), limits_(limits)
 {
 }
 
@@ -63,28 +63,47 @@ bool ProgramCache::store(const std::string& key, const ProgramBinary& binary) co
     const std::string_view bytes(reinterpret_cast<const char*>(binary.data()), binary.size());
     if (!writeCacheEntry(entryPath(key), {entryHeader(key, bytes), bytes}))
         return false;
-    evictOldest();
+    evictLeastRecentlyUsed(entryPath(key));
     return true;
 }
 
-void ProgramCache::evictOldest() const
+void ProgramCache::evictLeastRecentlyUsed(const fs::path& stored) const
 {
     sweepAbandonedPartials(folder_);
-    std::vector<std::pair<fs::file_time_type, fs::path>> entries;
+    struct Entry {
+        fs::file_time_type used;
+        std::uintmax_t bytes;
+        fs::path path;
+    };
+    std::vector<Entry> entries;
+    std::size_t kept = 0;
+    std::uintmax_t total = 0;
     std::error_code error;
     // increment(error), not a range-for, whose ++ throws on a failed readdir
     for (fs::directory_iterator file(folder_, error), end; !error && file != end;
          file.increment(error)) {
         std::error_code ignored;
         const fs::path path = file->path();
-        if (path.extension() == kEntrySuffix)
-            entries.emplace_back(file->last_write_time(ignored), path);
+        if (path.extension() != kEntrySuffix)
+            continue;
+        const std::uintmax_t bytes = file->file_size(ignored);
+        const std::uintmax_t counted = ignored ? 0 : bytes;
+        ++kept;
+        total += counted;
+        // the entry just stored stays whatever its size (at most kMaxProgramBytes) or time
+        // (the file system's clock may be coarser than the one a load sets a use by)
+        if (path != stored)
+            entries.push_back({file->last_write_time(ignored), counted, path});
     }
-    if (entries.size() <= kMaxCachedPrograms)
-        return;
-    std::sort(entries.begin(), entries.end());
-    for (std::size_t i = 0; i + kMaxCachedPrograms < entries.size(); ++i)
-        fs::remove(entries[i].second, error);
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.used < b.used; });
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        if (kept <= limits_.entries && total <= limits_.bytes)
+            break;
+        fs::remove(entries[i].path, error);
+        --kept;
+        total -= entries[i].bytes;
+    }
 }
 
 } // namespace rc
