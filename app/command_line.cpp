@@ -181,9 +181,14 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
         ->transform(intWithin(1, kMaxImageSide));
     app.add_option("--height", o.height, "image height in pixels (default: the scene's, 512)")
         ->transform(intWithin(1, kMaxImageSide));
-    app.add_option("--ksm", o.ksm, "sphere 1's metalness (default: the scene's, 1)")
+    app.add_option("--edit", o.edit,
+                   "the sphere (1 to the scene's count, in its file's order) that --ksm, --ksp "
+                   "and the window's right-drag edit (default: 1; in the window a left click "
+                   "picks another)")
+        ->transform(intWithin(1, kMaxEditedSphere));
+    app.add_option("--ksm", o.ksm, "the edited sphere's metalness (default: the scene's, 1)")
         ->check(finiteWithin(0, 1, "a finite number in [0, 1]"));
-    app.add_option("--ksp", o.ksp, "sphere 1's Phong exponent (default: the scene's, 150)")
+    app.add_option("--ksp", o.ksp, "the edited sphere's Phong exponent (default: the scene's, 150)")
         ->check(finiteWithin(0, HUGE_VAL, "a finite number >= 0"));
     app.add_option("--frames", o.frames,
                    "render N times (kernel + read-back each), write the last, print the median "
@@ -239,9 +244,11 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
     CommandLine& o = parsed.options;
     CLI::App app{
         "raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
-        "Window: right-drag changes sphere 1 (x: ksm, y: ksp); left-drag orbits, middle- or\n"
-        "shift+left-drag pans, the wheel dollies, the arrows and Page Up/Down move, r\n"
-        "returns to the starting camera; s saves a BMP and prints the camera; Esc/q quit.",
+        "Window: right-drag changes the edited sphere (x: ksm, y: ksp), sphere 1 or --edit's;\n"
+        "a left click on a sphere makes it the edited one; left-drag orbits, middle- or\n"
+        "shift+left-drag pans, the wheel dollies, the arrows and\n"
+        "Page Up/Down move, r returns to the starting camera; s saves a BMP and prints the\n"
+        "camera and values that --headless renders again; Esc/q quit.",
         "raycaster"};
     RawWords raw;
     addOptions(app, o, raw);

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 namespace rc {
 
 inline constexpr int kMaxFrames = 100000;
+// --edit's bound before the scene is read (which then bounds it by its sphere count).
+inline constexpr int kMaxEditedSphere = std::numeric_limits<int>::max();
 inline constexpr const char* kVersion = "0.1.0";
 
 struct CommandLine {
@@ -24,7 +27,8 @@ struct CommandLine {
     std::optional<std::string> camera;           // JSON text or a file: replaces the scene's camera
     std::optional<int> width;                    // default: the scene file's, else 512
     std::optional<int> height;
-    std::optional<double> ksm; // sphere 1's, overriding the scene's
+    std::optional<int> edit;   // the sphere (1-based) that --ksm/--ksp and the drag edit: 1
+    std::optional<double> ksm; // the edited sphere's, overriding the scene's
     std::optional<double> ksp;
     int frames = 1;
     Precision precision = Precision::Precise;

@@ -28,9 +28,18 @@ RenderSetup renderSetupFor(const CommandLine& options)
     if (options.camera)
         setup.scene.camera = loadCameraArgument(*options.camera);
 
-    Material& first = setup.scene.spheres.front().material;
-    first.ksm = options.ksm.value_or(first.ksm);
-    first.ksp = options.ksp.value_or(first.ksp);
+    validateScene(setup.scene, origin);
+    if (options.edit) {
+        const std::size_t count = setup.scene.spheres.size();
+        if (std::size_t(*options.edit) > count)
+            throw UsageError("--edit " + std::to_string(*options.edit) + ": " + origin + " has " +
+                             std::to_string(count) + " sphere" + (count == 1 ? "" : "s") +
+                             "; allowed: 1 to " + std::to_string(count));
+        setup.scene.edited_sphere = std::size_t(*options.edit - 1);
+    }
+    Material& edited = setup.scene.spheres[setup.scene.edited_sphere].material;
+    edited.ksm = options.ksm.value_or(edited.ksm);
+    edited.ksp = options.ksp.value_or(edited.ksp);
     validateScene(setup.scene, origin);
     return setup;
 }

@@ -51,7 +51,7 @@ cd "$BUILD"
 # leak check alone off, its ASan and UBSan checks on, and must pass then.
 readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
 log=$(mktemp)
-readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera)$'
+readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera|pick)$'
 if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     tee "$log"; then
     grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }
@@ -65,7 +65,7 @@ if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     fi
 fi
 rm -f "$log"
-# The real windows (viewer_xvfb, viewer_drag_4k and _mirrors, viewer_tuning), ASan and UBSan still on, but LeakSanitizer
+# The real windows (viewer_xvfb, viewer_drag_4k and _mirrors, viewer_tuning, _camera, _pick), ASan and UBSan still on, but LeakSanitizer
 # off: at exit two 56-byte
 # blocks are reported whose allocating frame lies in a shared object already unloaded
 # (dlclose'd by the GL/X stack at glfwTerminate), so no suppression can name it, and it

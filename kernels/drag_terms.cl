@@ -80,7 +80,7 @@ void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
                          __global const rc_light_lo* lights_lo, const nearest_hit* hit, lvec3 dir,
                          __global real_t* terms, __global int* spans)
 {
-    const vmask first = hit->sphere == (vmask)(0);
+    const vmask first = hit->sphere == (vmask)(RC_EDITED_SPHERE);
     if (!RC_ANY(first)) {
         record_no_first_sphere(terms, spans);
         return;

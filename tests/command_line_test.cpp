@@ -140,7 +140,7 @@ TEST_F(RaycasterProgram, HelpAndVersionExitZero)
     const Outcome help = run("--help");
     EXPECT_EQ(help.status, 0);
     for (const char* flag :
-         {"--headless", "--output", "--width", "--height", "--ksm", "--ksp", "--frames",
+         {"--headless", "--output", "--width", "--height", "--edit", "--ksm", "--ksp", "--frames",
           "--platform", "--device", "--type", "--list-devices", "--camera"})
         EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
     const Outcome version = run("--version");
@@ -166,6 +166,18 @@ TEST_F(RaycasterProgram, BadMaterialValuesAreRefusedWithTheRange)
     expectUsageError("--headless --output a.bmp --ksp inf", {"--ksp", "inf", "finite"});
     expectUsageError("--headless --output a.bmp --ksp -1", {"--ksp", "-1", ">= 0"});
     expectUsageError("--headless --output a.bmp --ksp NaN", {"--ksp", "NaN"});
+}
+
+// --edit names a sphere of the scene, counted from 1; the scene bounds it, so its range is
+// known only once the scene is read.
+TEST_F(RaycasterProgram, BadEditedSpheresAreRefusedWithTheRange)
+{
+    expectUsageError("--headless --output a.bmp --edit 0", {"--edit", "0", "[1, "});
+    expectUsageError("--headless --output a.bmp --edit -2", {"--edit", "-2"});
+    expectUsageError("--headless --output a.bmp --edit 1.5", {"--edit", "1.5"});
+    expectUsageError("--headless --output a.bmp --edit two", {"--edit", "two"});
+    expectUsageError("--headless --output a.bmp --edit 4",
+                     {"--edit 4", "the built-in AS4 scene has 3 spheres", "allowed: 1 to 3"});
 }
 
 TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
@@ -795,6 +807,33 @@ TEST_F(RaycasterProgram, HeadlessRenderMatchesReferenceAndReportsDevice)
     const Image written = readImage(folder_ / "work" / "frame.bmp");
     const auto cmp = test::compareImages(written, renderReference(scene, 40, 30), 1);
     EXPECT_LE(cmp.max_delta, 1);
+}
+
+// --edit N --ksm --ksp: sphere N with those values, and the others as the scene has them;
+// byte for byte what a scene file with sphere N's material changed renders.
+TEST_F(RaycasterProgram, EditedSphereTakesKsmAndKsp)
+{
+    RC_REQUIRE_DEVICE(device);
+    (void)device;
+    Scene scene = as4Scene();
+    scene.spheres[2].material.ksm = 0.4;
+    scene.spheres[2].material.ksp = 3;
+    std::string text = test::fileContent(fs::path(RAYCASTER_SOURCE_DIR) / "scenes" / "as4.json");
+    const std::string third = "\"ksp\": 4, \"ksm\": 0.5";
+    ASSERT_NE(text.find(third), std::string::npos) << "scenes/as4.json's sphere 3 changed";
+    text.replace(text.find(third), third.size(), "\"ksp\": 3, \"ksm\": 0.4");
+    std::ofstream(folder_ / "edited.json") << text;
+    const Outcome edited =
+        run("--headless --output edit.bmp --width 40 --height 30 --edit 3 --ksm 0.4 --ksp 3");
+    ASSERT_EQ(edited.status, 0) << edited.err;
+    const Outcome file = run("--headless --output file.bmp --width 40 --height 30 --scene " +
+                             (folder_ / "edited.json").string());
+    ASSERT_EQ(file.status, 0) << file.err;
+    const Image by_edit = readImage(folder_ / "work" / "edit.bmp");
+    EXPECT_EQ(by_edit.rgba, readImage(folder_ / "work" / "file.bmp").rgba);
+    EXPECT_LE(test::compareImages(by_edit, renderReference(scene, 40, 30), 1).max_delta, 1);
+    EXPECT_GT(test::compareImages(by_edit, renderReference(as4Scene(), 40, 30), 1).max_delta, 2)
+        << "sphere 3's new values show nowhere";
 }
 
 // The run says which kernel code path it took; RAYCASTER_AVX512=0 is the portable one, and

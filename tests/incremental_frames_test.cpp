@@ -22,8 +22,8 @@ namespace {
 Image fullFrame(const cl::Device& device, Scene scene, double ksm, double ksp, int w, int h,
                 const RendererOptions& options)
 {
-    scene.spheres.front().material.ksm = ksm;
-    scene.spheres.front().material.ksp = ksp;
+    scene.spheres[scene.edited_sphere].material.ksm = ksm;
+    scene.spheres[scene.edited_sphere].material.ksp = ksp;
     Image image;
     Renderer(device, scene, options).render(w, h, image);
     return image;
@@ -110,6 +110,31 @@ TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
     scene.spheres.front().material.ksm = 0.3;
     scene.spheres.front().material.ksp = 40;
     test::expectMatchesReference(frame, scene);
+}
+
+// Any sphere can be the edited one (--edit, a click in the window): a drag of sphere 2 or
+// 3 of AS4 is incremental and each frame a full render's bytes, and the frame shows that
+// sphere with the dragged values, as the reference renders them.
+TEST(IncrementalFrames, AnyEditedSphereDragEqualsAFullRender)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (const std::size_t edited : {1u, 2u}) {
+        Scene scene = as4Scene();
+        scene.edited_sphere = edited;
+        SCOPED_TRACE("editing sphere " + std::to_string(edited + 1));
+        dragAndCompare(device, scene, 128, 96, 8);
+        Renderer renderer(device, scene);
+        Image frame;
+        renderer.render(128, 96, frame);
+        renderer.setFirstSphereMaterial(0.3, 3);
+        renderer.renderChanges(128, 96, frame);
+        scene.spheres[edited].material.ksm = 0.3;
+        scene.spheres[edited].material.ksp = 3;
+        test::expectMatchesReference(frame, scene);
+        EXPECT_FALSE(
+            test::compareImages(frame, renderReference(as4Scene(), 128, 96), 2).beyond.empty())
+            << "the drag changed nothing the reference sees";
+    }
 }
 
 // The drag keeps per pixel either each light's lambert and highlight (one or two lights)

@@ -9,6 +9,7 @@
 #include "image_compare.h"
 #include "opencl_test_device.h"
 #include "random_scenes.h"
+#include "reference_agreement.h"
 #include "test_lanes.h"
 
 #include <gtest/gtest.h>
@@ -30,8 +31,8 @@ const std::vector<std::pair<double, double>> kDragPath = {
 Image fullRender(const cl::Device& device, Scene scene, double ksm, double ksp,
                  const RendererOptions& options)
 {
-    scene.spheres[0].material.ksm = ksm;
-    scene.spheres[0].material.ksp = ksp;
+    scene.spheres[scene.edited_sphere].material.ksm = ksm;
+    scene.spheres[scene.edited_sphere].material.ksp = ksp;
     Renderer renderer(device, scene, options);
     Image image;
     renderer.render(kWidth, kHeight, image);
@@ -117,6 +118,31 @@ TEST(TracedDrag, LaterFramesChangeOnlyWhereSphere1IsSeen)
         EXPECT_FALSE(rect.empty());
         EXPECT_NE(rect, whole);
     }
+}
+
+// The edited sphere need not be sphere 1: on as4_mirrors, a drag of sphere 3 (seen directly
+// and in the other two mirrors) is exact and incremental, and each frame shows sphere 3
+// with the dragged values, as the reference renders them.
+TEST(TracedDrag, AnyEditedSphereDragIsExact)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = scenes::as4Mirrors();
+    scene.edited_sphere = 2;
+    const auto later = expectDragExact(device, scene, {}, "as4_mirrors editing sphere 3");
+    ASSERT_FALSE(later.empty());
+    for (const PixelRect& rect : later)
+        EXPECT_NE(rect, (PixelRect{0, 0, kWidth, kHeight}));
+    const auto [ksm, ksp] = kDragPath.back();
+    Scene edited = scene;
+    edited.spheres[2].material.ksm = ksm;
+    edited.spheres[2].material.ksp = ksp;
+    test::expectMatchesReference(fullRender(device, scene, ksm, ksp, {}), edited);
+    Renderer dragged(device, scene);
+    Image frame;
+    dragged.render(kWidth, kHeight, frame);
+    dragged.setFirstSphereMaterial(ksm, ksp);
+    dragged.renderChanges(kWidth, kHeight, frame);
+    test::expectMatchesReference(frame, edited);
 }
 
 // Slots for a few work-items only (the memory bound simulated small): the others trace

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace rc {
 
@@ -50,16 +51,17 @@ CameraControl::CameraControl(const Scene& scene, Size reference)
     farthest_ = std::max(kFarthestExtents * extent_, 2 * length(home_.eye - scene_centre_));
 }
 
-std::optional<Vec3> CameraControl::surfaceAlong(Vec3 through) const
+std::optional<CameraControl::Surface> CameraControl::surfaceAlong(Vec3 through) const
 {
     const Vec3 d = through - camera_.eye;
     const std::optional<RayHit> hit = referenceIntersect(scene_, camera_.eye, d);
     if (!hit)
         return std::nullopt;
-    return camera_.eye + hit->t * d;
+    return Surface{camera_.eye + hit->t * d, hit->sphere};
 }
 
-std::optional<Vec3> CameraControl::surfaceUnder(double x, double y, Size window) const
+std::optional<CameraControl::Surface> CameraControl::surfaceUnder(double x, double y,
+                                                                  Size window) const
 {
     if (window.empty())
         return std::nullopt;
@@ -71,8 +73,8 @@ std::optional<Vec3> CameraControl::surfaceUnder(double x, double y, Size window)
 Vec3 CameraControl::viewTarget() const
 {
     const Vec3 centre = viewportCentre(camera_);
-    if (const std::optional<Vec3> surface = surfaceAlong(centre))
-        return *surface;
+    if (const std::optional<Surface> surface = surfaceAlong(centre))
+        return surface->point;
     // nothing there: the view's axis at the scene's depth, or at the viewport's if the
     // scene's centre lies nearer than that or behind the eye
     const Vec3 forward = cameraAxes(camera_).forward;
@@ -96,8 +98,17 @@ bool CameraControl::take(const Camera& next)
 
 void CameraControl::press(CameraDrag kind, double x, double y, Size window)
 {
-    const Vec3 pivot = surfaceUnder(x, y, window).value_or(viewTarget());
-    drag_ = Drag{kind, pivot, x, y};
+    const std::optional<Surface> under = surfaceUnder(x, y, window);
+    const Vec3 pivot = under ? under->point : viewTarget();
+    drag_ = Drag{kind, pivot, x, y, under ? std::optional(under->sphere) : std::nullopt};
+}
+
+std::optional<std::size_t> CameraControl::release()
+{
+    const std::optional<Drag> ended = std::exchange(drag_, std::nullopt);
+    if (!ended || ended->kind != CameraDrag::Orbit || ended->moved)
+        return std::nullopt;
+    return ended->pressed;
 }
 
 bool CameraControl::moveTo(double x, double y, Size window)
@@ -105,6 +116,7 @@ bool CameraControl::moveTo(double x, double y, Size window)
     if (!drag_ || window.empty() || (x == drag_->x && y == drag_->y))
         return false;
     const double dx = x - drag_->x, dy = y - drag_->y;
+    drag_->moved = true;
     drag_->x = x;
     drag_->y = y;
     if (drag_->kind == CameraDrag::Orbit) {

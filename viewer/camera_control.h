@@ -3,15 +3,17 @@
 // view's target), a middle- or shift+left-drag pans so that the pivot's depth follows the
 // cursor, the wheel dollies towards the view's target (the surface under the view's centre,
 // else the point of the view's axis at the depth of the spheres' bounding box's centre), the arrow
-// keys and Page Up/Down travel, and `r` returns to the starting camera exactly. Pure arithmetic
-// over the scene and the window's size, no window: GLFW's callbacks feed it window coordinates (y
-// down).
+// keys and Page Up/Down travel, and `r` returns to the starting camera exactly. A left press
+// and release without motion between them is a click, which names the sphere under it. Pure
+// arithmetic over the scene and the window's size, no window: GLFW's callbacks feed it window
+// coordinates (y down).
 #pragma once
 
 #include "host/scene/camera_motion.h"
 #include "host/scene/scene.h"
 #include "viewer/frame_size.h"
 
+#include <cstddef>
 #include <optional>
 
 namespace rc {
@@ -43,7 +45,9 @@ public:
     // moved.
     void press(CameraDrag kind, double x, double y, Size window);
     bool moveTo(double x, double y, Size window);
-    void release() { drag_.reset(); }
+    // Ends the drag; returns the sphere under the cursor (an index into the scene's spheres)
+    // where it was an orbit's press that did not move: a click.
+    std::optional<std::size_t> release();
     bool dragging() const { return drag_.has_value(); }
 
     // Positive: towards the target. Each returns whether the camera moved.
@@ -58,13 +62,21 @@ private:
     struct Drag {
         CameraDrag kind;
         Vec3 pivot;
-        double x, y; // the cursor where the camera last moved to
+        double x, y;                        // the cursor where the camera last moved to
+        std::optional<std::size_t> pressed; // the sphere under the press
+        bool moved = false;                 // the cursor moved since the press
+    };
+
+    // A point of a sphere's surface, and which sphere.
+    struct Surface {
+        Vec3 point;
+        std::size_t sphere;
     };
 
     // The first surface along the eye's ray through `through`, and through window point
     // (x, y) of the frame at this camera.
-    std::optional<Vec3> surfaceAlong(Vec3 through) const;
-    std::optional<Vec3> surfaceUnder(double x, double y, Size window) const;
+    std::optional<Surface> surfaceAlong(Vec3 through) const;
+    std::optional<Surface> surfaceUnder(double x, double y, Size window) const;
     Vec3 viewTarget() const;
     double leastStep() const;
     // Takes `next` where it stays within reach (kFarthestExtents); returns whether it did.

@@ -41,16 +41,19 @@ constexpr double kTailPercentile = 99; // of the drag frames logged at exit
 // This program, for the background tuning to run again with --tune-only.
 constexpr const char* kThisProgram = "/proc/self/exe";
 
-using RendererMaker = std::function<std::unique_ptr<FittedRenderer>(const RendererOptions&)>;
+// A renderer for the scene as the window has it now (its edited sphere and the values
+// earlier drags left on others), with the given options.
+using RendererMaker =
+    std::function<std::unique_ptr<FittedRenderer>(const Scene&, const RendererOptions&)>;
 
 double millisecondsBetween(Clock::time_point from, Clock::time_point to)
 {
     return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-MaterialValues firstSphereMaterial(const Scene& scene)
+MaterialValues editedSphereMaterial(const Scene& scene)
 {
-    const Material& m = scene.spheres.front().material;
+    const Material& m = scene.spheres.at(scene.edited_sphere).material;
     return {m.ksm, m.ksp};
 }
 
@@ -62,9 +65,9 @@ public:
                ViewerInput& input, const CommandLine& options, std::string device_name,
                Clock::time_point started, std::ostream& out, std::ostream& log)
         : window_(window), renderer_(std::move(renderer)), remake_(std::move(remake)),
-          renderer_options_(std::move(renderer_options)), view_(scene), reference_(reference),
-          input_(input), options_(options), device_name_(std::move(device_name)), started_(started),
-          out_(out), log_(log)
+          renderer_options_(std::move(renderer_options)), original_(scene), scene_(scene),
+          view_(scene), reference_(reference), input_(input), options_(options),
+          device_name_(std::move(device_name)), started_(started), out_(out), log_(log)
     {
     }
 
@@ -91,6 +94,7 @@ private:
     {
         const Size size = window_.framebufferSize();
         takeMaterialChange();
+        takePick(size);
         const bool moved = takeCameraChange();
         const bool resized = Size{image_.width, image_.height} != size;
         if ((moved || resized) && !size.empty())
@@ -139,14 +143,16 @@ private:
             return;
         }
         const Size size = image_.width > 0 ? Size{image_.width, image_.height} : Size{};
-        remaking_ = std::async(std::launch::async, [this, size, options = renderer_options_] {
-            std::unique_ptr<FittedRenderer> remade = remake_(options); // lanes 0: the cache's
-            if (!size.empty()) {
-                Image warm_up; // its first launch at this size compiles on some drivers
-                remade->render(size, warm_up);
-            }
-            return remade;
-        });
+        remaking_ = std::async(
+            std::launch::async, [this, size, scene = scene_, options = renderer_options_] {
+                std::unique_ptr<FittedRenderer> remade =
+                    remake_(scene, options); // lanes 0: the cache's
+                if (!size.empty()) {
+                    Image warm_up; // its first launch at this size compiles on some drivers
+                    remade->render(size, warm_up);
+                }
+                return remade;
+            });
     }
 
     void takeRemadeRenderer()
@@ -186,6 +192,41 @@ private:
         drag_frame_due_ = true;
     }
 
+    // A click on a sphere makes it the edited one: the one edited until then keeps the
+    // values its drag left, and the renderer is made again, since its kernels are built for
+    // the edited sphere (RC_EDITED_SPHERE). Not during a drag, which goes on as it began.
+    void takePick(Size size)
+    {
+        const std::optional<std::size_t> picked = std::exchange(input_.picked_sphere, std::nullopt);
+        if (!picked || *picked == scene_.edited_sphere || input_.drag.dragging())
+            return;
+        Scene next = scene_;
+        Material& was = next.spheres[next.edited_sphere].material;
+        was.ksm = input_.drag.values().ksm;
+        was.ksp = input_.drag.values().ksp;
+        next.edited_sphere = *picked;
+        const MaterialValues values = editedSphereMaterial(next);
+        try {
+            std::unique_ptr<FittedRenderer> remade = remake_(next, renderer_options_);
+            remade->setFirstSphereMaterial(values);
+            remade->setCamera(input_.camera.camera());
+            renderer_ = std::move(remade);
+        } catch (const std::exception& e) { // the window works on as it was
+            log_ << "raycaster: still editing sphere " << scene_.edited_sphere + 1 << ": "
+                 << e.what() << std::endl;
+            return;
+        }
+        scene_ = std::move(next);
+        const Camera seen = view_.camera;
+        view_ = scene_;
+        view_.camera = seen;
+        input_.drag = MaterialDrag(values);
+        stale_ = true;
+        log_ << "raycaster: editing sphere " << scene_.edited_sphere + 1 << std::endl;
+        if (!size.empty())
+            coverTheView(size); // its exponent may take more precision than the last one's
+    }
+
     // A camera move renders a whole frame (new tile lists and precision marks).
     // Returns whether the camera moved.
     bool takeCameraChange()
@@ -217,7 +258,7 @@ private:
             const RendererOptions options = withArithmetic(renderer_options_, *need);
             log_ << "raycaster: this view needs more than the program has: " << need->note
                  << std::endl;
-            std::unique_ptr<FittedRenderer> remade = remake_(options);
+            std::unique_ptr<FittedRenderer> remade = remake_(scene_, options);
             remade->setFirstSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
@@ -250,7 +291,8 @@ private:
         camera_frame_due_ = false;
         stale_ = false;
         ++frames_;
-        window_.setTitle(windowTitle(device_name_, last_frame_ms_, input_.drag.values()));
+        window_.setTitle(windowTitle(device_name_, last_frame_ms_, scene_.edited_sphere + 1,
+                                     input_.drag.values()));
     }
 
     void present(Size size)
@@ -274,13 +316,26 @@ private:
         if (image_.rgba.empty())
             return; // nothing rendered yet (a minimised window): keep the request
         for (; input_.saves_requested > 0; --input_.saves_requested)
-            if (saveFrame(image_, out_, log_)) // the exact values, for --headless to repeat
-                log_ << "raycaster: saved at --ksm " << std::setprecision(17)
-                     << input_.drag.values().ksm << " --ksp " << input_.drag.values().ksp
-                     << " --width " << image_.width << " --height " << image_.height
-                     << " --camera '"
-                     << cameraJson(renderer_->cameraFor({image_.width, image_.height})) << "'"
-                     << std::endl;
+            if (saveFrame(image_, out_, log_))
+                logSave();
+    }
+
+    // The exact values of a saved frame, for --headless to repeat; and the spheres earlier
+    // drags left changed, which one --edit cannot give (a scene file can).
+    void logSave() const
+    {
+        log_ << "raycaster: saved at --edit " << scene_.edited_sphere + 1 << " --ksm "
+             << std::setprecision(17) << input_.drag.values().ksm << " --ksp "
+             << input_.drag.values().ksp << " --width " << image_.width << " --height "
+             << image_.height << " --camera '"
+             << cameraJson(renderer_->cameraFor({image_.width, image_.height})) << "'" << std::endl;
+        for (std::size_t k = 0; k < scene_.spheres.size(); ++k) {
+            const Material& now = scene_.spheres[k].material;
+            const Material& was = original_.spheres[k].material;
+            if (k != scene_.edited_sphere && (now.ksm != was.ksm || now.ksp != was.ksp))
+                log_ << "raycaster: and sphere " << k + 1 << " at ksm " << now.ksm << " ksp "
+                     << now.ksp << ", from an earlier drag" << std::endl;
+        }
     }
 
     // Frames that showed a drag's change (not a resize): kernel plus upload, as the title.
@@ -317,7 +372,9 @@ private:
     std::unique_ptr<FittedRenderer> renderer_;
     RendererMaker remake_; // the renderer again, as the options and the launch cache say now
     RendererOptions renderer_options_; // the current renderer's
-    Scene view_; // the scene at the current view, for its precision: copied once, not per move
+    const Scene& original_;            // as the scene file and the command line gave it
+    Scene scene_; // as edited: the edited sphere, and the values drags left on others
+    Scene view_;  // scene_ at the current view, for its precision: copied once, not per move
     Size reference_;
     ViewerInput& input_;
     const CommandLine& options_;
@@ -360,18 +417,18 @@ void runViewer(const CommandLine& options, std::ostream& out, std::ostream& log)
     // the first run) takes most of a cold start; it runs on a worker thread while this
     // one opens the window and sets up GL.
     const Size reference{setup.width, setup.height};
-    const RendererMaker make = [&](const RendererOptions& renderer_options) {
-        return std::make_unique<FittedRenderer>(choice.device, scene, renderer_options, reference);
+    const RendererMaker make = [&](const Scene& edited, const RendererOptions& renderer_options) {
+        return std::make_unique<FittedRenderer>(choice.device, edited, renderer_options, reference);
     };
     auto building = std::async(std::launch::async, [&] {
-        std::unique_ptr<FittedRenderer> renderer = make(device.renderer);
+        std::unique_ptr<FittedRenderer> renderer = make(scene, device.renderer);
         Image warm_up;
         renderer->render(reference, warm_up);
         return renderer;
     });
     GlfwLibrary glfw;
     Window window(glfw, reference, startingWindowTitle(device_name));
-    ViewerInput input(firstSphereMaterial(scene), scene, reference);
+    ViewerInput input(editedSphereMaterial(scene), scene, reference);
     attachInput(window.handle(), input);
 
     ViewerLoop(window, building.get(), make, device.renderer, scene, reference, input, options,

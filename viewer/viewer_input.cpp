@@ -97,7 +97,8 @@ void onMouseButton(GLFWwindow* window, int button, int action, int mods)
     if (button != kOrbitButton && button != kPanButton)
         return;
     if (action == GLFW_RELEASE) {
-        input.camera.release();
+        if (const std::optional<std::size_t> clicked = input.camera.release())
+            input.picked_sphere = clicked;
         return;
     }
     if (action != GLFW_PRESS)

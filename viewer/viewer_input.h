@@ -8,6 +8,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstddef>
 #include <optional>
 
 namespace rc {
@@ -27,12 +28,16 @@ struct ViewerInput {
     bool material_changed = false; // since the last frame was rendered
     // When the first not yet rendered drag change came in: for the drag-to-frame latency.
     std::optional<std::chrono::steady_clock::time_point> changed_at;
+    // The sphere a left click (no motion between press and release) was over, until taken:
+    // the viewer makes it the edited one.
+    std::optional<std::size_t> picked_sphere;
     int saves_requested = 0;
     bool needs_redraw = false; // the window system lost the window's content
 };
 
 // Points `window`'s callbacks at `input`, which must outlive the window's event processing.
-// Right button: the material drag; left: orbit (with shift: pan); middle: pan; the wheel:
+// Right button: the material drag; left: orbit (with shift: pan), a click without motion
+// picks the edited sphere; middle: pan; the wheel:
 // dolly; arrows, Page Up/Down: travel; r: the starting camera; s: save; Esc or q: close.
 // Keys are GLFW's (US-layout) key codes.
 void attachInput(GLFWwindow* window, ViewerInput& input);

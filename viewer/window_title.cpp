@@ -31,11 +31,12 @@ std::string formatKsp(double ksp)
     return fixed(ksp, 2);
 }
 
-std::string windowTitle(const std::string& device_name, double frame_ms, MaterialValues material)
+std::string windowTitle(const std::string& device_name, double frame_ms, std::size_t sphere,
+                        MaterialValues material)
 {
     return std::string(kWindowTitlePrefix) + kSeparator + device_name + kSeparator +
-           fixed(frame_ms, kMsDecimals) + " ms" + kSeparator + "ksm " +
-           fixed(material.ksm, kKsmDecimals) + " ksp " + formatKsp(material.ksp);
+           fixed(frame_ms, kMsDecimals) + " ms" + kSeparator + "sphere " + std::to_string(sphere) +
+           ": ksm " + fixed(material.ksm, kKsmDecimals) + " ksp " + formatKsp(material.ksp);
 }
 
 std::string startingWindowTitle(const std::string& device_name)

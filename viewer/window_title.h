@@ -1,16 +1,18 @@
-// The window's title: what runs where, how fast, and sphere 1's current material.
+// The window's title: what runs where, how fast, and the edited sphere's current material.
 #pragma once
 
 #include "viewer/drag_mapping.h"
 
+#include <cstddef>
 #include <string>
 
 namespace rc {
 
 inline constexpr const char* kWindowTitlePrefix = "raycaster";
 
-// "raycaster — <device> — 3.21 ms — ksm 1.00 ksp 150"
-std::string windowTitle(const std::string& device_name, double frame_ms, MaterialValues material);
+// "raycaster — <device> — 3.21 ms — sphere 1: ksm 1.00 ksp 150", `sphere` counted from 1
+std::string windowTitle(const std::string& device_name, double frame_ms, std::size_t sphere,
+                        MaterialValues material);
 
 // Shown until the first frame is there (the program may still be building).
 std::string startingWindowTitle(const std::string& device_name);

@@ -72,7 +72,7 @@ SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
     const double distance = length(e - s.center);
     const double scale = std::max({length(e), length(s.center), distance});
     const double position_error = unit_roundoff * kRoundings * scale;
-    const bool draggable = k == 0 && first == FirstSphereExponent::Draggable;
+    const bool draggable = k == scene.edited_sphere && first == FirstSphereExponent::Draggable;
     const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
     SphereErrors out;
     out.normal = position_error / s.radius * (1 + std::sqrt(ksp));

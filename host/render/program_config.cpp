@@ -141,6 +141,7 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.point_count = unsigned(lightsOf<PointLight>(scene).size());
     c.highlight_floor_log2 = highlightFloorLog2(scene);
     c.traced = traced;
+    c.edited_sphere = scene.edited_sphere;
     c.max_depth = reflects(scene) ? unsigned(scene.max_depth) : 0;
     c.bvh = traced &&
             (request.secondary == SecondaryRays::Bvh ||
@@ -172,6 +173,8 @@ std::string buildOptions(const ProgramConfig& config)
       << " -DRC_LIGHTS_CONSTANT=" << (config.lights_in_constant ? 1 : 0)
       << " -DRC_TILE_WIDTH=" << config.tile.width << " -DRC_TILE_HEIGHT=" << config.tile.height
       << " -DRC_HIGHLIGHT_FLOOR_LOG2=" << config.highlight_floor_log2;
+    if (config.edited_sphere != 0) // sphere 1, the kernels' default, builds what it built before
+        o << " -DRC_EDITED_SPHERE=" << config.edited_sphere;
     if (config.unrolled_spheres > 0)
         o << " -DRC_SPHERE_COUNT=" << config.unrolled_spheres;
     if (!config.avx512_allowed)

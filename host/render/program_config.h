@@ -41,6 +41,7 @@ struct ProgramConfig {
     // a tracing program's shadow rays towards point lights take the lights' cell lists
     // (kernels/light_lists.cl)
     bool light_lists = false;
+    std::size_t edited_sphere = 0; // RC_EDITED_SPHERE: Scene::edited_sphere
     // AVX-512's instructions where the kernel compiler targets them (host/opencl/kernel_path.h);
     // false: the portable code everywhere
     bool avx512_allowed = true;

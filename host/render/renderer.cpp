@@ -41,7 +41,8 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
       drag_(context_, device_, program_.config, options.reshade_drags),
       traced_drag_(context_, device_, program_.config, options.traced_drag_bytes, kernels_)
 {
-    setFirstSphereMaterial(scene.spheres.front().material.ksm, scene.spheres.front().material.ksp);
+    const Material& edited = scene.spheres.at(scene.edited_sphere).material;
+    setFirstSphereMaterial(edited.ksm, edited.ksp);
 }
 
 void Renderer::countRays(bool count)

@@ -13,11 +13,11 @@ namespace rc {
 using Rgb = Vec3; // linear colour, components usually in [0, 1]
 
 struct Material {
-    double ka = 0;  // ambient reflectance
-    double kd = 0;  // diffuse reflectance
-    double ks = 0;  // specular reflectance
-    double ksp = 1; // Phong exponent (smoothness), >= 0
-    double ksm = 0; // metalness in [0, 1]: 0 highlight takes the light's colour, 1 the object's
+    double ka = 0;   // ambient reflectance
+    double kd = 0;   // diffuse reflectance
+    double ks = 0;   // specular reflectance
+    double ksp = 1;  // Phong exponent (smoothness), >= 0
+    double ksm = 0;  // metalness in [0, 1]: 0 highlight takes the light's colour, 1 the object's
     Rgb kr{0, 0, 0}; // mirror reflectance per channel, >= 0; zero: the material reflects nothing
 };
 
@@ -59,10 +59,14 @@ inline constexpr int kMostMaxDepth = 16;
 
 struct Scene {
     Camera camera;
-    Rgb background;              // what a ray that hits nothing shows
-    std::vector<Sphere> spheres; // spheres[0] is "sphere 1", the one the viewer's drag edits
-    std::vector<Light> lights;   // in the order the scene lists them
+    Rgb background;                   // what a ray that hits nothing shows
+    std::vector<Sphere> spheres;      // spheres[0] is "sphere 1"
+    std::vector<Light> lights;        // in the order the scene lists them
     int max_depth = kDefaultMaxDepth; // the most mirror reflections a path takes, 0..16
+    // The sphere whose ksm and ksp the viewer's right-drag and --ksm/--ksp edit, an index
+    // into `spheres`: sphere 1 as the assignment has it, unless --edit or a click picks
+    // another. Kernels are built for it (RC_EDITED_SPHERE).
+    std::size_t edited_sphere = 0;
 };
 
 // Whether the material reflects at all: some channel of its kr is not zero.

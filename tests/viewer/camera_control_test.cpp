@@ -70,6 +70,35 @@ TEST(CameraControl, AnOrbitDragTurnsTheViewAndTheSameDragBackUndoesIt)
     EXPECT_FALSE(control.moveTo(x + 10, y, kWindow)) << "released";
 }
 
+// A left press and release without motion is a click: it names the sphere under it, and
+// moves nothing. A drag (even one back to where it started), a pan, or a click on the
+// background names none.
+TEST(CameraControl, AClickWithoutMotionNamesTheSphereUnderIt)
+{
+    const Scene scene = as4Scene();
+    CameraControl control(scene, kWindow);
+    const auto [x, y] = overSphere3(scene.camera);
+    control.press(CameraDrag::Orbit, x, y, kWindow);
+    EXPECT_FALSE(control.moveTo(x, y, kWindow));
+    EXPECT_EQ(control.release(), std::optional<std::size_t>(2));
+    EXPECT_TRUE(sameBits(control.camera(), scene.camera));
+
+    const auto [x1, y1] = windowPointOf(scene.camera, {-2.5, -1.5, -17}); // sphere 1's centre
+    control.press(CameraDrag::Orbit, x1, y1, kWindow);
+    EXPECT_EQ(control.release(), std::optional<std::size_t>(0));
+
+    control.press(CameraDrag::Orbit, x, y, kWindow);
+    control.moveTo(x + 5, y, kWindow);
+    control.moveTo(x, y, kWindow);
+    EXPECT_EQ(control.release(), std::nullopt) << "a drag back to its start";
+    control.goHome();
+    control.press(CameraDrag::Pan, x, y, kWindow);
+    EXPECT_EQ(control.release(), std::nullopt) << "a pan's press";
+    control.press(CameraDrag::Orbit, 5, 5, kWindow); // the top left corner: background
+    EXPECT_EQ(control.release(), std::nullopt) << "the background";
+    EXPECT_EQ(control.release(), std::nullopt) << "no press";
+}
+
 TEST(CameraControl, APanKeepsTheSurfaceUnderTheCursor)
 {
     const Scene scene = as4Scene();

@@ -31,6 +31,11 @@ if(RAYCASTER_BUILD_VIEWER)
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_camera_test.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(viewer_camera PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+  # A left click picks the edited sphere; its drag's saved frame equals --headless --edit.
+  add_test(NAME viewer_pick
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_pick_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_pick PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
   # First use: the launch shape tuned in the background, paused by a drag, ended by closing.
   add_test(NAME viewer_tuning
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_tuning_test.sh $<TARGET_FILE:raycaster>)

@@ -7,14 +7,16 @@ namespace {
 
 TEST(WindowTitle, NamesDeviceTimeAndMaterial)
 {
-    EXPECT_EQ(windowTitle("pthread", 3.214, {1.0, 150.0}),
-              "raycaster \u2014 pthread \u2014 3.21 ms \u2014 ksm 1.00 ksp 150");
+    EXPECT_EQ(windowTitle("pthread", 3.214, 1, {1.0, 150.0}),
+              "raycaster \u2014 pthread \u2014 3.21 ms \u2014 sphere 1: ksm 1.00 ksp 150");
+    EXPECT_EQ(windowTitle("pthread", 3.214, 12, {0.5, 20.5}),
+              "raycaster \u2014 pthread \u2014 3.21 ms \u2014 sphere 12: ksm 0.50 ksp 20.5");
 }
 
 TEST(WindowTitle, StartsWithRaycaster)
 {
     EXPECT_EQ(startingWindowTitle("gpu").rfind("raycaster", 0), 0u);
-    EXPECT_EQ(windowTitle("gpu", 0, {}).rfind("raycaster", 0), 0u);
+    EXPECT_EQ(windowTitle("gpu", 0, 1, {}).rfind("raycaster", 0), 0u);
 }
 
 TEST(WindowTitle, KspDecimalsFollowItsSize)
