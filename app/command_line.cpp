@@ -246,9 +246,9 @@ ParsedCommandLine parseCommandLine(int argc, const char* const* argv, std::ostre
         "raycaster: the CS184 AS4 scene, raycast and Phong-shaded by an OpenCL kernel.\n"
         "Window: right-drag changes the edited sphere (x: ksm, y: ksp), sphere 1 or --edit's;\n"
         "a left click on a sphere makes it the edited one; left-drag orbits, middle- or\n"
-        "shift+left-drag pans, the wheel dollies, the arrows and\n"
-        "Page Up/Down move, r returns to the starting camera; s saves a BMP and prints the\n"
-        "camera and values that --headless renders again; Esc/q quit.",
+        "shift+left-drag pans, the wheel dollies, the arrows and Page Up/Down move, r returns\n"
+        "to the starting camera; s saves a BMP and prints the flags that --headless renders\n"
+        "it again with; Esc/q quit.",
         "raycaster"};
     RawWords raw;
     addOptions(app, o, raw);
