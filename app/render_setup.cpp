@@ -77,14 +77,15 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
 {
     RenderDevice d{selectDevice(options.device), {}, std::nullopt};
     log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
-    // A headless frame renders sphere 1's exponent as given; the viewer's drags can raise it.
-    const FirstSphereExponent first =
-        options.headless ? FirstSphereExponent::AsGiven : FirstSphereExponent::Draggable;
+    // A headless frame renders the edited sphere's exponent as given; the viewer's drags can raise
+    // it.
+    const EditedSphereExponent exponent =
+        options.headless ? EditedSphereExponent::AsGiven : EditedSphereExponent::Draggable;
     const ArithmeticChoice arithmetic = chooseArithmetic(
-        options.precision, setup.scene, setup.width, setup.height, first, d.choice.device);
+        options.precision, setup.scene, setup.width, setup.height, exponent, d.choice.device);
     if (!arithmetic.note.empty())
         log << "raycaster: " << arithmetic.note << std::endl;
-    d.renderer = rendererOptionsFor(arithmetic, first);
+    d.renderer = rendererOptionsFor(arithmetic, exponent);
     d.renderer.lanes = options.lanes;
     d.renderer.tiles = options.tiles;
     const UsableCacheFolder cache = usableCacheFolder();

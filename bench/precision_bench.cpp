@@ -19,8 +19,8 @@
 //       --benchmark_report_aggregates_only=true --benchmark_format=json > precision.json
 #include "bench/bench_run.h"
 #include "bench/frame_size.h"
-#include "bench/lazy_scene.h"
 #include "bench/image_error.h"
+#include "bench/lazy_scene.h"
 #include "bench/scene_generators.h"
 #include "host/opencl/device.h"
 #include "host/reference/reference.h"
@@ -40,7 +40,6 @@
 
 namespace rc::bench {
 namespace {
-
 
 constexpr FrameSize kPanelSize{960, 540};
 constexpr FrameSize kTargetSize{1920, 1080};
@@ -83,20 +82,19 @@ private:
 
 Scene hardScene(const std::string& name)
 {
-    return loadSceneFile(std::string(RAYCASTER_SOURCE_DIR "/tests/scenes/") + name + ".json")
-        .scene;
+    return loadSceneFile(std::string(RAYCASTER_SOURCE_DIR "/tests/scenes/") + name + ".json").scene;
 }
 
 // How each mode is built for a scene, size and device (nullopt: not on this device).
-using ModeOptions = std::function<std::optional<RendererOptions>(const Scene&, FrameSize,
-                                                                  const cl::Device&)>;
+using ModeOptions =
+    std::function<std::optional<RendererOptions>(const Scene&, FrameSize, const cl::Device&)>;
 
 std::optional<RendererOptions> chosen(Precision p, const Scene& scene, FrameSize size,
                                       const cl::Device& device)
 {
     try {
         return rendererOptionsFor(chooseArithmetic(p, scene, size.width, size.height,
-                                                   FirstSphereExponent::AsGiven, device));
+                                                   EditedSphereExponent::AsGiven, device));
     } catch (const std::exception&) {
         return std::nullopt; // double without fp64, a range only fp64 holds
     }
@@ -105,10 +103,8 @@ std::optional<RendererOptions> chosen(Precision p, const Scene& scene, FrameSize
 const std::vector<std::pair<std::string, ModeOptions>>& modes()
 {
     static const std::vector<std::pair<std::string, ModeOptions>> all{
-        {"precise",
-         [](const Scene& s, FrameSize z, const cl::Device& d) {
-             return chosen(Precision::Precise, s, z, d);
-         }},
+        {"precise", [](const Scene& s, FrameSize z,
+                       const cl::Device& d) { return chosen(Precision::Precise, s, z, d); }},
         {"precise_ff",
          [](const Scene& s, FrameSize z, const cl::Device& d) -> std::optional<RendererOptions> {
              auto o = chosen(Precision::Precise, s, z, d);
@@ -121,14 +117,10 @@ const std::vector<std::pair<std::string, ModeOptions>>& modes()
          [](const Scene&, FrameSize, const cl::Device&) {
              return std::optional<RendererOptions>(RendererOptions{});
          }},
-        {"fast",
-         [](const Scene& s, FrameSize z, const cl::Device& d) {
-             return chosen(Precision::Fast, s, z, d);
-         }},
-        {"float_float",
-         [](const Scene& s, FrameSize z, const cl::Device& d) {
-             return chosen(Precision::FloatFloat, s, z, d);
-         }},
+        {"fast", [](const Scene& s, FrameSize z,
+                    const cl::Device& d) { return chosen(Precision::Fast, s, z, d); }},
+        {"float_float", [](const Scene& s, FrameSize z,
+                           const cl::Device& d) { return chosen(Precision::FloatFloat, s, z, d); }},
         {"double", [](const Scene& s, FrameSize z, const cl::Device& d) {
              return chosen(Precision::Double, s, z, d);
          }}};

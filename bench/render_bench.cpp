@@ -78,13 +78,13 @@ void dragFrame(benchmark::State& state, std::shared_ptr<Renderer> renderer, Fram
     constexpr double kKsmA = 0.3, kKsmB = 0.7, kKspA = 40, kKspB = 200, kKsmFirst = 0.5;
     Image image;
     renderer->render(size.width, size.height, image);
-    renderer->setFirstSphereMaterial(kKsmFirst, kKspA);
+    renderer->setEditedSphereMaterial(kKsmFirst, kKspA);
     renderer->renderChanges(size.width, size.height, image); // the first: keeps the terms
     bool flip = false;
     PixelRect changed;
     for (auto _ : state) {
         flip = !flip;
-        renderer->setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
+        renderer->setEditedSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
         changed = renderer->renderChanges(size.width, size.height, image);
         benchmark::DoNotOptimize(image.rgba.data());
         if (idle.count() > 0) { // as between a viewer's drag events; not timed

@@ -50,7 +50,7 @@ inline void timeDrag(benchmark::State& state, Renderer& renderer, FrameSize size
     bool flip = false;
     for (auto _ : state) {
         flip = !flip;
-        renderer.setFirstSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
+        renderer.setEditedSphereMaterial(flip ? kKsmA : kKsmB, flip ? kKspA : kKspB);
         renderer.renderChanges(size.width, size.height, image);
         benchmark::DoNotOptimize(image.rgba.data());
     }

@@ -1,12 +1,12 @@
-/* A drag's frames. A right-drag changes sphere 1's ksm and ksp and nothing else, so only
- * the pixels where sphere 1 is the nearest hit change, and of their shading only the
+/* A drag's frames. A right-drag changes the edited sphere's ksm and ksp and nothing else, so only
+ * the pixels where the edited sphere is the nearest hit change, and of their shading only the
  * highlight's power and the specular colour S = ksm C + (1 - ksm)(1,1,1). The host runs
- * render_tile_subset (kernels/tile_frame.cl) over the tiles whose lists hold sphere 1:
+ * render_tile_subset (kernels/tile_frame.cl) over the tiles whose lists hold the edited sphere:
  *   RC_PASS_RENDER: those tiles rendered as render_tiles renders them;
- *   RC_PASS_RECORD: the same, and for each pixel where sphere 1 is nearest, what its
+ *   RC_PASS_RECORD: the same, and for each pixel where the edited sphere is nearest, what its
  *     shading has that ksm and ksp do not change: the diffuse light and, for each light,
  *     log2 max(r.v, 0) (the drag's first frame, once per camera and size);
- *   RC_PASS_RESHADE: only the pixels where sphere 1 is nearest, shaded again from what was
+ *   RC_PASS_RESHADE: only the pixels where the edited sphere is nearest, shaded again from what was
  *     recorded (every later frame of the drag): no ray, no intersection, no light vector.
  * The reshaded pixels are bit-identical to a full render's, since they run the same
  * functions (kernels/shading.cl) on the same values. Every other pixel of the frame is
@@ -16,8 +16,8 @@
  * the global ids: with one or two lights, max(l.n, 0) and the highlight log of each light
  * in turn; otherwise the diffuse sums' x, y and z, then each light's highlight log
  * (whichever is fewer rows for a drag's frames to read). Row 0 is
- * RC_NOT_FIRST_SPHERE in the lanes where sphere 1 is not the nearest hit (what it holds
- * otherwise is never negative). `spans` holds two ints per work-item (record_first_span),
+ * RC_NOT_EDITED_SPHERE in the lanes where the edited sphere is not the nearest hit (what it holds
+ * otherwise is never negative). `spans` holds two ints per work-item (record_edited_span),
  * written by RC_PASS_RECORD. */
 
 #include "shading.cl"
@@ -33,8 +33,8 @@
 #define RC_TERM_DIFFUSE_Z 2
 #define RC_TERM_HIGHLIGHT(k) (3 + (k))
 #endif
-#define RC_TERM_MARKED 0 /* the row that marks the lanes sphere 1 is not nearest in */
-#define RC_NOT_FIRST_SPHERE (-1)
+#define RC_TERM_MARKED 0 /* the row that marks the lanes the edited sphere is not nearest in */
+#define RC_NOT_EDITED_SPHERE (-1)
 
 /* This work-item's place in `terms` and `spans`: its global ids, in order. */
 size_t drag_item(void)
@@ -49,9 +49,9 @@ __global real_t* drag_term(__global real_t* terms, uint term)
     return terms + (drag_item() * RC_TERM_COUNT + term) * RC_LANES;
 }
 
-/* The first and the last of this work-item's lanes where sphere 1 is nearest (-1 and -1
+/* The first and the last of this work-item's lanes where the edited sphere is nearest (-1 and -1
  * where none is), so that the host uploads only the pixels a drag changes. */
-void record_first_span(vmask first, __global int* spans)
+void record_edited_span(vmask first, __global int* spans)
 {
     const RC_MASK last = lanes_max(select((vmask)(-1), RC_LANE_INDEX, first));
     const RC_MASK last_from_end =
@@ -60,32 +60,32 @@ void record_first_span(vmask first, __global int* spans)
     spans[2 * drag_item() + 1] = (int)last;
 }
 
-/* Row RC_TERM_MARKED: `value` where sphere 1 is nearest, the mark elsewhere. */
+/* Row RC_TERM_MARKED: `value` where the edited sphere is nearest, the mark elsewhere. */
 void store_marked_term(vreal value, vmask first, __global real_t* terms)
 {
-    RC_STORE(select((vreal)(RC_NOT_FIRST_SPHERE), value, first),
+    RC_STORE(select((vreal)(RC_NOT_EDITED_SPHERE), value, first),
              drag_term(terms, RC_TERM_MARKED));
 }
 
-/* A work-item where sphere 1 is nowhere nearest. */
-void record_no_first_sphere(__global real_t* terms, __global int* spans)
+/* A work-item where the edited sphere is nowhere nearest. */
+void record_no_edited_sphere(__global real_t* terms, __global int* spans)
 {
-    record_first_span((vmask)(0), spans);
-    RC_STORE((vreal)(RC_NOT_FIRST_SPHERE), drag_term(terms, RC_TERM_MARKED));
+    record_edited_span((vmask)(0), spans);
+    RC_STORE((vreal)(RC_NOT_EDITED_SPHERE), drag_term(terms, RC_TERM_MARKED));
 }
 
-/* What a drag keeps of each lane where sphere 1 is the nearest hit, and where those lanes
+/* What a drag keeps of each lane where the edited sphere is the nearest hit, and where those lanes
  * are. */
-void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
+void record_edited_sphere(RC_LIGHT_SPACE const rc_light* lights,
                          __global const rc_light_lo* lights_lo, const nearest_hit* hit, lvec3 dir,
                          __global real_t* terms, __global int* spans)
 {
     const vmask first = hit->sphere == (vmask)(RC_EDITED_SPHERE);
     if (!RC_ANY(first)) {
-        record_no_first_sphere(terms, spans);
+        record_no_edited_sphere(terms, spans);
         return;
     }
-    record_first_span(first, spans);
+    record_edited_span(first, spans);
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
@@ -106,17 +106,17 @@ void record_first_sphere(RC_LIGHT_SPACE const rc_light* lights,
 #endif
 }
 
-/* The pixels where sphere 1 is nearest, from the recorded terms; the others untouched. */
-void reshade_first_sphere(__constant const rc_camera* cam,
+/* The pixels where the edited sphere is nearest, from the recorded terms; the others untouched. */
+void reshade_edited_sphere(__constant const rc_camera* cam,
                           RC_SPHERE_SPACE const rc_sphere* spheres,
-                          RC_LIGHT_SPACE const rc_light* lights, real_t first_ksm,
-                          real_t first_ksp, __global real_t* terms, __global uint* out)
+                          RC_LIGHT_SPACE const rc_light* lights, real_t edited_ksm,
+                          real_t edited_ksp, __global real_t* terms, __global uint* out)
 {
     const vreal marked = RC_LOAD(drag_term(terms, RC_TERM_MARKED));
-    const vmask first = marked != (vreal)(RC_NOT_FIRST_SPHERE);
+    const vmask first = marked != (vreal)(RC_NOT_EDITED_SPHERE);
     if (!RC_ANY(first))
         return;
-    const lane_material m = first_sphere_material(spheres, first_ksm, first_ksp);
+    const lane_material m = edited_sphere_material(spheres, edited_ksm, edited_ksp);
     light_sums sums = light_sums_zero();
 #if !RC_KEEPS_LAMBERTS
     sums.diffuse.x = marked;

@@ -7,7 +7,7 @@
  *   sphere_count: the spheres every-sphere loops test (scene_sphere_count);
  *   extended_spheres, extended_count: the spheres on the extended path, for render_frame;
  *   tile_offsets .. tile_columns: the tile lists (kernels/tile_frame.cl);
- *   first_ksm, first_ksp: sphere 1's material, the one a drag edits;
+ *   edited_ksm, edited_ksp: the edited sphere's ksm and ksp (RC_EDITED_SPHERE), a drag's values;
  *   width, height, row_pitch, pixels: the frame (kernels/pixels.cl);
  *   mirrors, bvh_nodes, bvh_spheres, light_offsets, light_entries, ray_counts, count_rays:
  *     each sphere's kr, the secondary rays' BVH where RC_BVH (kernels/bvh.cl), the point
@@ -23,7 +23,7 @@
         uint sphere_count, __global const uint *extended_spheres, uint extended_count,         \
         __global const uint *tile_offsets, __global const rc_tile_entry *tile_entries,         \
         __global const uint *extended_offsets, __global const rc_tile_entry *extended_entries, \
-        uint tile_columns, real_t first_ksm, real_t first_ksp, uint width, uint height,        \
+        uint tile_columns, real_t edited_ksm, real_t edited_ksp, uint width, uint height,        \
         uint row_pitch, __global uint *pixels, __global const RC_REAL *mirrors,                \
         __global const rc_bvh_node *bvh_nodes, __global const uint *bvh_spheres,               \
         __global const uint *light_offsets, __global const rc_tile_entry *light_entries,       \

@@ -24,7 +24,7 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
     __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
 #if RC_TRACE
     const trace_inputs traced = RC_TRACE_INPUTS_OF_ENTRY;
-    if (reshaded(cam, spheres, lights, &traced.drag, first_ksm, first_ksp, column0, row,
+    if (reshaded(cam, spheres, lights, &traced.drag, edited_ksm, edited_ksp, column0, row,
                  row_pitch, out))
         return;
 #endif
@@ -44,10 +44,10 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
                                  &ray, &hit);
 
 #if RC_TRACE
-    trace_work_item(cam, spheres, lights, &traced, &hit, ray.dir, first_ksm, first_ksp, width,
+    trace_work_item(cam, spheres, lights, &traced, &hit, ray.dir, edited_ksm, edited_ksp, width,
                     row_pitch, column0, row, out);
 #else
-    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, edited_ksm, edited_ksp),
                  out);
 #endif
 }

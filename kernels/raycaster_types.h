@@ -130,7 +130,7 @@ typedef struct rc_bvh_node {
 #define RC_DRAG_KEEPS_LAMBERTS(lights) ((lights) >= 1 && (lights) <= 2)
 #define RC_DRAG_TERM_COUNT(lights) (RC_DRAG_KEEPS_LAMBERTS(lights) ? 2 * (lights) : 3 + (lights))
 
-/* The sphere a drag edits (its ksm and ksp are the first_ksm, first_ksp arguments): a build
+/* The sphere a drag edits (its ksm and ksp are the edited_ksm, edited_ksp arguments): a build
  * option (host/render/program_config.h), sphere 1 where none is given. */
 #ifndef RC_EDITED_SPHERE
 #define RC_EDITED_SPHERE 0

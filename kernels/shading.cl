@@ -24,13 +24,13 @@ lane_material no_material(void)
     return m;
 }
 
-/* Fills the lanes `here` with sphere `k`'s material (sphere 1's ksm/ksp come from the
+/* Fills the lanes `here` with sphere `k`'s material (the edited sphere's ksm/ksp come from the
  * kernel's arguments, so a drag needs no upload). */
 void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK k,
-                   real_t first_ksm, real_t first_ksp, vmask here)
+                   real_t edited_ksm, real_t edited_ksp, vmask here)
 {
-    const real_t ksm = (k == RC_EDITED_SPHERE) ? first_ksm : (real_t)s->ksm;
-    const real_t ksp = (k == RC_EDITED_SPHERE) ? first_ksp : (real_t)s->ksp;
+    const real_t ksm = (k == RC_EDITED_SPHERE) ? edited_ksm : (real_t)s->ksm;
+    const real_t ksp = (k == RC_EDITED_SPHERE) ? edited_ksp : (real_t)s->ksp;
     m->color.x = select(m->color.x, (vreal)((real_t)s->color[0]), here);
     m->color.y = select(m->color.y, (vreal)((real_t)s->color[1]), here);
     m->color.z = select(m->color.z, (vreal)((real_t)s->color[2]), here);
@@ -45,25 +45,25 @@ void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK
  * a uniform value), so the cost is the number of different spheres a run of pixels sees,
  * not the scene's sphere count. */
 lane_material gather_material(RC_SPHERE_SPACE const rc_sphere* spheres, vmask sphere,
-                              real_t first_ksm, real_t first_ksp)
+                              real_t edited_ksm, real_t edited_ksp)
 {
     lane_material m = no_material();
     vmask pending = sphere >= (vmask)(0);
     while (RC_ANY(pending)) {
         const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
         const vmask here = sphere == (vmask)(k);
-        take_material(&m, &spheres[k], k, first_ksm, first_ksp, here);
+        take_material(&m, &spheres[k], k, edited_ksm, edited_ksp, here);
         pending &= ~here;
     }
     return m;
 }
 
-/* Sphere 1's material in every lane, the values gather_material gives its lanes. */
-lane_material first_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, real_t first_ksm,
-                                    real_t first_ksp)
+/* The edited sphere's material in every lane, the values gather_material gives its lanes. */
+lane_material edited_sphere_material(RC_SPHERE_SPACE const rc_sphere* spheres, real_t edited_ksm,
+                                    real_t edited_ksp)
 {
     lane_material m = no_material();
-    take_material(&m, &spheres[RC_EDITED_SPHERE], RC_EDITED_SPHERE, first_ksm, first_ksp,
+    take_material(&m, &spheres[RC_EDITED_SPHERE], RC_EDITED_SPHERE, edited_ksm, edited_ksp,
                   (vmask)(-1));
     return m;
 }
@@ -194,12 +194,12 @@ RC_ALWAYS_INLINE lvec3 shade_hits(__constant const rc_camera* cam,
                                   RC_SPHERE_SPACE const rc_sphere* spheres,
                                   RC_LIGHT_SPACE const rc_light* lights,
                                   __global const rc_light_lo* lights_lo, const nearest_hit* hit,
-                                  lvec3 dir, real_t first_ksm, real_t first_ksp)
+                                  lvec3 dir, real_t edited_ksm, real_t edited_ksp)
 {
     const lvec3 background = lvec3_uniform(uvec3_load(cam->background));
     const vmask missed = hit->sphere < (vmask)(0);
     if (!RC_ANY(hit->sphere >= (vmask)(0)))
         return background;
-    const lane_material m = gather_material(spheres, hit->sphere, first_ksm, first_ksp);
+    const lane_material m = gather_material(spheres, hit->sphere, edited_ksm, edited_ksp);
     return lvec3_select(shade(cam, lights, lights_lo, hit, &m, dir), background, missed);
 }

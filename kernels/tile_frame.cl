@@ -31,7 +31,7 @@ typedef struct {
 void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
                     RC_LIGHT_SPACE const rc_light* lights, __constant const rc_camera_lo* cam_lo,
                     __global const rc_sphere_lo* spheres_lo, __global const rc_light_lo* lights_lo,
-                    const tile_lists* lists, real_t first_ksm, real_t first_ksp, uint width,
+                    const tile_lists* lists, real_t edited_ksm, real_t edited_ksp, uint width,
                     uint height, uint row_pitch, uint tile, uint column0, uint row,
                     __global uint* out, __global real_t* terms, __global int* spans,
                     const trace_inputs* traced)
@@ -53,7 +53,7 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
             trace_background_item(traced, width, row_pitch, column0, row);
 #endif
         if (terms)
-            record_no_first_sphere(terms, spans);
+            record_no_edited_sphere(terms, spans);
         return;
     }
 
@@ -79,15 +79,15 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 
 #if RC_TRACE
     if (traced) {
-        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir, first_ksm, first_ksp, width,
+        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir, edited_ksm, edited_ksp, width,
                         row_pitch, column0, row, out);
         return;
     }
 #endif
-    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, first_ksm, first_ksp),
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, edited_ksm, edited_ksp),
                  out);
     if (terms)
-        record_first_sphere(lights, lights_lo, &hit, ray.dir, terms, spans);
+        record_edited_sphere(lights, lights_lo, &hit, ray.dir, terms, spans);
 }
 
 tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* entries,
@@ -109,7 +109,7 @@ __kernel void render_tiles(RC_ENTRY_PARAMETERS)
     __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
 #if RC_TRACE
     const trace_inputs traced = RC_TRACE_INPUTS_OF_ENTRY;
-    if (reshaded(cam, spheres, lights, &traced.drag, first_ksm, first_ksp, column0, row,
+    if (reshaded(cam, spheres, lights, &traced.drag, edited_ksm, edited_ksp, column0, row,
                  row_pitch, out))
         return;
     const trace_inputs* trace = &traced;
@@ -118,8 +118,8 @@ __kernel void render_tiles(RC_ENTRY_PARAMETERS)
 #endif
     const tile_lists lists = lists_of(tile_offsets, tile_entries, extended_offsets,
                                       extended_entries);
-    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
-                   first_ksp, width, height, row_pitch, tile, column0, row, out, 0, 0, trace);
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, edited_ksm,
+                   edited_ksp, width, height, row_pitch, tile, column0, row, out, 0, 0, trace);
 }
 
 __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles,
@@ -134,7 +134,7 @@ __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles
         return;
     __global uint* out = work_item_pixels(pixels, row_pitch, column0, row);
     if (pass == RC_PASS_RESHADE) {
-        reshade_first_sphere(cam, spheres, lights, first_ksm, first_ksp, terms, out);
+        reshade_edited_sphere(cam, spheres, lights, edited_ksm, edited_ksp, terms, out);
         return;
     }
 
@@ -142,8 +142,8 @@ __kernel void render_tile_subset(RC_ENTRY_PARAMETERS, __global const uint* tiles
                                       extended_entries);
     const int record = pass == RC_PASS_RECORD;
     /* a traced program's drag runs in its frame kernels (kernels/traced_drag.cl): a drag's
-     * tiles hold only where sphere 1 is seen directly, not its reflections */
-    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, first_ksm,
-                   first_ksp, width, height, row_pitch, tile, column0, row, out,
+     * tiles hold only where the edited sphere is seen directly, not its reflections */
+    tile_work_item(cam, spheres, lights, cam_lo, spheres_lo, lights_lo, &lists, edited_ksm,
+                   edited_ksp, width, height, row_pitch, tile, column0, row, out,
                    record ? terms : 0, record ? spans : 0, 0);
 }

@@ -231,8 +231,8 @@ lvec3 reflected(lvec3 dir, lvec3 n)
 RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
                                    RC_SPHERE_SPACE const rc_sphere* spheres,
                                    RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
-                                   const nearest_hit* eye_hit, lvec3 dir, real_t first_ksm,
-                                   real_t first_ksp, vmask in_image, ray_tally* tally,
+                                   const nearest_hit* eye_hit, lvec3 dir, real_t edited_ksm,
+                                   real_t edited_ksp, vmask in_image, ray_tally* tally,
                                    lvec3* edited, kept_hits* kept)
 {
     __global const RC_REAL* mirrors = in->mirrors;
@@ -249,7 +249,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         const vmask on_edited = alive & (hit.sphere == (vmask)(RC_EDITED_SPHERE));
         const int keeping = kept && RC_ANY(on_edited);
         kept_lights seen;
-        const lane_material m = gather_material(spheres, shaded_sphere, first_ksm, first_ksp);
+        const lane_material m = gather_material(spheres, shaded_sphere, edited_ksm, edited_ksp);
         const lvec3 direct =
             shade_traced(cam, spheres, in, lights, &hit, &m, dir, alive,
                          keeping ? on_edited : (vmask)(0), tally, keeping ? &seen : 0);
@@ -282,7 +282,7 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
                                          RC_SPHERE_SPACE const rc_sphere* spheres,
                                          RC_LIGHT_SPACE const rc_light* lights,
                                          const trace_inputs* in, const nearest_hit* hit, lvec3 dir,
-                                         real_t first_ksm, real_t first_ksp, uint width,
+                                         real_t edited_ksm, real_t edited_ksp, uint width,
                                          uint row_pitch, uint column0, uint row, __global uint* out,
                                          const int record)
 {
@@ -292,7 +292,7 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
     if (record)
         kept_hits_none(&kept);
     lvec3 edited;
-    const lvec3 rest = trace_paths(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp,
+    const lvec3 rest = trace_paths(cam, spheres, lights, in, hit, dir, edited_ksm, edited_ksp,
                                    in_image, &tally, &edited, record ? &kept : 0);
     store_pixels(path_colour(rest, edited), out);
     if (record)
@@ -307,15 +307,15 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
 RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
                                       RC_SPHERE_SPACE const rc_sphere* spheres,
                                       RC_LIGHT_SPACE const rc_light* lights, const trace_inputs* in,
-                                      const nearest_hit* hit, lvec3 dir, real_t first_ksm,
-                                      real_t first_ksp, uint width, uint row_pitch, uint column0,
+                                      const nearest_hit* hit, lvec3 dir, real_t edited_ksm,
+                                      real_t edited_ksp, uint width, uint row_pitch, uint column0,
                                       uint row, __global uint* out)
 {
     if (in->drag.pass == RC_PASS_RECORD)
-        trace_work_item_as(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp, width,
+        trace_work_item_as(cam, spheres, lights, in, hit, dir, edited_ksm, edited_ksp, width,
                            row_pitch, column0, row, out, 1);
     else
-        trace_work_item_as(cam, spheres, lights, in, hit, dir, first_ksm, first_ksp, width,
+        trace_work_item_as(cam, spheres, lights, in, hit, dir, edited_ksm, edited_ksp, width,
                            row_pitch, column0, row, out, 0);
 }
 

@@ -213,8 +213,8 @@ lvec3 edited_sum_from(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_
  * (reshaded, or nothing of it changes), 0 where it traces its paths again, as in every
  * other pass. */
 int reshaded(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-             RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag, real_t first_ksm,
-             real_t first_ksp, uint column0, uint row, uint row_pitch, __global uint* out)
+             RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag, real_t edited_ksm,
+             real_t edited_ksp, uint column0, uint row, uint row_pitch, __global uint* out)
 {
     if (drag->pass != RC_PASS_RESHADE)
         return 0;
@@ -223,7 +223,7 @@ int reshaded(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* s
         return 1;
     if (slot == RC_DRAG_RETRACE)
         return 0;
-    const lane_material m = first_sphere_material(spheres, first_ksm, first_ksp);
+    const lane_material m = edited_sphere_material(spheres, edited_ksm, edited_ksp);
     const lvec3 rest = {load_row(drag->slots, slot, 0), load_row(drag->slots, slot, 1),
                         load_row(drag->slots, slot, 2)};
     store_pixels(path_colour(rest, edited_sum_from(cam, spheres, lights, &m, drag->slots, slot)),

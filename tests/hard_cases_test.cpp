@@ -94,7 +94,7 @@ TEST_P(HardCase, DefaultModeMatchesDoubleReference)
     const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
     // What a headless run picks: sphere 1's exponent as the file gives it.
     const ArithmeticChoice choice =
-        chooseArithmetic(Precision::Precise, f.scene, w, h, FirstSphereExponent::AsGiven, device);
+        chooseArithmetic(Precision::Precise, f.scene, w, h, EditedSphereExponent::AsGiven, device);
     const Outcome o = renderAndCompare(device, f, rendererOptionsFor(choice));
     std::cout << "  " << GetParam() << " (" << arithmeticName(choice.arithmetic) << ", extended "
               << extendedPathName(choice.extended) << "): " << o << "\n";
@@ -134,7 +134,7 @@ TEST(HardCaseConditioning, ModelExtendsExactlyWhatFloatCannotDo)
         const SceneFile f = hardScene(name);
         const int w = f.width.value_or(kAs4ImageSize), h = f.height.value_or(kAs4ImageSize);
         const FloatConditioning c =
-            assessFloatConditioning(f.scene, w, h, FirstSphereExponent::AsGiven);
+            assessFloatConditioning(f.scene, w, h, EditedSphereExponent::AsGiven);
         const Outcome float_only = renderAndCompare(device, f, plain(KernelArithmetic::Float));
         std::cout << "  " << name << ": beyond float " << c.beyond_float << " (normal "
                   << c.normal_error << ", silhouette " << c.silhouette_error << " px, clearance "
@@ -153,7 +153,7 @@ TEST(HardCaseConditioning, ModelExtendsExactlyWhatFloatCannotDo)
 TEST(HardCaseConditioning, As4SceneStaysInFloat)
 {
     RC_REQUIRE_DEVICE(device);
-    for (const auto first : {FirstSphereExponent::AsGiven, FirstSphereExponent::Draggable}) {
+    for (const auto first : {EditedSphereExponent::AsGiven, EditedSphereExponent::Draggable}) {
         EXPECT_FALSE(assessFloatConditioning(as4Scene(), 3840, 2160, first).beyond_float);
         const auto choice =
             chooseArithmetic(Precision::Precise, as4Scene(), 3840, 2160, first, device);
@@ -177,21 +177,21 @@ TEST(HardCaseConditioning, HeadlessJudgesSphereOneByTheExponentItRenders)
     bool found = false;
     for (double scale = 1; scale < 1e6 && !found; scale *= kStep) {
         scene.spheres[0].center = scale * start;
-        found = assessFloatConditioning(scene, kSize, kSize, FirstSphereExponent::Draggable)
+        found = assessFloatConditioning(scene, kSize, kSize, EditedSphereExponent::Draggable)
                     .beyond_float;
     }
     ASSERT_TRUE(found) << "no distance makes the drag's exponent need fp64";
     EXPECT_FALSE(
-        assessFloatConditioning(scene, kSize, kSize, FirstSphereExponent::AsGiven).beyond_float);
+        assessFloatConditioning(scene, kSize, kSize, EditedSphereExponent::AsGiven).beyond_float);
     const auto headless = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                           FirstSphereExponent::AsGiven, device);
+                                           EditedSphereExponent::AsGiven, device);
     EXPECT_EQ(headless.arithmetic, KernelArithmetic::Float);
     EXPECT_EQ(headless.extended, ExtendedPath::None);
     const auto viewer = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                         FirstSphereExponent::Draggable, device);
+                                         EditedSphereExponent::Draggable, device);
     EXPECT_EQ(viewer.arithmetic, KernelArithmetic::Float);
     EXPECT_EQ(viewer.extended, preferredExtendedPath(device));
-    EXPECT_EQ(spheresBeyondFloat(scene, kSize, kSize, FirstSphereExponent::Draggable),
+    EXPECT_EQ(spheresBeyondFloat(scene, kSize, kSize, EditedSphereExponent::Draggable),
               (std::vector<bool>{true, false, false}));
     Image image;
     Renderer(device, scene, {KernelArithmetic::Float, 0}).render(kSize, kSize, image);
@@ -217,9 +217,9 @@ public:
             renderer_.emplace(
                 device_, scene_,
                 rendererOptionsFor(chooseArithmetic(Precision::Precise, scene_, size_, size_,
-                                                    FirstSphereExponent::Draggable, device_)));
+                                                    EditedSphereExponent::Draggable, device_)));
         else if (const auto need = precisionTheViewLacks(*renderer_, scene_, size_, size_,
-                                                         FirstSphereExponent::Draggable))
+                                                         EditedSphereExponent::Draggable))
             renderer_.emplace(device_, scene_, rendererOptionsFor(*need));
         else
             renderer_->setCamera(camera);
@@ -302,7 +302,7 @@ TEST(HardCaseCameraMoves, AViewThatLeavesFloatsReachGetsTheExtendedPath)
     far_view.camera = camera;
     const ArithmeticChoice start =
         chooseArithmetic(Precision::Precise, far_view, kMovingCameraSize, kMovingCameraSize,
-                         FirstSphereExponent::Draggable, device);
+                         EditedSphereExponent::Draggable, device);
     ASSERT_EQ(start.extended, ExtendedPath::None) << "the far view needs more than float already";
     MovingCamera moving(device, scene, kMovingCameraSize);
     std::set<std::string> taken;
@@ -348,16 +348,16 @@ TEST(HardCaseFloatRange, BeyondFloatsRangeRendersInFp64OrIsRefused)
         ASSERT_TRUE(problem);
         EXPECT_EQ(problem->field, field);
         EXPECT_THROW(chooseArithmetic(Precision::Fast, scene, kSize, kSize,
-                                      FirstSphereExponent::AsGiven, device),
+                                      EditedSphereExponent::AsGiven, device),
                      UsageError);
         if (!deviceSupportsDouble(device)) {
             EXPECT_THROW(chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                          FirstSphereExponent::AsGiven, device),
+                                          EditedSphereExponent::AsGiven, device),
                          RuntimeFailure);
             continue;
         }
         const auto choice = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                             FirstSphereExponent::AsGiven, device);
+                                             EditedSphereExponent::AsGiven, device);
         EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double);
         EXPECT_NE(choice.note.find(field), std::string::npos) << choice.note;
         Image image;

@@ -58,13 +58,13 @@ void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, 
     for (int k = 0; k < changes; ++k) {
         ksm = unit(rng);
         ksp = k % kEveryFewChanges == 1 ? 0 : std::pow(1000.0, unit(rng)); // 0^0 = 1 too
-        renderer.setFirstSphereMaterial(ksm, ksp);
+        renderer.setEditedSphereMaterial(ksm, ksp);
         const Image before = frame;
         const PixelRect changed = renderer.renderChanges(w, h, frame);
         ASSERT_FALSE(changed.empty());
         EXPECT_LT(double(changed.width()) * changed.height(), 0.5 * w * h) << "not incremental";
         expectUnchangedOutside(before, frame, changed);
-        full.setFirstSphereMaterial(ksm, ksp);
+        full.setEditedSphereMaterial(ksm, ksp);
         full.render(w, h, whole);
         const auto step = test::compareImages(frame, whole, 0);
         ASSERT_TRUE(step.beyond.empty())
@@ -105,7 +105,7 @@ TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
     Renderer renderer(device, scene);
     Image frame;
     renderer.render(160, 120, frame);
-    renderer.setFirstSphereMaterial(0.3, 40);
+    renderer.setEditedSphereMaterial(0.3, 40);
     renderer.renderChanges(160, 120, frame);
     scene.spheres.front().material.ksm = 0.3;
     scene.spheres.front().material.ksp = 40;
@@ -126,7 +126,7 @@ TEST(IncrementalFrames, AnyEditedSphereDragEqualsAFullRender)
         Renderer renderer(device, scene);
         Image frame;
         renderer.render(128, 96, frame);
-        renderer.setFirstSphereMaterial(0.3, 3);
+        renderer.setEditedSphereMaterial(0.3, 3);
         renderer.renderChanges(128, 96, frame);
         scene.spheres[edited].material.ksm = 0.3;
         scene.spheres[edited].material.ksp = 3;
@@ -236,7 +236,7 @@ TEST(IncrementalFrames, TracedDragsUnderTheSimulator)
             Image frame;
             renderer.render(kWidth, kHeight, frame);
             for (const auto& [ksm, ksp] : {std::pair{0.2, 0.0}, {0.8, 40.0}, {0.5, 3.0}}) {
-                renderer.setFirstSphereMaterial(ksm, ksp);
+                renderer.setEditedSphereMaterial(ksm, ksp);
                 renderer.renderChanges(kWidth, kHeight, frame);
                 const auto cmp = test::compareImages(
                     frame, fullFrame(device, scene, ksm, ksp, kWidth, kHeight, options), 0);
@@ -252,7 +252,7 @@ TEST(IncrementalFrames, OtherChangesRenderEverything)
     Renderer renderer(device, scene);
     Image frame;
     renderer.render(128, 128, frame);
-    renderer.setFirstSphereMaterial(0.5, 10);
+    renderer.setEditedSphereMaterial(0.5, 10);
     EXPECT_EQ(renderer.renderChanges(96, 128, frame), (PixelRect{0, 0, 96, 128})); // new size
     Camera moved = scene.camera;
     moved.eye.x += 0.3;
@@ -260,7 +260,7 @@ TEST(IncrementalFrames, OtherChangesRenderEverything)
     EXPECT_EQ(renderer.renderChanges(96, 128, frame), (PixelRect{0, 0, 96, 128})); // new camera
     Image other; // a frame this renderer did not draw
     other = frame;
-    renderer.setFirstSphereMaterial(0.6, 10);
+    renderer.setEditedSphereMaterial(0.6, 10);
     EXPECT_EQ(renderer.renderChanges(96, 128, other), (PixelRect{0, 0, 96, 128}));
 }
 

@@ -236,7 +236,7 @@ TEST(KernelTrace, SpheresBeyondFloatTraceInFp64)
             p->shadows = true;
     constexpr int kSize = 160;
     const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                                     FirstSphereExponent::AsGiven, device);
+                                                     EditedSphereExponent::AsGiven, device);
     EXPECT_EQ(choice.extended, ExtendedPath::None);
     if (!deviceSupportsDouble(device)) {
         EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float);

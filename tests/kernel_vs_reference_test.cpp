@@ -104,7 +104,7 @@ TEST(KernelFrames, MaterialAndSizeChangeBetweenFrames)
     Renderer renderer(device, scene);
     Image image;
     renderer.render(64, 64, image);
-    renderer.setFirstSphereMaterial(0.0, 5.0);
+    renderer.setEditedSphereMaterial(0.0, 5.0);
     renderer.render(96, 80, image);
     scene.spheres[0].material.ksm = 0.0;
     scene.spheres[0].material.ksp = 5.0;

@@ -120,7 +120,7 @@ TEST(SceneGenerators, EverySceneIsValid)
 // The viewer's drag edits spheres[0], so it must be in sight: the ray towards its centre
 // meets it first (too small to be sampled in a small image, in a big field), or some pixel of
 // a small image shows it (its centre hidden by its children, in a sphereflake).
-bool firstSphereVisible(const Scene& s)
+bool editedSphereVisible(const Scene& s)
 {
     const auto centre_hit = referenceIntersect(s, s.camera.eye, s.spheres[0].center - s.camera.eye);
     if (centre_hit && centre_hit->sphere == 0)
@@ -136,10 +136,10 @@ bool firstSphereVisible(const Scene& s)
     return false;
 }
 
-TEST(SceneGenerators, FirstSphereIsVisible)
+TEST(SceneGenerators, EditedSphereIsVisible)
 {
     for (const Named& n : everyScene())
-        EXPECT_TRUE(firstSphereVisible(n.make())) << n.name;
+        EXPECT_TRUE(editedSphereVisible(n.make())) << n.name;
 }
 
 TEST(SceneGenerators, SameArgumentsSameScene)
@@ -227,8 +227,11 @@ TEST(SceneGenerators, ClutterHasItsHardCases)
 TEST(SceneGenerators, WrittenFileLoadsBackEqual)
 {
     const auto folder = test::freshTestFolder("scene_generators");
-    const std::vector<Named> written = {everyScene()[2], everyScene()[7], everyScene()[8],
-                                        everyScene()[10], {"as4_mirrors", scenes::as4Mirrors},
+    const std::vector<Named> written = {everyScene()[2],
+                                        everyScene()[7],
+                                        everyScene()[8],
+                                        everyScene()[10],
+                                        {"as4_mirrors", scenes::as4Mirrors},
                                         {"hall_of_mirrors", scenes::hallOfMirrors}};
     for (const Named& n : written) {
         const auto path = folder / "scene.json";

@@ -27,7 +27,7 @@ class TileKernelOnBenchScenes : public ::testing::TestWithParam<NamedScene> {};
 Image render(const cl::Device& device, const Scene& scene, TileMode mode, int w, int h)
 {
     RendererOptions options = rendererOptionsFor(
-        chooseArithmetic(Precision::Precise, scene, w, h, FirstSphereExponent::AsGiven, device));
+        chooseArithmetic(Precision::Precise, scene, w, h, EditedSphereExponent::AsGiven, device));
     options.tiles = mode;
     Renderer renderer(device, scene, options);
     Image image;

@@ -63,7 +63,7 @@ std::vector<PixelRect> expectDragExact(const cl::Device& device, const Scene& sc
     for (std::size_t k = 0; k < kDragPath.size(); ++k) {
         const auto [ksm, ksp] = kDragPath[k];
         const Image before = frame;
-        dragged.setFirstSphereMaterial(ksm, ksp);
+        dragged.setEditedSphereMaterial(ksm, ksp);
         const PixelRect changed = dragged.renderChanges(kWidth, kHeight, frame);
         const std::string at =
             what + " at ksm " + std::to_string(ksm) + " ksp " + std::to_string(ksp);
@@ -140,7 +140,7 @@ TEST(TracedDrag, AnyEditedSphereDragIsExact)
     Renderer dragged(device, scene);
     Image frame;
     dragged.render(kWidth, kHeight, frame);
-    dragged.setFirstSphereMaterial(ksm, ksp);
+    dragged.setEditedSphereMaterial(ksm, ksp);
     dragged.renderChanges(kWidth, kHeight, frame);
     test::expectMatchesReference(frame, edited);
 }
@@ -169,7 +169,7 @@ TEST(TracedDrag, WithoutReshadingItRendersWholeFrames)
     Renderer dragged(device, scenes::as4Mirrors(), options);
     Image frame;
     dragged.render(kWidth, kHeight, frame);
-    dragged.setFirstSphereMaterial(0.6, 9);
+    dragged.setEditedSphereMaterial(0.6, 9);
     EXPECT_EQ(dragged.renderChanges(kWidth, kHeight, frame), (PixelRect{0, 0, kWidth, kHeight}));
     const auto cmp =
         test::compareImages(frame, fullRender(device, scenes::as4Mirrors(), 0.6, 9, options), 0);
@@ -184,7 +184,7 @@ TEST(TracedDrag, ANewCameraStartsAgain)
     Renderer dragged(device, scene);
     Image frame;
     dragged.render(kWidth, kHeight, frame);
-    dragged.setFirstSphereMaterial(0.2, 30);
+    dragged.setEditedSphereMaterial(0.2, 30);
     dragged.renderChanges(kWidth, kHeight, frame);
     Scene moved = scene;
     moved.camera.eye.x += 0.5;
@@ -193,9 +193,9 @@ TEST(TracedDrag, ANewCameraStartsAgain)
         corner->x += 0.5;
     dragged.setCamera(moved.camera);
     dragged.render(kWidth, kHeight, frame);
-    dragged.setFirstSphereMaterial(0.9, 7);
+    dragged.setEditedSphereMaterial(0.9, 7);
     dragged.renderChanges(kWidth, kHeight, frame);
-    dragged.setFirstSphereMaterial(0.4, 60);
+    dragged.setEditedSphereMaterial(0.4, 60);
     dragged.renderChanges(kWidth, kHeight, frame);
     const auto cmp = test::compareImages(frame, fullRender(device, moved, 0.4, 60, {}), 0);
     EXPECT_TRUE(cmp.beyond.empty()) << cmp.beyond.size() << " pixels differ";

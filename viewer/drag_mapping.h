@@ -1,5 +1,5 @@
-// Right-button drag to sphere 1's material: x moves ksm linearly, y moves ksp on a log scale.
-// Pure arithmetic, no window: the viewer feeds it cursor positions in window coordinates.
+// Right-button drag to the edited sphere's material: x moves ksm linearly, y moves ksp on a log
+// scale. Pure arithmetic, no window: the viewer feeds it cursor positions in window coordinates.
 #pragma once
 
 namespace rc {

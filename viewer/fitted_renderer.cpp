@@ -10,9 +10,9 @@ FittedRenderer::FittedRenderer(const cl::Device& device, const Scene& scene,
 {
 }
 
-void FittedRenderer::setFirstSphereMaterial(MaterialValues material)
+void FittedRenderer::setEditedSphereMaterial(MaterialValues material)
 {
-    renderer_.setFirstSphereMaterial(material.ksm, material.ksp);
+    renderer_.setEditedSphereMaterial(material.ksm, material.ksp);
 }
 
 void FittedRenderer::setCamera(const Camera& camera)

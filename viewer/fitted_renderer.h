@@ -20,14 +20,14 @@ public:
     FittedRenderer(const cl::Device& device, const Scene& scene, const RendererOptions& options,
                    Size reference);
 
-    void setFirstSphereMaterial(MaterialValues material);
+    void setEditedSphereMaterial(MaterialValues material);
     // The scene's camera from now on, at the reference size's shape (the window's camera
     // moves): a small buffer write and new tile lists, no rebuild.
     void setCamera(const Camera& camera);
     // The camera a frame of `size` renders with: the scene's, fitted to that shape.
     Camera cameraFor(Size size) const;
     void render(Size size, Image& out);
-    // Renderer::renderChanges at this size: only sphere 1's tiles after a drag.
+    // Renderer::renderChanges at this size: only the edited sphere's tiles after a drag.
     PixelRect renderChanges(Size size, Image& out);
 
     const Renderer& renderer() const { return renderer_; }

@@ -1,5 +1,5 @@
-// The interactive window: the kernel's frame on screen, right-drag edits sphere 1, the left
-// and middle buttons, the wheel and the arrow keys move the camera, s saves.
+// The interactive window: the kernel's frame on screen, right-drag edits the edited sphere, the
+// left and middle buttons, the wheel and the arrow keys move the camera, s saves.
 //
 // One loop iteration: wait for events (GLFW runs the callbacks, which only record what
 // happened in ViewerInput), then render at most one frame for everything that came in, show it,
@@ -159,7 +159,7 @@ private:
     {
         try {
             std::unique_ptr<FittedRenderer> remade = remaking_.get();
-            remade->setFirstSphereMaterial(input_.drag.values());
+            remade->setEditedSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
             // built for the options of its start: the view may have moved on since
@@ -183,7 +183,7 @@ private:
     {
         if (!input_.material_changed)
             return;
-        renderer_->setFirstSphereMaterial(input_.drag.values());
+        renderer_->setEditedSphereMaterial(input_.drag.values());
         input_.material_changed = false;
         if (input_.changed_at && !change_in_flight_)
             change_in_flight_ = input_.changed_at;
@@ -208,7 +208,7 @@ private:
         const MaterialValues values = editedSphereMaterial(next);
         try {
             std::unique_ptr<FittedRenderer> remade = remake_(next, renderer_options_);
-            remade->setFirstSphereMaterial(values);
+            remade->setEditedSphereMaterial(values);
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
         } catch (const std::exception& e) { // the window works on as it was
@@ -252,14 +252,14 @@ private:
         try {
             const std::optional<ArithmeticChoice> need =
                 precisionTheViewLacks(renderer_->renderer(), view_, size.width, size.height,
-                                      FirstSphereExponent::Draggable);
+                                      EditedSphereExponent::Draggable);
             if (!need)
                 return;
             const RendererOptions options = withArithmetic(renderer_options_, *need);
             log_ << "raycaster: this view needs more than the program has: " << need->note
                  << std::endl;
             std::unique_ptr<FittedRenderer> remade = remake_(scene_, options);
-            remade->setFirstSphereMaterial(input_.drag.values());
+            remade->setEditedSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
             renderer_options_ = options;

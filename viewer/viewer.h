@@ -1,4 +1,5 @@
-// The interactive window: the kernel's frame on screen, right-drag edits sphere 1, s saves.
+// The interactive window: the kernel's frame on screen, right-drag edits the edited sphere, s
+// saves.
 #pragma once
 
 #include "app/command_line.h"

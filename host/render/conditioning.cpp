@@ -65,14 +65,14 @@ struct SphereErrors {
 };
 
 SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
-                          FirstSphereExponent first, double unit_roundoff)
+                          EditedSphereExponent exponent, double unit_roundoff)
 {
     const Vec3 e = scene.camera.eye;
     const Sphere& s = scene.spheres[k];
     const double distance = length(e - s.center);
     const double scale = std::max({length(e), length(s.center), distance});
     const double position_error = unit_roundoff * kRoundings * scale;
-    const bool draggable = k == scene.edited_sphere && first == FirstSphereExponent::Draggable;
+    const bool draggable = k == scene.edited_sphere && exponent == EditedSphereExponent::Draggable;
     const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
     SphereErrors out;
     out.normal = position_error / s.radius * (1 + std::sqrt(ksp));
@@ -89,13 +89,13 @@ SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
 }
 
 FloatConditioning assessConditioning(const Scene& scene, int width, int height,
-                                     FirstSphereExponent first, double unit_roundoff)
+                                     EditedSphereExponent exponent, double unit_roundoff)
 {
     FloatConditioning worst;
     const double pixel_angle = angularPixelSize(scene.camera, width, height);
     double worst_ratio = 0;
     for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
-        const SphereErrors e = sphereErrors(scene, k, pixel_angle, first, unit_roundoff);
+        const SphereErrors e = sphereErrors(scene, k, pixel_angle, exponent, unit_roundoff);
         if (e.ratio > worst_ratio) {
             worst_ratio = e.ratio;
             worst = {e.normal, e.silhouette, e.clearance, k, e.ratio > 1};
@@ -107,15 +107,15 @@ FloatConditioning assessConditioning(const Scene& scene, int width, int height,
 } // namespace
 
 FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
-                                          FirstSphereExponent first)
+                                          EditedSphereExponent exponent)
 {
-    return assessConditioning(scene, width, height, first, kFloatEpsilon);
+    return assessConditioning(scene, width, height, exponent, kFloatEpsilon);
 }
 
 FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
-                                             FirstSphereExponent first)
+                                             EditedSphereExponent exponent)
 {
-    return assessConditioning(scene, width, height, first, kExtendedUnitRoundoff);
+    return assessConditioning(scene, width, height, exponent, kExtendedUnitRoundoff);
 }
 
 namespace {
@@ -135,13 +135,13 @@ double coveredPixels(const Scene& scene, std::size_t k, double pixel_angle)
 } // namespace
 
 std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
-                                     FirstSphereExponent first)
+                                     EditedSphereExponent exponent)
 {
     const double pixel_angle = angularPixelSize(scene.camera, width, height);
     std::vector<bool> beyond(scene.spheres.size());
     std::vector<std::pair<double, std::size_t>> by_coverage;
     for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
-        beyond[k] = sphereErrors(scene, k, pixel_angle, first, kFloatEpsilon).ratio > 1;
+        beyond[k] = sphereErrors(scene, k, pixel_angle, exponent, kFloatEpsilon).ratio > 1;
         if (beyond[k])
             by_coverage.emplace_back(coveredPixels(scene, k, pixel_angle), k);
     }
@@ -181,14 +181,14 @@ std::size_t countOf(const std::vector<bool>& marks)
 }
 
 // The precise mode for a scene within float's range.
-ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstSphereExponent first,
-                               const cl::Device& device)
+ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
+                               EditedSphereExponent exponent, const cl::Device& device)
 {
     // none beyond float, or only spheres too small on screen to matter
-    const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, first));
+    const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, exponent));
     if (beyond == 0)
         return {};
-    const FloatConditioning c = assessFloatConditioning(scene, width, height, first);
+    const FloatConditioning c = assessFloatConditioning(scene, width, height, exponent);
     const bool has_double = deviceSupportsDouble(device);
     std::ostringstream size;
     size << width << "x" << height;
@@ -204,7 +204,7 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstS
         return {KernelArithmetic::Float, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
                 "warning: " + why + ", and this device has no fp64: expect visible error"};
     }
-    const FloatConditioning x = assessExtendedConditioning(scene, width, height, first);
+    const FloatConditioning x = assessExtendedConditioning(scene, width, height, exponent);
     if (x.beyond_float) {
         const std::string why = "spheres[" + std::to_string(x.worst_sphere) +
                                 "] is beyond float-float at " + size.str() + " (" +
@@ -226,7 +226,7 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height, FirstS
 } // namespace
 
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
-                                  FirstSphereExponent first, const cl::Device& device)
+                                  EditedSphereExponent exponent, const cl::Device& device)
 {
     const bool has_double = deviceSupportsDouble(device);
     switch (requested) {
@@ -255,7 +255,7 @@ ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int w
         return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
                 "note: " + describe(*problem) + "; rendering in fp64"};
     }
-    return choosePrecise(scene, width, height, first, device);
+    return choosePrecise(scene, width, height, exponent, device);
 }
 
 namespace {

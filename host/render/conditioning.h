@@ -23,30 +23,30 @@ struct FloatConditioning {
     bool beyond_float = false;
 };
 
-// Which exponent sphere 1 is judged with: the one it has (a headless frame renders just
+// Which exponent the edited sphere is judged with: the one it has (a headless frame renders just
 // that), or the highest a drag in the viewer can give it (kDraggableKsp).
-enum class FirstSphereExponent {
+enum class EditedSphereExponent {
     AsGiven,
     Draggable,
 };
 
-// The viewer lets a drag take sphere 1's exponent this high.
+// The viewer lets a drag take the edited sphere's exponent this high.
 inline constexpr double kDraggableKsp = 1000;
 
 FloatConditioning assessFloatConditioning(const Scene& scene, int width, int height,
-                                          FirstSphereExponent first);
+                                          EditedSphereExponent exponent);
 
 // The same model for the extended path's rounding (kernels/extended_real.cl): whether
 // even that is not enough for some sphere.
 FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
-                                             FirstSphereExponent first);
+                                             EditedSphereExponent exponent);
 
 // Per sphere: whether it is beyond float, so that it takes the extended path; except the
 // smallest on screen, which together cover a negligible share of the pixels. Cheap (a
 // few operations per sphere, and a sort of those beyond): the renderer asks again per
 // camera and image size.
 std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
-                                     FirstSphereExponent first);
+                                     EditedSphereExponent exponent);
 
 // The extended path for this device: fp64 on a CPU device that has it (faster there:
 // docs/performance.md), else float-float.
@@ -66,7 +66,7 @@ struct ArithmeticChoice {
 // those spheres on the extended path; where even that is not enough, fp64 throughout, or
 // without fp64 the extended path with a warning in `note`.
 ArithmeticChoice chooseArithmetic(Precision requested, const Scene& scene, int width, int height,
-                                  FirstSphereExponent first, const cl::Device& device);
+                                  EditedSphereExponent exponent, const cl::Device& device);
 
 // Whether a program of `arithmetic` with the extended path `path` renders what `need` asks
 // for at least as precisely: fp64 throughout covers any choice, float with an extended

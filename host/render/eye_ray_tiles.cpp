@@ -47,7 +47,7 @@ void EyeRayTiles::prepare(const Scene& scene, int width, int height,
                           const std::vector<bool>& extended_marks, FrameKernels& kernels)
 {
     stats_ = {};
-    first_sphere_tiles_.clear();
+    edited_sphere_tiles_.clear();
     if (mode_ == TileMode::Never)
         return;
     grid_ = TileGrid(width, height, tile_);
@@ -74,7 +74,7 @@ void EyeRayTiles::prepare(const Scene& scene, int width, int height,
         return;
     upload(lists, extended_marks, kernels);
     kernels.set(kArgTileColumns, cl_uint(grid_.columns));
-    first_sphere_tiles_ = std::move(lists.first_sphere_tiles);
+    edited_sphere_tiles_ = std::move(lists.edited_sphere_tiles);
 }
 
 // The lists, in two parts where the program has the extended path.

@@ -45,8 +45,8 @@ public:
     bool tiled() const { return stats_.tiled; }
     TileSize tileSize() const { return tile_; }
     const TileGrid& grid() const { return grid_; }
-    // the tiles whose lists hold sphere 1, where tiled
-    const std::vector<std::uint32_t>& firstSphereTiles() const { return first_sphere_tiles_; }
+    // the tiles whose lists hold the edited sphere, where tiled
+    const std::vector<std::uint32_t>& editedSphereTiles() const { return edited_sphere_tiles_; }
 
 private:
     void upload(const TileLists& lists, const std::vector<bool>& extended_marks,
@@ -64,7 +64,7 @@ private:
     std::size_t max_entries_;
     TilingStats stats_;
     TileGrid grid_;
-    std::vector<std::uint32_t> first_sphere_tiles_;
+    std::vector<std::uint32_t> edited_sphere_tiles_;
     cl::Buffer offsets_, entries_, extended_offsets_, extended_entries_;
 };
 

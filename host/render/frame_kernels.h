@@ -47,9 +47,9 @@ enum EntryArg : cl_uint {
 // render_tile_subset's own, after the shared ones.
 enum SubsetArg : cl_uint {
     kSubsetTiles = kEntryArgCount, // the tiles to render
-    kSubsetTerms,                  // what a drag keeps of sphere 1's pixels (drag_terms.cl)
-    kSubsetSpans,                  // where those pixels are
-    kSubsetPass,                   // which of RC_PASS_RENDER/RECORD/RESHADE to run
+    kSubsetTerms, // what a drag keeps of the edited sphere's pixels (drag_terms.cl)
+    kSubsetSpans, // where those pixels are
+    kSubsetPass,  // which of RC_PASS_RENDER/RECORD/RESHADE to run
 };
 
 class FrameKernels {

@@ -29,7 +29,8 @@ void FrameMemory::allocate(int width, int height, FrameKernels& kernels)
     row_pitch_ = pitch;
     bound_frame_ = nullptr;
     // Rows padded to the lanes cannot be the frame's own: render into the device's memory,
-    // read and written (a drag's reshading keeps the pixels where sphere 1 is not nearest).
+    // read and written (a drag's reshading keeps the pixels where the edited sphere is not
+    // nearest).
     pixels_ = inPlace() ? cl::Buffer() : cl::Buffer(context_, CL_MEM_READ_WRITE, bytes);
     kernels.set(kArgWidth, cl_uint(width));
     kernels.set(kArgHeight, cl_uint(height));

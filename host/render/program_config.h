@@ -12,7 +12,7 @@
 
 namespace rc {
 
-// Everything the program is specialised on. Per-frame values (sphere 1's ksm/ksp, the
+// Everything the program is specialised on. Per-frame values (the edited sphere's ksm/ksp, the
 // image size) are kernel arguments instead, so changing them never rebuilds.
 // The sphere count is not among them beyond a handful (the all-spheres loop is unrolled
 // for up to kMaxUnrolledSpheres), so build time does not grow with the scene.

@@ -19,13 +19,13 @@ double millisecondsSince(Clock::time_point start)
 
 } // namespace
 
-RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, FirstSphereExponent first)
+RendererOptions rendererOptionsFor(const ArithmeticChoice& choice, EditedSphereExponent exponent)
 {
     RendererOptions o;
     o.arithmetic = choice.arithmetic;
     o.extended = choice.extended;
     o.extended_spheres = choice.extended_spheres;
-    o.first_exponent = first;
+    o.edited_exponent = exponent;
     return o;
 }
 
@@ -42,7 +42,7 @@ Renderer::Renderer(const cl::Device& device, const Scene& scene, const RendererO
       traced_drag_(context_, device_, program_.config, options.traced_drag_bytes, kernels_)
 {
     const Material& edited = scene.spheres.at(scene.edited_sphere).material;
-    setFirstSphereMaterial(edited.ksm, edited.ksp);
+    setEditedSphereMaterial(edited.ksm, edited.ksp);
 }
 
 void Renderer::countRays(bool count)
@@ -60,7 +60,7 @@ std::size_t Renderer::extendedSphereCount() const
     return scene_.extendedCount();
 }
 
-void Renderer::setFirstSphereMaterial(double ksm, double ksp)
+void Renderer::setEditedSphereMaterial(double ksm, double ksp)
 {
     if (!(ksm >= 0 && ksm <= 1))
         throw UsageError("ksm " + std::to_string(ksm) + "; allowed: [0, 1]");
@@ -96,7 +96,7 @@ void Renderer::prepareFrame(int width, int height, Image& out)
     if (tiles_stale_) { // before the frame's memory, so lists that do not fit fail fast
         const Clock::time_point start = Clock::now();
         scene_.markExtended(queue_, width, height, options_.extended_spheres,
-                            options_.first_exponent, kernels_);
+                            options_.edited_exponent, kernels_);
         stages_.marks_ms = millisecondsSince(start);
         const Clock::time_point lists_start = Clock::now();
         tiles_.prepare(scene_.scene(), width, height, scene_.extendedMarks(), kernels_);
@@ -106,7 +106,7 @@ void Renderer::prepareFrame(int width, int height, Image& out)
         traced_drag_.forget();
         // a traced program's drags run in its frame kernels (TracedDrag), never the tiles'
         if (tiles_.tiled() && !program_.config.traced)
-            drag_.setTiles(tiles_.grid(), tiles_.firstSphereTiles(), kernels_);
+            drag_.setTiles(tiles_.grid(), tiles_.editedSphereTiles(), kernels_);
     }
     if (out.width != width || out.height != height)
         out = Image(width, height);
@@ -156,7 +156,7 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
         return {};
     material_changed_ = false;
     last_frame_ = nullptr; // until the changed pixels are back
-    // A traced scene shows sphere 1 in reflections too, outside the tiles that list it.
+    // A traced scene shows the edited sphere in reflections too, outside the tiles that list it.
     const PixelRect changed =
         traced ? renderTracedChanges(out) : drag_.render(queue_, kernels_, launch_, memory_, out);
     last_frame_ = out.rgba.data();

@@ -1,5 +1,5 @@
 // Runs the frame kernel: one program per scene structure and device, buffers and tile
-// lists per camera and image size, and per frame only sphere 1's ksm/ksp and the output.
+// lists per camera and image size, and per frame only the edited sphere's ksm/ksp and the output.
 #pragma once
 
 #include "host/image/image.h"
@@ -55,9 +55,10 @@ struct RendererOptions {
     // the precise float kernel's extended path (chooseArithmetic), and which spheres take it
     ExtendedPath extended = ExtendedPath::None;
     ExtendedSpheres extended_spheres = ExtendedSpheres::BeyondFloat;
-    FirstSphereExponent first_exponent = FirstSphereExponent::AsGiven; // judging sphere 1
-    // a drag's later frames reshade sphere 1's pixels from what its first frame kept
-    // (renderChanges); false: each renders sphere 1's tiles again (to measure the gain)
+    EditedSphereExponent edited_exponent =
+        EditedSphereExponent::AsGiven; // judging the edited sphere
+    // a drag's later frames reshade the edited sphere's pixels from what its first frame kept
+    // (renderChanges); false: each renders the edited sphere's tiles again (to measure the gain)
     bool reshade_drags = true;
     // the most a traced drag's slots may take (TracedDrag); 0: kMaxTracedDragBytes. Tests
     // simulate a small one.
@@ -82,16 +83,16 @@ struct FrameStages {
     double read_ms = 0;    // the frame back to the host
 };
 
-// The options that render `choice` (chooseArithmetic), judging sphere 1 by `first`.
+// The options that render `choice` (chooseArithmetic), judging the edited sphere by `exponent`.
 RendererOptions rendererOptionsFor(const ArithmeticChoice& choice,
-                                   FirstSphereExponent first = FirstSphereExponent::AsGiven);
+                                   EditedSphereExponent exponent = EditedSphereExponent::AsGiven);
 
 class Renderer {
 public:
     Renderer(const cl::Device& device, const Scene& scene, const RendererOptions& options = {});
 
-    // Sphere 1's metalness and Phong exponent for the frames that follow; no rebuild.
-    void setFirstSphereMaterial(double ksm, double ksp);
+    // The edited sphere's metalness and Phong exponent for the frames that follow; no rebuild.
+    void setEditedSphereMaterial(double ksm, double ksp);
 
     // The eye and viewport for the frames that follow (the viewer fits the viewport to the
     // window's shape); a small buffer write and new tile lists, no rebuild.
@@ -101,12 +102,12 @@ public:
     void render(int width, int height, Image& out);
 
     // The same frame as render(), but where `out` still holds this renderer's last frame at
-    // this size and only sphere 1's material has changed since, only what that changes is
-    // made again (a drag in the viewer): the tiles whose lists hold sphere 1 (TileDrag), or
-    // in a traced program every work-item whose paths meet it (TracedDrag). The first such
-    // frame also keeps what sphere 1's shading has that its material does not change, and
-    // later ones reshade only its pixels from that. Returns the pixels that may have
-    // changed: the whole frame where it rendered everything, nothing where nothing changed.
+    // this size and only the edited sphere's material has changed since, only what that changes is
+    // made again (a drag in the viewer): the tiles whose lists hold the edited sphere (TileDrag),
+    // or in a traced program every work-item whose paths meet it (TracedDrag). The first such frame
+    // also keeps what the edited sphere's shading has that its material does not change, and later
+    // ones reshade only its pixels from that. Returns the pixels that may have changed: the whole
+    // frame where it rendered everything, nothing where nothing changed.
     PixelRect renderChanges(int width, int height, Image& out);
 
     const ProgramConfig& config() const { return program_.config; }
@@ -154,8 +155,8 @@ private:
     GroupShape launched_group_;
     FrameStages stages_;
     const std::uint8_t* last_frame_ = nullptr; // the frame the last render completed
-    bool material_changed_ = true;             // sphere 1's material changed since that frame
-    bool tiles_stale_ = true; // the camera or size changed since the lists were made
+    bool material_changed_ = true; // the edited sphere's material changed since that frame
+    bool tiles_stale_ = true;      // the camera or size changed since the lists were made
 };
 
 } // namespace rc

@@ -117,14 +117,14 @@ void SceneBuffers::setExtendedList(const std::vector<std::uint32_t>& spheres, Fr
 }
 
 void SceneBuffers::markExtended(const cl::CommandQueue& queue, int width, int height,
-                                ExtendedSpheres which, FirstSphereExponent first,
+                                ExtendedSpheres which, EditedSphereExponent exponent,
                                 FrameKernels& kernels)
 {
     if (config_.extended == ExtendedPath::None)
         return;
     extended_marks_ = which == ExtendedSpheres::Every
                           ? std::vector<bool>(scene_.spheres.size(), true)
-                          : spheresBeyondFloat(scene_, width, height, first);
+                          : spheresBeyondFloat(scene_, width, height, exponent);
     const SceneRemainders lo = layOutRemainders(scene_, extended_marks_);
     queue.enqueueWriteBuffer(spheres_lo_, CL_TRUE, 0, sizeof(rc_sphere_lo) * lo.spheres.size(),
                              lo.spheres.data());

@@ -28,7 +28,7 @@ public:
     // Which spheres take the extended path at this camera and size (those beyond float, or
     // all of them), for a program that has it; nothing otherwise.
     void markExtended(const cl::CommandQueue& queue, int width, int height, ExtendedSpheres which,
-                      FirstSphereExponent first, FrameKernels& kernels);
+                      EditedSphereExponent exponent, FrameKernels& kernels);
 
     const Scene& scene() const { return scene_; }
     // the marks of the last markExtended (empty: none marked)
@@ -51,7 +51,7 @@ private:
     std::size_t max_allocation_;
     cl::Buffer camera_, spheres_, lights_;
     cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
-    cl::Buffer bvh_nodes_, bvh_spheres_;            // its BVH, where it walks one (kernels/bvh.cl)
+    cl::Buffer bvh_nodes_, bvh_spheres_;       // its BVH, where it walks one (kernels/bvh.cl)
     cl::Buffer light_offsets_, light_entries_; // the point lights' cell lists, where it has them
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
     std::vector<bool> extended_marks_;

@@ -11,7 +11,8 @@ namespace {
 
 // The most memory a drag's recorded terms may take (kernels/drag_terms.cl): 256 MiB, what
 // every pixel of a 3840x2160 frame needs with five lights (eight floats each). Beyond it (or
-// the device's largest allocation) a drag renders sphere 1's tiles again each frame instead.
+// the device's largest allocation) a drag renders the edited sphere's tiles again each frame
+// instead.
 constexpr std::size_t kMaxDragTermBytes = std::size_t(256) << 20;
 
 } // namespace
@@ -51,8 +52,8 @@ void TileDrag::allocateTerms(FrameKernels& kernels)
     kernels.setSubset(kSubsetSpans, spans_);
 }
 
-// Once the record pass is done: the pixels where sphere 1 is nearest, as one rectangle.
-PixelRect TileDrag::readFirstSphereRect(const cl::CommandQueue& queue)
+// Once the record pass is done: the pixels where the edited sphere is nearest, as one rectangle.
+PixelRect TileDrag::readEditedSphereRect(const cl::CommandQueue& queue)
 {
     std::vector<std::int32_t> spans(TileSubset::kSpanEntries * tiles_.workItemCount());
     queue.enqueueReadBuffer(spans_, CL_TRUE, 0, sizeof(cl_int) * spans.size(), spans.data());
@@ -62,8 +63,8 @@ PixelRect TileDrag::readFirstSphereRect(const cl::CommandQueue& queue)
 PixelRect TileDrag::render(const cl::CommandQueue& queue, FrameKernels& kernels,
                            LaunchPolicy& launch, FrameMemory& memory, Image& out)
 {
-    if (tiles_.tiles.empty() || (terms_ready_ && first_sphere_rect_.empty()))
-        return {}; // sphere 1 is nowhere nearest
+    if (tiles_.tiles.empty() || (terms_ready_ && edited_sphere_rect_.empty()))
+        return {}; // the edited sphere is nowhere nearest
     // the drag's first frame keeps what the later ones reshade from, where it fits
     const cl_uint pass = terms_ready_ ? RC_PASS_RESHADE
                          : terms_fit_ ? RC_PASS_RECORD
@@ -71,9 +72,9 @@ PixelRect TileDrag::render(const cl::CommandQueue& queue, FrameKernels& kernels,
     kernels.setSubset(kSubsetPass, pass);
     launch.enqueueTiles(queue, kernels.subset(), tiles_.tiles.size());
     if (pass == RC_PASS_RECORD)
-        first_sphere_rect_ = readFirstSphereRect(queue);
-    // pixels other than sphere 1's come out as they were
-    const PixelRect changed = pass == RC_PASS_RENDER ? tiles_rect_ : first_sphere_rect_;
+        edited_sphere_rect_ = readEditedSphereRect(queue);
+    // pixels other than the edited sphere's come out as they were
+    const PixelRect changed = pass == RC_PASS_RENDER ? tiles_rect_ : edited_sphere_rect_;
     memory.read(queue, out, changed);
     terms_ready_ = terms_fit_;
     return changed;

@@ -1,7 +1,7 @@
 // Some of a grid's tiles, as render_tile_subset walks them (kernels/tile_frame.cl): the
 // work-item with global ids (x, y, slot) covers `lanes` pixels of row y of tile
 // tiles[slot], from its column x * lanes on. A drag redraws the tiles whose lists hold
-// sphere 1, and uploads only the pixels where sphere 1 turned out to be nearest.
+// the edited sphere, and uploads only the pixels where the edited sphere turned out to be nearest.
 #pragma once
 
 #include "host/render/pixel_rect.h"

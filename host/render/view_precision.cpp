@@ -4,10 +4,10 @@ namespace rc {
 
 std::optional<ArithmeticChoice> precisionTheViewLacks(const Renderer& renderer, const Scene& view,
                                                       int width, int height,
-                                                      FirstSphereExponent first)
+                                                      EditedSphereExponent exponent)
 {
     const ArithmeticChoice need =
-        chooseArithmetic(Precision::Precise, view, width, height, first, renderer.device());
+        chooseArithmetic(Precision::Precise, view, width, height, exponent, renderer.device());
     if (coversChoice(renderer.config().arithmetic, renderer.config().extended, need))
         return std::nullopt;
     return need;

@@ -15,7 +15,7 @@ namespace rc {
 // cover it (coversChoice), nothing where it does. Throws as chooseArithmetic does.
 std::optional<ArithmeticChoice> precisionTheViewLacks(const Renderer& renderer, const Scene& view,
                                                       int width, int height,
-                                                      FirstSphereExponent first);
+                                                      EditedSphereExponent exponent);
 
 // `options` with the arithmetic of `choice`.
 RendererOptions withArithmetic(RendererOptions options, const ArithmeticChoice& choice);

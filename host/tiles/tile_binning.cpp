@@ -466,7 +466,7 @@ TileLists binSpheres(const Scene& scene, const TileGrid& grid, const BinningTole
             const std::size_t t = grid.index(tx, ty);
             lists.pixel_sphere_pairs += tilePixels(grid, tx, ty) * lists.listLength(t);
             if (listsSphere(lists, t, std::uint32_t(scene.edited_sphere)))
-                lists.first_sphere_tiles.push_back(std::uint32_t(t));
+                lists.edited_sphere_tiles.push_back(std::uint32_t(t));
         }
     lists.pixel_sphere_tests = lists.pixel_sphere_pairs;
     if (lists.pixel_sphere_pairs <= estimate_above)

@@ -33,9 +33,9 @@ struct TileLists {
     // The same, counting in each tile only the entries before the point where the early
     // exit must stop every ray (an estimate for the cost rule; the kernel decides itself).
     std::uint64_t pixel_sphere_tests = 0;
-    // The tiles whose lists hold spheres[0], ascending: all a change of sphere 1's material
-    // can change.
-    std::vector<std::uint32_t> first_sphere_tiles;
+    // The tiles whose lists hold the edited sphere, ascending: all a change of the edited sphere's
+    // material can change.
+    std::vector<std::uint32_t> edited_sphere_tiles;
 
     std::size_t listLength(std::size_t tile) const { return offsets[tile + 1] - offsets[tile]; }
 };
