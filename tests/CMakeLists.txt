@@ -139,6 +139,11 @@ foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test traced_drag_
     raycaster_on_every_implementation(${bench_kernel_test})
   endif()
 endforeach()
+# The README's commands, as a reader runs them (tests/readme_commands_test.sh).
+add_test(NAME readme_commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:raycaster>)
+set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 # host/'s rooms include only lower rooms (ci/check_rooms.sh holds the table).
 add_test(NAME rooms_include_only_lower_rooms
          COMMAND bash ${CMAKE_SOURCE_DIR}/ci/check_rooms.sh ${CMAKE_SOURCE_DIR})
