@@ -61,7 +61,7 @@ inline constexpr int kPacketLanes = kPacketSide * kPacketSide;
 inline constexpr int kLaneValid = -1, kLaneInvalid = 0; // rtcIntersect16's lane mask values
 
 // The eye rays of pixels (i0 + l % 4, j0 + l / 4): e + t (P(u, v) - e), P the bilinear
-// viewport point of spec-notes' formula 4 at the pixel centre; lanes outside the image
+// viewport point of docs/spec.md, "Camera and pixels", at the pixel centre; lanes outside the image
 // invalid.
 void eyeRays16(const FlatCamera& c, int i0, int j0, int width, int height, RTCRayHit16& rays,
                int* valid);

@@ -1,6 +1,6 @@
 // The Embree baseline of shadows and mirror reflections (issue 25): the same paths as the
-// kernels trace (spec-notes, "Beyond AS4"), with Embree 3's queries. Each 4x4-pixel packet
-// starts with rtcIntersect16 (coherent) for its eye rays; then, for as long as any of its
+// kernels trace (docs/spec.md, "Shadows and mirrors"), with Embree 3's queries. Each 4x4-pixel
+// packet starts with rtcIntersect16 (coherent) for its eye rays; then, for as long as any of its
 // paths goes on, a shadow ray per lane and light that casts shadows and adds something
 // there (rtcOccluded), and a reflected ray per lane whose kr is not zero (rtcIntersect),
 // each step shaded in float in one SIMD loop over the lanes as bench/embree_baseline.cpp

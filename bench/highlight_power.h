@@ -1,6 +1,6 @@
 // max(r.v, 0)^ksp in float, vectorisable: log2 and exp2 by the same series as
 // kernels/power.cl and bench/openmp_baseline.cpp (libm's powf is not vectorised without
-// -ffast-math), inline so the loops that call it stay SIMD. ksp = 0 gives 1, as spec-notes
+// -ffast-math), inline so the loops that call it stay SIMD. ksp = 0 gives 1, as docs/spec.md
 // asks.
 #pragma once
 

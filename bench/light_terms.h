@@ -1,4 +1,4 @@
-// One light's share of a lane's Phong colour (spec-notes): the Lambert factor and the
+// One light's share of a lane's Phong colour (docs/spec.md, "Shading"): the Lambert factor and the
 // highlight, summed per colour channel into the lanes' diffuse and specular sums. Shared by
 // the OpenMP and Embree baselines, whose lane blocks have nx/ny/nz (unit normal), ksp,
 // and diff[3]/spec[3] arrays, and whose lights have x/y/z and r/g/b; the Embree tracer

@@ -8,7 +8,7 @@
 
 namespace rc::scenes {
 
-// Eye at the origin, viewport z = -3 spanning -1..1 in x and y (spec-notes).
+// Eye at the origin, viewport z = -3 spanning -1..1 in x and y (docs/spec.md).
 Camera as4Camera();
 
 // A camera at `eye` looking at `at`, `up` roughly up, whose viewport lies at distance 1 and

@@ -1,5 +1,5 @@
-/* Camera: the primary ray through each lane's pixel centre (spec-notes, "Camera and
- * sampling"): u = (i + 0.5) / W, v = (j + 0.5) / H, P(u,v) bilinear over the viewport,
+/* Camera: the primary ray through each lane's pixel centre (docs/spec.md, "Camera
+ * and pixels"): u = (i + 0.5) / W, v = (j + 0.5) / H, P(u,v) bilinear over the viewport,
  * direction P - e. A work-item's lanes share a row, so v and everything that depends
  * only on v is computed once per work-item. */
 

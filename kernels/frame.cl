@@ -4,7 +4,7 @@
  * One work-item shades RC_LANES neighbouring pixels of one row.
  * Global size: (row_pitch / RC_LANES rounded up to the work-group size, height rounded
  * up likewise); work-items past the image return at once.
- * Output: RGBA8, row 0 at the bottom (spec-notes' j), row_pitch pixels per row.
+ * Output: RGBA8, row 0 at the bottom (docs/spec.md's j), row_pitch pixels per row.
  * Build-time constants: RC_SPHERE_COUNT for a small scene (the loop is then unrolled);
  * otherwise the count is the `sphere_count` argument, so build time never grows with the
  * scene. The spheres on the extended path are listed in `extended_spheres` (none in a

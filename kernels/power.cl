@@ -151,8 +151,8 @@ vreal poly_exp2(vreal y)
 #define RC_HIGHLIGHT_SKIP_LOG2 (RC_HIGHLIGHT_FLOOR_LOG2 - 1)
 #define RC_INV_LN2 1.4426950408889634f
 
-/* 2^(k log2_x) with 0^0 = 1 (OpenCL's powr(0,0) is NaN; spec-notes wants pow's 1), and 0
- * below the floor. log2(0) = -inf gives 0 for k > 0. */
+/* 2^(k log2_x) with 0^0 = 1 (OpenCL's powr(0,0) is NaN; docs/spec.md, "Shading", wants
+ * pow's 1), and 0 below the floor. log2(0) = -inf gives 0 for k > 0. */
 vreal power_from_log2(vreal log2_x, vreal k)
 {
     const vmask k_zero = (vmask)(k == (vreal)(0));

@@ -109,8 +109,8 @@ RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
     best->sphere = select(best->sphere, (vmask)(k), nearer);
 }
 
-/* A light on a sphere's surface (spec-notes: "strictly between") puts a root at t_max
- * itself, which rounding moves to either side. A root's absolute error is a few roundings
+/* A light on a sphere's surface (docs/spec.md, "Shadows and mirrors": "strictly
+ * between") puts a root at t_max itself, which rounding moves to either side. A root's absolute error is a few roundings
  * of |o - c| + R (the terms it is formed from), so a root within RC_ENDPOINT_ROUNDINGS of
  * those of t_max counts as the light's own point, not as a blocker. */
 #define RC_ENDPOINT_ROUNDINGS 64

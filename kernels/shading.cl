@@ -1,4 +1,4 @@
-/* Phong shading exactly as spec-notes has it (linear colour, no gamma):
+/* Phong shading exactly as docs/spec.md, "Shading", has it (linear colour, no gamma):
  *   rho = ka C A + sum_lights [ kd C I max(l.n, 0) + ks S I max(r.v, 0)^ksp ]
  *   S = ksm C + (1 - ksm)(1,1,1),  r = -l + 2 (l.n) n,  v = -d (towards the eye)
  * The specular term is not switched off where l.n <= 0 (the assignment's literal

@@ -1,5 +1,5 @@
-/* Shadow rays and mirror reflections (spec-notes, "Beyond AS4"), built only where a scene
- * asks (RC_TRACE: some light casts shadows or some material reflects; RC_MAX_DEPTH: the
+/* Shadow rays and mirror reflections (docs/spec.md, "Shadows and mirrors"), built only
+ * where a scene asks (RC_TRACE: some light casts shadows or some material reflects; RC_MAX_DEPTH: the
  * most reflections a path takes, 0 for shadows alone). A path is a loop, not recursion:
  * each lane carries its ray, the weight its reflections have left (the product of their
  * kr) and its colour so far, and the loop runs while any lane is still reflecting.

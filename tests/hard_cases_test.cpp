@@ -1,4 +1,4 @@
-// Numerical stability: the hard-case scenes of spec-notes (tests/scenes/*.json, made by
+// Numerical stability: the hard cases of docs/spec.md (tests/scenes/*.json, made by
 // make_hard_scenes.py), rendered by the kernel and by the double reference.
 //
 // Tolerance: at most kMaxShareOff of the pixels may differ by more than 2/255. The

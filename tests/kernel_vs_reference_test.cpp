@@ -64,7 +64,7 @@ std::string paramName(const ::testing::TestParamInfo<KernelMatchesReference::Par
            "_ksp" + number(m.ksp);
 }
 
-// The AS4 values, then the edges spec-notes names: ksm 0 and 1, ksp 0, 1 and 1000.
+// The AS4 values, then the edges docs/spec.md, "Hard cases", names: ksm 0 and 1, ksp 0, 1 and 1000.
 INSTANTIATE_TEST_SUITE_P(
     DefaultScene, KernelMatchesReference,
     ::testing::Combine(::testing::Values(Size{1, 1}, Size{17, 13}, Size{512, 512}, Size{640, 480}),

@@ -1,7 +1,7 @@
-// The oracle's shadows and mirror reflections (spec-notes, "Beyond AS4") against what the
-// formulas give by hand: shadow rays over the open segment or ray, the hit sphere's own
-// shadow exactly where l.n < 0, reflections that stop at max_depth, and no acne or
-// self-reflection at any scale (the other-root rule is exact, not an epsilon).
+// The oracle's shadows and mirror reflections (docs/spec.md, "Shadows and mirrors") against what
+// the formulas give by hand: shadow rays over the open segment or ray, the hit sphere's own shadow
+// exactly where l.n < 0, reflections that stop at max_depth, and no acne or self-reflection at any
+// scale (the other-root rule is exact, not an epsilon).
 #include "host/reference/reference.h"
 #include "host/scene/scene.h"
 

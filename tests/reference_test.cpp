@@ -114,7 +114,7 @@ TEST(ReferenceByHand, PixelCentresFollowSpecNotes)
 
 TEST(ReferenceDefaultScene, MissesAreBlackAndCoverageIsAsDocumented)
 {
-    // spec-notes: about 24.6% of the default 512x512 image is covered.
+    // docs/spec.md, "The default scene": about 24.6% of the default 512x512 image is covered.
     const Scene scene = as4Scene();
     const Image image = renderReference(scene, kAs4ImageSize, kAs4ImageSize);
     int covered = 0;

@@ -136,8 +136,8 @@ TEST(SceneFile, RefusalsNameFilePathValueAndAllowed)
               std::string::npos);
 }
 
-// Shadows, mirrors and the depth (spec-notes, "Beyond AS4"): defaults that render as AS4,
-// the keys read where given, by the fast reader and the checked one alike.
+// Shadows, mirrors and the depth (docs/spec.md, "Shadows and mirrors"): defaults that render as
+// AS4, the keys read where given, by the fast reader and the checked one alike.
 TEST(SceneFile, ShadowsMirrorsAndDepthTakeDefaultsAndAreRead)
 {
     const Scene plain = parseSceneFile(kMinimal, "min.json").scene;
@@ -150,11 +150,11 @@ TEST(SceneFile, ShadowsMirrorsAndDepthTakeDefaultsAndAreRead)
     Json j = Json::parse(kMinimal);
     j["spheres"][0]["material"]["kr"] = {0.5, 0.25, 0};
     j["lights"][0]["shadows"] = true;
-    j["lights"].push_back({{"type", "point"}, {"position", {0, 5, 0}}, {"color", {1, 1, 1}},
-                           {"shadows", false}});
+    j["lights"].push_back(
+        {{"type", "point"}, {"position", {0, 5, 0}}, {"color", {1, 1, 1}}, {"shadows", false}});
     j["max_depth"] = 16;
-    for (const std::string& text : {j.dump(), j.dump(2) + " "}) { // fast reader, and with a
-        const Scene s = parseSceneFile(text, "mirror.json").scene;  // space after: the same
+    for (const std::string& text : {j.dump(), j.dump(2) + " "}) {  // fast reader, and with a
+        const Scene s = parseSceneFile(text, "mirror.json").scene; // space after: the same
         EXPECT_TRUE(sameVec(s.spheres[0].material.kr, {0.5, 0.25, 0}));
         EXPECT_TRUE(std::get<DirectionalLight>(s.lights[0]).shadows);
         EXPECT_FALSE(std::get<PointLight>(s.lights[1]).shadows);
@@ -168,9 +168,13 @@ TEST(SceneFile, ShadowsMirrorsAndDepthTakeDefaultsAndAreRead)
 
 TEST(SceneFile, BadShadowsMirrorsAndDepthAreRefusedWithPathValueAndAllowed)
 {
-    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = {0.5, -0.5, 0}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["spheres"][0]["material"]["kr"] = {0.5, -0.5, 0};
+              }),
               "bad.json: spheres[0].material.kr[1] is -0.5; allowed: >= 0");
-    EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = {0.5, 0.5}; }),
+    EXPECT_EQ(refusal([](Json& j) {
+                  j["spheres"][0]["material"]["kr"] = {0.5, 0.5};
+              }),
               "bad.json: spheres[0].material.kr is [0.5,0.5]; allowed: an array of 3 numbers");
     EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["material"]["kr"] = 0.5; }),
               "bad.json: spheres[0].material.kr is 0.5; allowed: an array of 3 numbers");
@@ -186,12 +190,12 @@ TEST(SceneFile, BadShadowsMirrorsAndDepthAreRefusedWithPathValueAndAllowed)
               "bad.json: lights[0].shadows is a string (\"yes\"); allowed: true or false");
     EXPECT_EQ(refusal([](Json& j) { j["lights"][0]["shadows"] = 1; }),
               "bad.json: lights[0].shadows is a number (1); allowed: true or false");
-    EXPECT_EQ(refusal([](Json& j) {
-                  j["lights"].push_back(
-                      {{"type", "ambient"}, {"color", {1, 1, 1}}, {"shadows", true}});
-              }),
-              "bad.json: lights[1].shadows is given for an ambient light; allowed: \"shadows\" "
-              "on directional and point lights only");
+    EXPECT_EQ(
+        refusal([](Json& j) {
+            j["lights"].push_back({{"type", "ambient"}, {"color", {1, 1, 1}}, {"shadows", true}});
+        }),
+        "bad.json: lights[1].shadows is given for an ambient light; allowed: \"shadows\" "
+        "on directional and point lights only");
     std::string text = kMinimal;
     text.replace(text.find("\"ksm\": 0"), 8, "\"ksm\": 0, \"kr\": [1e999, 0, 0]");
     EXPECT_NE(refusalOf(text).find("number overflow parsing '1e999'"), std::string::npos)

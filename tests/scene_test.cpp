@@ -1,4 +1,4 @@
-// The scene model: the AS4 default as spec-notes tabulates it, and validation messages
+// The scene model: the AS4 default as docs/spec.md tabulates it, and validation messages
 // that name the field, the value and what is allowed.
 #include "host/errors.h"
 #include "host/scene/scene.h"
@@ -83,13 +83,13 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
 TEST(SceneValidation, TinyAndHugeViewportsWithinTheRangeAreAccepted)
 {
     for (double scale : {1.5e-81, 1e-90, 1e-99, 1e90, 1e99}) {
-        EXPECT_EQ(validationMessage([&](Scene& s) {
-                      Camera& c = s.camera;
-                      for (Vec3* corner :
-                           {&c.lower_left, &c.upper_left, &c.lower_right, &c.upper_right})
-                          *corner = c.eye + scale * (*corner - c.eye);
-                  }),
-                  "(accepted)")
+        EXPECT_EQ(
+            validationMessage([&](Scene& s) {
+                Camera& c = s.camera;
+                for (Vec3* corner : {&c.lower_left, &c.upper_left, &c.lower_right, &c.upper_right})
+                    *corner = c.eye + scale * (*corner - c.eye);
+            }),
+            "(accepted)")
             << scale;
     }
 }

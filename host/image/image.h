@@ -12,7 +12,7 @@ namespace rc {
 
 inline constexpr int kBytesPerPixel = 4; // R, G, B, A
 
-// Row 0 is the bottom row (spec-notes' j = 0), which is also the order BMP files and
+// Row 0 is the bottom row (docs/spec.md's j = 0), which is also the order BMP files and
 // OpenGL textures use, so neither path has to flip.
 struct Image {
     int width = 0;

@@ -60,7 +60,7 @@ std::optional<RayHit> referenceClosestHit(const Scene& scene, const ReferenceRay
 }
 
 // A light on a sphere's surface puts a root at t_max itself, which rounding moves to
-// either side; "strictly between" (spec-notes) leaves it out. A root's absolute error is
+// either side; "strictly between" (docs/spec.md) leaves it out. A root's absolute error is
 // a few roundings of |o - c| + R |d| (what it is formed from, in units of d), so a root
 // within kEndpointRoundings of those of t_max is the light's own point.
 constexpr double kEndpointRoundings = 64;

@@ -28,7 +28,7 @@ struct ReferenceRay {
 
 // The two queries every other part asks "what does this ray meet" through.
 // Closest hit: the nearest surface with t > 0, ties to the lower sphere index; the
-// quadratic of spec-notes with the corrected discriminant, in double.
+// quadratic of docs/spec.md, "Intersection", with the corrected discriminant, in double.
 std::optional<RayHit> referenceClosestHit(const Scene& scene, const ReferenceRay& ray);
 // Occluded: whether some sphere's surface lies at a t in the open interval (0, t_max).
 bool referenceOccluded(const Scene& scene, const ReferenceRay& ray, double t_max);
@@ -36,7 +36,7 @@ bool referenceOccluded(const Scene& scene, const ReferenceRay& ray, double t_max
 // The closest hit of the eye ray e + t d.
 std::optional<RayHit> referenceIntersect(const Scene& scene, Vec3 e, Vec3 d);
 
-// The unclamped linear colour of the path along `ray` (spec-notes' rho, with shadows and
+// The unclamped linear colour of the path along `ray` (docs/spec.md's rho, with shadows and
 // mirror reflections where the scene asks), `depth` reflections in (the eye's ray: 0).
 Rgb referenceRadiance(const Scene& scene, const ReferenceRay& ray, int depth);
 

@@ -32,11 +32,12 @@ struct AmbientLight {
     Rgb color;
 };
 
-// Photons travel along `direction` (spec-notes: the incidence vector is -direction).
+// Photons travel along `direction` (docs/spec.md, "Shading": the vector towards it is -direction).
 struct DirectionalLight {
     Vec3 direction;
     Rgb color;
-    bool shadows = false; // lights only what no sphere hides from it (spec-notes, AS5 road)
+    bool shadows =
+        false; // lights only what no sphere hides from it (docs/spec.md, "Shadows and mirrors")
 };
 
 // No distance fall-off.
@@ -91,7 +92,7 @@ template <class Kind> std::vector<Kind> lightsOf(const Scene& scene)
     return out;
 }
 
-// The AS4 scene of spec-notes' "The default scene".
+// The AS4 scene of docs/spec.md, "The default scene".
 Scene as4Scene();
 
 inline constexpr int kAs4ImageSize = 512;
