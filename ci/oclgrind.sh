@@ -19,7 +19,7 @@
 # program has calls to llvm.experimental.noalias.scope.decl, an intrinsic Oclgrind 21.10
 # cannot run ("Undefined external function"), so no kernel can be created.
 #
-# Lanes 16 run without --uninitialized while Oclgrind has the bug that
+# Workaround (Oclgrind 21.10): lanes 16 run without --uninitialized while it has the bug that
 # ci/oclgrind/README.md describes: it reports every shufflevector lane whose mask value is
 # 11 as uninitialised, and lanes.cl's .lo/.hi folds of a 16-lane mask all take lane 11.
 # ci/oclgrind/any16.sim is that fold alone; once Oclgrind stops reporting it, lanes 16 get

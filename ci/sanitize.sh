@@ -26,7 +26,8 @@ export ASAN_OPTIONS="${ASAN_OPTIONS_EXTRA:-}strict_string_checks=1:detect_stack_
 # the kernels compiled here (the same source and options on the same device, whatever
 # instruments the host) are not compiled again there; its own where run alone.
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/$BUILD/pocl-cache}"
-# PoCL alone in every test process, through the build's own ICD folder: these tests run
+# Workaround (LeakSanitizer, GCC 12, with Mesa 22.3's Clover loaded): PoCL alone in every
+# test process, through the build's own ICD folder: these tests run
 # on PoCL only, and the loader would otherwise load every implementation registered in
 # /etc/OpenCL/vendors. LeakSanitizer's fast unwinder cannot walk the frames of Mesa's
 # Clover on some CPUs (AMD EPYC, Zen 3), so its process-lifetime blocks come out with an
@@ -40,7 +41,7 @@ export OCL_ICD_VENDORS="$pocl_only"
 cd "$BUILD"
 # No test is excluded: with the kernels cached per build the ASan suite takes about a
 # minute on 2 cores, the 1920x1080 kernel tests included.
-# LeakSanitizer's own stop-the-world tracer sometimes segfaults at process exit after a
+# Workaround (LeakSanitizer, GCC 12): its own stop-the-world tracer sometimes segfaults at process exit after a
 # test has passed ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
 # error": google/sanitizers#1353, seen once in five CI runs here). Only when that signature
 # is in the log are the failed tests run once more, and they must pass then; any other
@@ -65,7 +66,8 @@ if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     fi
 fi
 rm -f "$log"
-# The real windows (viewer_xvfb, viewer_drag_4k and _mirrors, viewer_tuning, _camera, _pick), ASan and UBSan still on, but LeakSanitizer
+# Workaround (LeakSanitizer, GCC 12, and the GL/X stack): the real windows (viewer_xvfb,
+# viewer_drag_4k and _mirrors, viewer_tuning, _camera, _pick), ASan and UBSan still on, but LeakSanitizer
 # off: at exit two 56-byte
 # blocks are reported whose allocating frame lies in a shared object already unloaded
 # (dlclose'd by the GL/X stack at glfwTerminate), so no suppression can name it, and it

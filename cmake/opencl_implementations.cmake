@@ -38,10 +38,10 @@ if(RAYCASTER_RUSTICL_LIBRARY)
 endif()
 find_library(RAYCASTER_INTEL_OPENCL_LIBRARY NAMES libintelocl.so
              PATHS ${CMAKE_SOURCE_DIR}/.venv/lib NO_DEFAULT_PATH)
-# Not in an AddressSanitizer build: with ASan's runtime loaded, Intel's runtime 2021 crashes
-# (SEGV in FrontEndCompiler::ProcessResults) compiling any kernel, a one-line one included,
-# on the Intel Xeon with AVX-512 (on the AMD EPYC it compiled). Its tests run in the main
-# build.
+# Workaround (Intel CPU runtime, opencl-rt 2021.2): not in an AddressSanitizer build. With
+# ASan's runtime loaded, it crashes (SEGV in FrontEndCompiler::ProcessResults) compiling
+# any kernel, a one-line one included, on the Intel Xeon with AVX-512 (on the AMD EPYC it
+# compiled). Its tests run in the main build.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   file(REMOVE_RECURSE ${RAYCASTER_VENDOR_FOLDERS}/intel)
 elseif(RAYCASTER_INTEL_OPENCL_LIBRARY)

@@ -200,7 +200,8 @@ typedef RC_CAT(RC_MASK, 8) rc_mask8;
 #define RC_AND(a, b) ((a) & (b))
 
 /* RC_MASK_REDUCTIONS (from the host, on PoCL): use clang's reductions where it has them.
- * Not on drivers that go through SPIR-V (rusticl): its translator refuses them. */
+ * Workaround (rusticl, Mesa 22.3): not on drivers that go through SPIR-V, whose
+ * translator refuses them. */
 #if RC_MASK_REDUCTIONS && defined(__has_builtin)
 #if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and) && \
     __has_builtin(__builtin_reduce_max)

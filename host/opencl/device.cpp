@@ -111,7 +111,8 @@ std::string platformsHint()
 
 std::vector<cl::Platform> findPlatforms()
 {
-    // PoCL aborts the process (SIGABRT) when it loads with POCL_CACHE_DIR set but empty.
+    // Workaround (PoCL 3.1): it aborts the process (SIGABRT) when it loads with
+    // POCL_CACHE_DIR set but empty.
     if (const auto problem = poclCacheVariableProblem(processEnvironment()))
         throw RuntimeFailure(*problem);
     std::vector<cl::Platform> platforms;

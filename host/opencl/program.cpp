@@ -55,8 +55,8 @@ cl::Program programFromSource(const cl::Context& context, const cl::Device& devi
             throw;
         std::ostringstream msg;
         msg << "kernel build failed with " << clStatusName(e.err());
-        // PoCL fails the build, with a log that does not say why, when it cannot write
-        // the kernel source into its cache folder.
+        // Workaround (PoCL 3.1): it fails the build, with a log that does not say why,
+        // when it cannot write the kernel source into its cache folder.
         const cl::Platform platform(device.getInfo<CL_DEVICE_PLATFORM>());
         if (isPoclPlatform(platform.getInfo<CL_PLATFORM_NAME>()))
             if (const auto problem = poclCacheProblem())

@@ -17,8 +17,8 @@ constexpr const char* kEntrySuffix = ".clbin";
 constexpr const char* kMagic = "raycaster-program-1\n";
 
 // The first lines of an entry: the format, the key and the binary's own hash, so that a
-// damaged or truncated file is a miss before any driver sees it (rusticl aborts the
-// process on a malformed binary).
+// damaged or truncated file is a miss before any driver sees it. Workaround (rusticl,
+// Mesa 22.3): it aborts the process on a malformed binary.
 std::string entryHeader(const std::string& key, std::string_view binary)
 {
     return kMagic + key + '\n' + stableHashHex(binary) + '\n';

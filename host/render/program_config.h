@@ -21,8 +21,9 @@ struct ProgramConfig {
     KernelArithmetic arithmetic = KernelArithmetic::Float;
     ExtendedPath extended = ExtendedPath::None; // precise float kernels only
     bool fused_multiply_add = false; // CL_FP_FMA in hardware: float-float's products use it
-    // clang's vector reductions for the lanes' any/all: PoCL makes them mask tests. Not
-    // for drivers that go through SPIR-V (rusticl), whose translator refuses them.
+    // clang's vector reductions for the lanes' any/all: PoCL makes them mask tests.
+    // Workaround (rusticl, Mesa 22.3): not for drivers that go through SPIR-V, whose
+    // translator refuses them.
     bool mask_reductions = false;
     unsigned unrolled_spheres = 0; // the all-spheres loop's count at build time; 0: an argument
     unsigned directional_count = 0;
