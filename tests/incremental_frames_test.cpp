@@ -77,6 +77,22 @@ void dragAndCompare(const cl::Device& device, const Scene& scene, int w, int h, 
     EXPECT_TRUE(renderer.renderChanges(w, h, frame).empty());
 }
 
+// One drag to (ksm, ksp) after a first frame: the frame it gives is the reference's for
+// the scene with the edited sphere at those values. Returns that frame.
+Image expectDraggedFrameMatchesTheReference(const cl::Device& device, Scene scene, int w, int h,
+                                            double ksm, double ksp)
+{
+    Renderer renderer(device, scene);
+    Image frame;
+    renderer.render(w, h, frame);
+    renderer.setEditedSphereMaterial(ksm, ksp);
+    renderer.renderChanges(w, h, frame);
+    scene.spheres[scene.edited_sphere].material.ksm = ksm;
+    scene.spheres[scene.edited_sphere].material.ksp = ksp;
+    test::expectMatchesReference(frame, scene);
+    return frame;
+}
+
 TEST(IncrementalFrames, LongDragEqualsAFullRenderWithAlignedRows)
 {
     RC_REQUIRE_DEVICE(device);
@@ -102,14 +118,7 @@ TEST(IncrementalFrames, ManySphereSceneDragMatchesTheReference)
     scene.spheres.front().center = c.eye + 0.5 * towards_centre;
     scene.spheres.front().radius = 0.1 * length(towards_centre);
     dragAndCompare(device, scene, 160, 120, 10);
-    Renderer renderer(device, scene);
-    Image frame;
-    renderer.render(160, 120, frame);
-    renderer.setEditedSphereMaterial(0.3, 40);
-    renderer.renderChanges(160, 120, frame);
-    scene.spheres.front().material.ksm = 0.3;
-    scene.spheres.front().material.ksp = 40;
-    test::expectMatchesReference(frame, scene);
+    expectDraggedFrameMatchesTheReference(device, scene, 160, 120, 0.3, 40);
 }
 
 // Any sphere can be the edited one (--edit, a click in the window): a drag of sphere 2 or
@@ -123,14 +132,7 @@ TEST(IncrementalFrames, AnyEditedSphereDragEqualsAFullRender)
         scene.edited_sphere = edited;
         SCOPED_TRACE("editing sphere " + std::to_string(edited + 1));
         dragAndCompare(device, scene, 128, 96, 8);
-        Renderer renderer(device, scene);
-        Image frame;
-        renderer.render(128, 96, frame);
-        renderer.setEditedSphereMaterial(0.3, 3);
-        renderer.renderChanges(128, 96, frame);
-        scene.spheres[edited].material.ksm = 0.3;
-        scene.spheres[edited].material.ksp = 3;
-        test::expectMatchesReference(frame, scene);
+        const Image frame = expectDraggedFrameMatchesTheReference(device, scene, 128, 96, 0.3, 3);
         EXPECT_FALSE(
             test::compareImages(frame, renderReference(as4Scene(), 128, 96), 2).beyond.empty())
             << "the drag changed nothing the reference sees";

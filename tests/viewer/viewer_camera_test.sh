@@ -39,12 +39,7 @@ save() {
 }
 
 start_xvfb "${WIDTH}x${HEIGHT}"
-"$binary" --no-tune --width "$WIDTH" --height "$HEIGHT" >viewer.out 2>viewer.log &
-viewer_pid=$!
-wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
-    fail "no window"
-wait_for "the first frame" title_has " ms "
-timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
+open_viewer " ms " --no-tune --width "$WIDTH" --height "$HEIGHT"
 save 1
 
 # ---- every way to move --------------------------------------------------------------------

@@ -39,12 +39,7 @@ click_at() {
 }
 
 start_xvfb 1024x768
-"$binary" --no-tune >viewer.out 2>viewer.log &
-viewer_pid=$!
-wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
-    fail "no window"
-wait_for "the first frame" title_has "sphere 1: ksm 1.00 ksp 150"
-timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
+open_viewer "sphere 1: ksm 1.00 ksp 150" --no-tune
 save 1
 
 # ---- a click on sphere 3: it is the edited one, and nothing moved ---------------------------
@@ -65,33 +60,11 @@ done
 xdotool mouseup 3
 sleep 0.3
 save 3
-python3 - raycaster-0001.bmp raycaster-0003.bmp <<'PY' || fail "the drag changed more than sphere 3"
-import struct, sys
-
-def load(path):
-    data = open(path, "rb").read()
-    offset, = struct.unpack_from("<I", data, 10)
-    width, height = struct.unpack_from("<ii", data, 18)
-    stride = (width * 3 + 3) // 4 * 4
-    return width, height, [data[offset + j * stride: offset + (j + 1) * stride]
-                           for j in range(height)]  # rows[0] is the bottom row
-
-w, h, a = load(sys.argv[1])
-_, _, b = load(sys.argv[2])
 # sphere 3, centre (1.5, -1.5, -10) radius 1: at u = 0.725, v = 0.275 of the viewport, its
 # silhouette within 0.16 of the width; clear of sphere 1 (0.279, 0.368) and 2 (0.5, 0.74)
-cu, cv, radius = 0.725, 0.275, 0.16
-changed = outside = 0
-for j in range(h):
-    for i in range(w):
-        if a[j][3 * i: 3 * i + 3] != b[j][3 * i: 3 * i + 3]:
-            changed += 1
-            du, dv = (i + 0.5) / w - cu, (j + 0.5) / h - cv
-            outside += du * du + dv * dv > radius * radius
-assert changed > 0, "the drag changed no pixel"
-assert outside == 0, f"{outside} of {changed} changed pixels lie outside sphere 3"
-print(f"{changed} pixels changed, all on sphere 3")
-PY
+result=$(python3 "$viewer_tests/check_frames.py" changed_within raycaster-0001.bmp \
+    raycaster-0003.bmp 0.725 0.275 0.16 "sphere 3") || fail "the drag changed more than sphere 3"
+note "drag: $result"
 line=$(grep 'saved at' viewer.log | sed -n 3p)
 [[ $line =~ --edit\ 3\ --ksm\ ([^ ]+)\ --ksp\ ([^ ]+)\ --width\ ([0-9]+)\ --height\ ([0-9]+)\ --camera\ \'(.*)\'$ ]] ||
     fail "the log's third saved line does not edit sphere 3: $line"

@@ -33,13 +33,7 @@ start_xvfb 1024x768
 
 # --no-tune: a background tuning could switch the lane count between a save and the
 # --headless run it is compared with (viewer_tuning_test.sh tests the tuning).
-"$binary" --no-tune >viewer.out 2>viewer.log &
-viewer_pid=$!
-wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
-    fail "no window titled raycaster within ${STEP_TIMEOUT_S}s"
-[[ -n $wid ]] || fail "no window titled raycaster"
-wait_for "the first frame (a time in the title)" title_has " ms "
-timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
+open_viewer " ms " --no-tune
 sleep "$FRAME_S"
 
 # ---- s saves the first frame, equal to --headless's ------------------------------------
@@ -66,57 +60,14 @@ xdotool key s
 wait_for "raycaster-0002.bmp" saved raycaster-0002.bmp
 [[ $(cksum <raycaster-0001.bmp) == "$first_sum" ]] || fail "raycaster-0001.bmp was overwritten"
 
-check_images() {
-    python3 - "$@" <<'PY'
-import struct, sys
-
-def load(path):
-    data = open(path, "rb").read()
-    offset, = struct.unpack_from("<I", data, 10)
-    width, height = struct.unpack_from("<ii", data, 18)
-    bpp, = struct.unpack_from("<H", data, 28)
-    assert data[:2] == b"BM" and bpp == 24 and height > 0, path + ": not a 24-bit bottom-up BMP"
-    stride = (width * 3 + 3) // 4 * 4
-    rows = [data[offset + j * stride: offset + j * stride + width * 3] for j in range(height)]
-    return width, height, rows  # rows[0] is the bottom row
-
-def pixel(rows, i, j):
-    return rows[j][3 * i: 3 * i + 3]
-
-def only_sphere1(ref, dragged):
-    w, h, a = load(ref)
-    w2, h2, b = load(dragged)
-    assert (w, h) == (w2, h2), "sizes differ"
-    # Sphere 1, centre (-2.5, -1.5, -17) radius 2, seen through the z = -3 viewport [-1, 1]^2:
-    # centre at u = 0.5 + 0.5 * (-2.5 * 3 / 17), v = 0.5 + 0.5 * (-1.5 * 3 / 17), silhouette
-    # radius about 0.175 of the width; 0.22 is generous and still clear of sphere 3.
-    cu, cv, radius = 0.5 - 0.5 * 7.5 / 17, 0.5 - 0.5 * 4.5 / 17, 0.22
-    changed = outside = 0
-    for j in range(h):
-        for i in range(w):
-            if pixel(a, i, j) != pixel(b, i, j):
-                changed += 1
-                du, dv = (i + 0.5) / w - cu, (j + 0.5) / h - cv
-                outside += du * du + dv * dv > radius * radius
-    assert changed > 0, "the drag changed no pixel"
-    assert outside == 0, f"{outside} of {changed} changed pixels lie outside sphere 1"
-    print(f"{changed} pixels changed, all on sphere 1")
-
-def widened(ref, wide):
-    # Same vertical extent, horizontal widened about the centre: the wide frame's middle
-    # columns are the reference frame (up to float rounding at silhouettes).
-    w, h, a = load(ref)
-    w2, h2, b = load(wide)
-    assert h2 == h and w2 > w, f"wide frame is {w2}x{h2}"
-    left = (w2 - w) // 2
-    differ = sum(pixel(a, i, j) != pixel(b, i + left, j) for j in range(h) for i in range(w))
-    assert differ <= w * h // 200, f"{differ} pixels differ from the reference: distorted?"
-    print(f"wide frame's middle matches the reference but for {differ} pixels")
-
-{"only_sphere1": only_sphere1, "widened": widened}[sys.argv[1]](*sys.argv[2:])
-PY
-}
-result=$(check_images only_sphere1 raycaster-0001.bmp raycaster-0002.bmp) || fail "drag check"
+check_images() { python3 "$viewer_tests/check_frames.py" "$@"; }
+# Sphere 1, centre (-2.5, -1.5, -17) radius 2, seen through the z = -3 viewport [-1, 1]^2:
+# centre at u = 0.5 + 0.5 * (-2.5 * 3 / 17), v = 0.5 + 0.5 * (-1.5 * 3 / 17), silhouette
+# radius about 0.175 of the width; 0.22 is generous and still clear of sphere 3.
+readonly sphere1_disc="0.27941 0.36765 0.22"
+# shellcheck disable=SC2086 # the disc's three numbers
+result=$(check_images changed_within raycaster-0001.bmp raycaster-0002.bmp $sphere1_disc \
+    "sphere 1") || fail "drag check"
 note "drag: $result"
 # The frames of a drag redraw only sphere 1's tiles; what was saved must still be the whole
 # frame a full render gives at the same values (the log has them exactly).

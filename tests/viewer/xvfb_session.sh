@@ -9,10 +9,11 @@ readonly SKIP=77 # ctest's SKIP_RETURN_CODE
 fail() { echo "$TEST_NAME: FAIL: $*" >&2; exit 1; }
 note() { echo "$TEST_NAME: $*"; }
 
-# xvfb_session_begin RAYCASTER_BINARY TOOL...: sets binary; skips (77) without a tool;
-# makes the work folder and changes into it.
+# xvfb_session_begin RAYCASTER_BINARY TOOL...: sets binary, and viewer_tests (this folder,
+# for check_frames.py); skips (77) without a tool; makes the work folder and changes into it.
 xvfb_session_begin() {
     [[ $# -ge 1 ]] || { echo "usage: $0 RAYCASTER_BINARY" >&2; exit 2; }
+    viewer_tests=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
     binary=$(realpath "$1")
     [[ -x $binary ]] || fail "$binary is not an executable"
     shift
@@ -80,4 +81,19 @@ start_xvfb() {
     DISPLAY=":$(head -n1 display.txt)"
     export DISPLAY
     unset WAYLAND_DISPLAY
+}
+
+# open_viewer TITLE_TEXT FLAG...: starts the viewer with FLAGs (stdout to viewer.out, stderr
+# to viewer.log), setting viewer_pid and wid; waits for its first frame (TITLE_TEXT in the
+# title) and focuses its window.
+open_viewer() {
+    local title=$1
+    shift
+    "$binary" "$@" >viewer.out 2>viewer.log &
+    viewer_pid=$!
+    wid=$(timeout "$STEP_TIMEOUT_S" xdotool search --sync --name '^raycaster' | head -n1) ||
+        fail "no window titled raycaster within ${STEP_TIMEOUT_S}s"
+    [[ -n $wid ]] || fail "no window titled raycaster"
+    wait_for "the first frame ($title in the title)" title_has "$title"
+    timeout "$STEP_TIMEOUT_S" xdotool windowfocus --sync "$wid" || fail "cannot focus the window"
 }
