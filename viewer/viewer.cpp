@@ -143,6 +143,7 @@ private:
             return;
         }
         const Size size = image_.width > 0 ? Size{image_.width, image_.height} : Size{};
+        remade_after_picks_ = picks_;
         remaking_ = std::async(
             std::launch::async, [this, size, scene = scene_, options = renderer_options_] {
                 std::unique_ptr<FittedRenderer> remade =
@@ -159,6 +160,10 @@ private:
     {
         try {
             std::unique_ptr<FittedRenderer> remade = remaking_.get();
+            if (remade_after_picks_ != picks_) { // made for the sphere edited before a pick
+                remakeIfTunedDifferently();      // again, for the scene as it is now
+                return;
+            }
             remade->setEditedSphereMaterial(input_.drag.values());
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
@@ -217,6 +222,7 @@ private:
             return;
         }
         scene_ = std::move(next);
+        ++picks_;
         const Camera seen = view_.camera;
         view_ = scene_;
         view_.camera = seen;
@@ -398,8 +404,12 @@ private:
     FrameTimes camera_frames_;
     std::optional<BackgroundTuning> tuning_; // while one runs
     Clock::time_point last_frame_at_;        // when the last frame was on its way to the screen
-    // the renderer made again after a tuning, until taken (its destructor waits for it)
+    // the renderer made again after a tuning, until taken (its destructor waits for it),
+    // and how many picks there had been when it started: one made before the last pick is
+    // for another edited sphere and other materials, and is made again
     std::future<std::unique_ptr<FittedRenderer>> remaking_;
+    unsigned remade_after_picks_ = 0;
+    unsigned picks_ = 0; // edited spheres picked by a click so far
 };
 
 } // namespace
