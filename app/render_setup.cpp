@@ -37,10 +37,10 @@ RenderSetup renderSetupFor(const CommandLine& options)
                              "; allowed: 1 to " + std::to_string(count));
         setup.scene.edited_sphere = std::size_t(*options.edit - 1);
     }
+    // --ksm and --ksp were checked against the ranges the scene's materials have
     Material& edited = setup.scene.spheres[setup.scene.edited_sphere].material;
     edited.ksm = options.ksm.value_or(edited.ksm);
     edited.ksp = options.ksp.value_or(edited.ksp);
-    validateScene(setup.scene, origin);
     return setup;
 }
 
@@ -77,8 +77,7 @@ RenderDevice renderDeviceFor(const CommandLine& options, const RenderSetup& setu
 {
     RenderDevice d{selectDevice(options.device), {}, std::nullopt};
     log << "raycaster: device: " << describeChoice(d.choice) << std::endl;
-    // A headless frame renders the edited sphere's exponent as given; the viewer's drags can raise
-    // it.
+    // A headless frame renders the edited sphere's exponent as given; a drag can raise it.
     const EditedSphereExponent exponent =
         options.headless ? EditedSphereExponent::AsGiven : EditedSphereExponent::Draggable;
     const ArithmeticChoice arithmetic = chooseArithmetic(

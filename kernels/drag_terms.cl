@@ -51,19 +51,19 @@ __global real_t* drag_term(__global real_t* terms, uint term)
 
 /* The first and the last of this work-item's lanes where the edited sphere is nearest (-1 and -1
  * where none is), so that the host uploads only the pixels a drag changes. */
-void record_edited_span(vmask first, __global int* spans)
+void record_edited_span(vmask on_edited, __global int* spans)
 {
-    const RC_MASK last = lanes_max(select((vmask)(-1), RC_LANE_INDEX, first));
+    const RC_MASK last = lanes_max(select((vmask)(-1), RC_LANE_INDEX, on_edited));
     const RC_MASK last_from_end =
-        lanes_max(select((vmask)(-1), (vmask)(RC_LANES - 1) - RC_LANE_INDEX, first));
+        lanes_max(select((vmask)(-1), (vmask)(RC_LANES - 1) - RC_LANE_INDEX, on_edited));
     spans[2 * drag_item()] = last < 0 ? -1 : RC_LANES - 1 - (int)last_from_end;
     spans[2 * drag_item() + 1] = (int)last;
 }
 
 /* Row RC_TERM_MARKED: `value` where the edited sphere is nearest, the mark elsewhere. */
-void store_marked_term(vreal value, vmask first, __global real_t* terms)
+void store_marked_term(vreal value, vmask on_edited, __global real_t* terms)
 {
-    RC_STORE(select((vreal)(RC_NOT_EDITED_SPHERE), value, first),
+    RC_STORE(select((vreal)(RC_NOT_EDITED_SPHERE), value, on_edited),
              drag_term(terms, RC_TERM_MARKED));
 }
 
@@ -80,12 +80,12 @@ void record_edited_sphere(RC_LIGHT_SPACE const rc_light* lights,
                          __global const rc_light_lo* lights_lo, const nearest_hit* hit, lvec3 dir,
                          __global real_t* terms, __global int* spans)
 {
-    const vmask first = hit->sphere == (vmask)(RC_EDITED_SPHERE);
-    if (!RC_ANY(first)) {
+    const vmask on_edited = hit->sphere == (vmask)(RC_EDITED_SPHERE);
+    if (!RC_ANY(on_edited)) {
         record_no_edited_sphere(terms, spans);
         return;
     }
-    record_edited_span(first, spans);
+    record_edited_span(on_edited, spans);
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
@@ -94,13 +94,13 @@ void record_edited_sphere(RC_LIGHT_SPACE const rc_light* lights,
         RC_STORE(highlight_log2(g.r_dot_v), drag_term(terms, RC_TERM_HIGHLIGHT(k)));
 #if RC_KEEPS_LAMBERTS
         if (k == 0)
-            store_marked_term(g.lambert, first, terms);
+            store_marked_term(g.lambert, on_edited, terms);
         else
             RC_STORE(g.lambert, drag_term(terms, RC_TERM_LAMBERT(k)));
 #endif
     }
 #if !RC_KEEPS_LAMBERTS
-    store_marked_term(sums.diffuse.x, first, terms);
+    store_marked_term(sums.diffuse.x, on_edited, terms);
     RC_STORE(sums.diffuse.y, drag_term(terms, RC_TERM_DIFFUSE_Y));
     RC_STORE(sums.diffuse.z, drag_term(terms, RC_TERM_DIFFUSE_Z));
 #endif
@@ -113,8 +113,8 @@ void reshade_edited_sphere(__constant const rc_camera* cam,
                           real_t edited_ksp, __global real_t* terms, __global uint* out)
 {
     const vreal marked = RC_LOAD(drag_term(terms, RC_TERM_MARKED));
-    const vmask first = marked != (vreal)(RC_NOT_EDITED_SPHERE);
-    if (!RC_ANY(first))
+    const vmask on_edited = marked != (vreal)(RC_NOT_EDITED_SPHERE);
+    if (!RC_ANY(on_edited))
         return;
     const lane_material m = edited_sphere_material(spheres, edited_ksm, edited_ksp);
     light_sums sums = light_sums_zero();
@@ -132,5 +132,5 @@ void reshade_edited_sphere(__constant const rc_camera* cam,
         add_specular(&sums, power_from_log2(RC_LOAD(drag_term(terms, RC_TERM_HIGHLIGHT(k))), m.ksp),
                      intensity);
     }
-    store_pixels_where(combine_shading(cam, &m, &sums), first, out);
+    store_pixels_where(combine_shading(cam, &m, &sums), on_edited, out);
 }

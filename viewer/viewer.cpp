@@ -1,5 +1,6 @@
-// The interactive window: the kernel's frame on screen, right-drag edits the edited sphere, the
-// left and middle buttons, the wheel and the arrow keys move the camera, s saves.
+// The interactive window: the kernel's frame on screen, right-drag edits a sphere's material
+// (a left click picks which), the left and middle buttons, the wheel and the arrow keys move
+// the camera, s saves.
 //
 // One loop iteration: wait for events (GLFW runs the callbacks, which only record what
 // happened in ViewerInput), then render at most one frame for everything that came in, show it,
@@ -210,10 +211,8 @@ private:
         was.ksm = input_.drag.values().ksm;
         was.ksp = input_.drag.values().ksp;
         next.edited_sphere = *picked;
-        const MaterialValues values = editedSphereMaterial(next);
-        try {
+        try { // the renderer takes the edited sphere's values from the scene
             std::unique_ptr<FittedRenderer> remade = remake_(next, renderer_options_);
-            remade->setEditedSphereMaterial(values);
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
         } catch (const std::exception& e) { // the window works on as it was
@@ -226,7 +225,7 @@ private:
         const Camera seen = view_.camera;
         view_ = scene_;
         view_.camera = seen;
-        input_.drag = MaterialDrag(values);
+        input_.drag = MaterialDrag(editedSphereMaterial(scene_));
         stale_ = true;
         log_ << "raycaster: editing sphere " << scene_.edited_sphere + 1 << std::endl;
         if (!size.empty())

@@ -36,8 +36,8 @@ struct AmbientLight {
 struct DirectionalLight {
     Vec3 direction;
     Rgb color;
-    bool shadows =
-        false; // lights only what no sphere hides from it (docs/spec.md, "Shadows and mirrors")
+    // lights only what no sphere hides from it (docs/spec.md, "Shadows and mirrors")
+    bool shadows = false;
 };
 
 // No distance fall-off.
