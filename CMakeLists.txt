@@ -26,8 +26,8 @@ if(RAYCASTER_BUILD_VIEWER)
 endif()
 
 add_compile_options(-Wall -Wextra)
-# GCC 12's -Wrestrict fires inside libstdc++ on `"literal" + std::string` at -O2/-O3
-# (GCC bug 105651), not on our code.
+# Workaround (GCC 12): its -Wrestrict fires inside libstdc++ on `"literal" + std::string` at
+# -O2/-O3 (GCC bug 105651), not on our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()

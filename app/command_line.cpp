@@ -24,7 +24,7 @@ constexpr long kMaxDeviceIndex = 1000;
 
 // `text` as a decimal number: an optional sign, digits with an optional point and
 // exponent, nothing before or after (no spaces, no hex floats such as 0x1p4, which
-// CLI11's strtod-based conversion took). "inf", "nan" and numbers beyond double's range
+// CLI11's strtod-based conversion takes). "inf", "nan" and numbers beyond double's range
 // (as infinity) read, for the range check to refuse.
 std::optional<double> decimalNumber(const std::string& text)
 {
@@ -104,7 +104,8 @@ CLI::Validator decimalMemberOf(const std::set<long long>& members, const std::st
         allowed);
 }
 
-// "--scene=" with nothing after the '=' made CLI11 take the next word as the value.
+// Workaround (CLI11 2.1.2): it takes the word after "--scene=" (nothing after the '=') as
+// the flag's value.
 void refuseEmptyValues(int argc, const char* const* argv)
 {
     for (int i = 1; i < argc; ++i) {

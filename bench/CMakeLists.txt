@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 
-# Seeded many-sphere scenes (issue 8) for the benchmarks, the tests and make_scene.
+# Seeded many-sphere scenes for the benchmarks, the tests and make_scene.
 add_library(raycaster_scene_generators STATIC scene_generators.cpp scene_parts.cpp sphereflake.cpp
                                               scene_json.cpp raytrace_scenes.cpp)
 target_link_libraries(raycaster_scene_generators PUBLIC raycaster_host
@@ -14,7 +14,7 @@ target_link_libraries(make_scene PRIVATE raycaster_scene_generators)
 add_executable(reference_render reference_render.cpp)
 target_link_libraries(reference_render PRIVATE raycaster_host)
 
-# The Embree baseline of issue 8, where Debian's libembree-dev (3.13) is installed. Built by
+# The Embree baseline, where Debian's libembree-dev (3.13) is installed. Built by
 # the project's compiler with the flags the OpenMP baseline uses, so its shading loops
 # vectorise; Embree's own traversal is Embree's.
 find_package(embree 3 QUIET)
@@ -31,11 +31,11 @@ else()
   message(STATUS "Embree 3 not found: no Embree baseline (install libembree-dev)")
 endif()
 
-# The OpenMP + SIMD baseline, built the way the issue names (-O3 -march=native -fopenmp,
-# plus -fno-math-errno, which changes no result but lets sqrt vectorise). It is compiled
-# by clang when there is one: GCC 12 leaves half of its simd loops scalar (masked loads and
-# stores it cannot vectorise; see docs/performance.md), clang vectorises all of them, and
-# the baseline should be as good as it can be.
+# The OpenMP + SIMD baseline, built with -O3 -march=native -fopenmp (plus -fno-math-errno,
+# which changes no result but lets sqrt vectorise). It is compiled by clang when there is
+# one, which vectorises all of its simd loops: the baseline should be as good as it can be.
+# Workaround (GCC 12): it leaves some of them scalar (masked loads and stores it cannot
+# vectorise; docs/experiments.md).
 find_program(RAYCASTER_CLANGXX NAMES clang++-14 clang++)
 find_library(RAYCASTER_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib)
 set(BASELINE_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/openmp_baseline.cpp)
@@ -69,11 +69,11 @@ add_executable(render_bench render_bench.cpp image_error.cpp ${BASELINE_OBJECT})
 target_link_libraries(render_bench PRIVATE raycaster_host benchmark::benchmark ${BASELINE_LINK})
 target_compile_definitions(render_bench PRIVATE RAYCASTER_BASELINE_COMPILER="${BASELINE_COMPILER}")
 
-# Shadows and mirrors against the plain AS4 frame (issue 24).
+# Shadows and mirrors against the plain AS4 frame.
 add_executable(raytrace_bench raytrace_bench.cpp image_error.cpp)
 target_link_libraries(raytrace_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 
-# A scripted orbit per scene, its steps' stages (issue 28).
+# A scripted orbit per scene, its steps' stages.
 add_executable(camera_bench camera_bench.cpp)
 target_link_libraries(camera_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 
@@ -87,7 +87,7 @@ if(RAYCASTER_BUILD_TESTS)
   set_tests_properties(raytrace_bench_smoke PROPERTIES TIMEOUT 300)
 endif()
 
-# Frame time against sphere count, ours and Embree's side by side (issue 8).
+# Frame time against sphere count, ours and Embree's side by side.
 add_executable(many_spheres_bench many_spheres_bench.cpp)
 target_link_libraries(many_spheres_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 if(TARGET raycaster_embree_baseline)
@@ -112,7 +112,7 @@ add_executable(fp32_peak fp32_peak.cpp)
 target_link_libraries(fp32_peak PRIVATE raycaster_host benchmark::benchmark)
 
 # The AS4 frame on every registered implementation at every lane count, and the cost of
-# --tune there (issue 10; ci/bench-implementations.sh registers them all for one run).
+# --tune there (ci/bench-implementations.sh registers them all for one run).
 add_executable(implementations_bench implementations_bench.cpp)
 target_link_libraries(implementations_bench PRIVATE raycaster_host benchmark::benchmark)
 if(RAYCASTER_BUILD_TESTS)
@@ -124,7 +124,7 @@ if(RAYCASTER_BUILD_TESTS)
                        FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match;terminate")
 endif()
 
-# Speed against error per scene and precision mode (issue 9; docs/make_precision_plot.sh).
+# Speed against error per scene and precision mode (docs/make_precision_plot.sh).
 # Scene-file reading against sphere count: the loader, the fast and the checked reader.
 add_executable(scene_load_bench scene_load_bench.cpp)
 target_link_libraries(scene_load_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
@@ -141,7 +141,7 @@ if(RAYCASTER_BUILD_TESTS)
                        FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()
 
-# Secondary rays at scale, ours beside the Embree tracer (issue 25).
+# Secondary rays at scale, ours beside the Embree tracer.
 add_executable(whitted_bench whitted_bench.cpp)
 target_link_libraries(whitted_bench PRIVATE raycaster_scene_generators benchmark::benchmark)
 if(TARGET raycaster_embree_baseline)

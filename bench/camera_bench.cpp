@@ -1,4 +1,4 @@
-// Moving the camera (issue 28): a scripted orbit of 60 steps (6 degrees each, a full turn)
+// Moving the camera: a scripted orbit of 60 steps (6 degrees each, a full turn)
 // about the point of the view's axis at sphere 1's depth, each step a new camera and a whole
 // frame: the camera's upload, the precision marks, the tile lists (binning and upload), the
 // kernel and the read-back. One repetition is one orbit; the counters are the medians over

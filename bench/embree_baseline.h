@@ -1,4 +1,4 @@
-// The baseline a user would pick for many spheres on a CPU (issue 8): Intel Embree 3, the
+// The baseline a user would pick for many spheres on a CPU: Intel Embree 3, the
 // spheres as bench/embree_spheres.h builds them, eye rays only. Rays go in 16-ray packets of 4x4
 // pixels (rtcIntersect16, coherent flag), packets in parallel over every OpenMP thread; each packet
 // is then Phong shaded exactly as docs/spec.md says (the camera formula, linear colour, literal

@@ -1,4 +1,4 @@
-// The Embree baseline of shadows and mirror reflections (issue 25): the same paths as the
+// The Embree baseline of shadows and mirror reflections: the same paths as the
 // kernels trace (docs/spec.md, "Shadows and mirrors"), with Embree 3's queries. Each 4x4-pixel
 // packet starts with rtcIntersect16 (coherent) for its eye rays; then, for as long as any of its
 // paths goes on, a shadow ray per lane and light that casts shadows and adds something

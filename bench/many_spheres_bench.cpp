@@ -1,4 +1,4 @@
-// Frame time against sphere count (issue 8): our renderer and the Embree baseline side by
+// Frame time against sphere count: our renderer and the Embree baseline side by
 // side on the generated scenes of bench/scene_generators.h, at 1920x1080 and 3840x2160.
 // Names: ours|ours_all_spheres|embree / field|stack|sphereflake|clutter|around_eye|covering /
 // field|stack|sphereflake|clutter / count or level / WxH, for example ours/field/1000/1920x1080 or
@@ -131,8 +131,9 @@ using RenderFrame = std::function<void(int width, int height, Image& out)>;
 
 // Renders a probe frame twice and scales the second's time by the pixel count to the full
 // frame's. The first warms up allocation and caches, and may include the driver's compile
-// for a new launch shape (PoCL builds a work-group function per shape, up to 0.7 s with an
-// empty cache), which scaled by 64 would look like a frame of many seconds.
+// for a new launch shape (PoCL builds a work-group function per shape, a long compile with
+// an empty cache: docs/performance.md, *Start-up*), which scaled by 64 would look like a
+// frame of many seconds.
 double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
 {
     Image probe;
@@ -146,10 +147,10 @@ double estimatedFrameSeconds(const RenderFrame& render, FrameSize size)
     return seconds * (double(size.width) * size.height) / (double(w) * h);
 }
 
-// A benchmark's frame estimate, taken by its first repetition and kept for the others: a
-// frame near --max_frame_seconds (sphereflake 4 at 4K, every sphere: 7 to 10 s) was run in
-// some repetitions and skipped in others, and Google Benchmark 1.7.1 aborts on
-// repetitions of unequal iteration counts (statistics.cc:135).
+// A benchmark's frame estimate, taken by its first repetition and kept for the others, so
+// that a frame near --max_frame_seconds (sphereflake 4 at 4K, every sphere) runs in every
+// repetition or in none. Workaround (Google Benchmark 1.7.1): it aborts on repetitions of
+// unequal iteration counts (statistics.cc:135).
 using FrameEstimate = std::shared_ptr<std::optional<double>>;
 
 void timeFrames(benchmark::State& state, const RenderFrame& render, FrameSize size,

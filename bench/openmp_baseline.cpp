@@ -33,9 +33,9 @@ void store(float* out, Vec3 v)
 
 // The pixel loop is strip-mined: each thread takes rows, each row is walked in blocks of
 // kBlock pixels, and every step of the model is one short `omp simd` loop over the block.
-// Written as one loop body per pixel, GCC 12 vectorises none of it (it folds the
-// comparisons of a selected root into a select of masks that it cannot vectorise; see
-// docs/performance.md); one operation per loop it vectorises every one.
+// Workaround (GCC 12): written as one loop body per pixel, it vectorises none of it (it
+// folds the comparisons of a selected root into a select of masks that it cannot vectorise;
+// docs/experiments.md); one operation per loop it vectorises every one.
 constexpr int kBlock = 16;
 
 struct Block {

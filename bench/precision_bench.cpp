@@ -1,8 +1,8 @@
-// Speed against error per scene (issue 9): every precision mode on the AS4 scene, two hard
+// Speed against error per scene: every precision mode on the AS4 scene, two hard
 // cases, the 1,000-sphere clutter scene and a sphereflake, on whichever device the
 // loader's order gives (run it once per implementation with OCL_ICD_VENDORS). Each
 // benchmark is one frame (kernel + read-back) at 960x540, and the clutter scene also at
-// 1920x1080 (the issue's target); the error is the share of pixels more than 2/255 off
+// 1920x1080; the error is the share of pixels more than 2/255 off
 // the double reference, measured on the last frame.
 // Names: precision/<scene>/<mode>/WxH. Modes:
 //   precise         the default: float, the spheres beyond float on the device's

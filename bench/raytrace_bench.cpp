@@ -1,4 +1,4 @@
-// Shadows and mirrors (issue 24): the traced scenes of bench/raytrace_scenes.h against the
+// Shadows and mirrors: the traced scenes of bench/raytrace_scenes.h against the
 // plain AS4 frame, in the same run, at three sizes. Each time is one frame, kernel plus
 // read-back. Counters: rays per second by kind (eye, shadow, reflected: the kernel's own
 // counts of its last frame) and the error against the double reference.

@@ -1,4 +1,4 @@
-// The scenes of shadows and mirror reflections (issue 24) for the benchmarks, the tests
+// The scenes of shadows and mirror reflections for the benchmarks, the tests
 // and make_scene: the AS4 scene with both its lights casting shadows, that with mirrors,
 // and a hall of mirrors. Fixed, not random: each is one scene.
 #pragma once
@@ -18,16 +18,16 @@ Scene as4Mirrors();
 Scene hallOfMirrors();
 
 // scenes::clutter(count, seed) traced: every light casting shadows, kr `kr` on every sphere
-// but the ground, max_depth 5 (issue 25's clutter scene at count 1000 and kr 0.3).
+// but the ground, max_depth 5 (whitted_bench's clutter scene at count 1000 and kr 0.3).
 Scene tracedClutter(int count, unsigned seed, double kr);
 
 // Haines' sphereflake of `level` generations (scenes::sphereflake) as SPD's "balls" lights
 // it: three point lights casting shadows, at balls.c's positions; kr 0.5 on the flake (not
-// the ground) and max_depth 5 (issue 25's Whitted scene at level 4, 7,381 spheres).
+// the ground) and max_depth 5 (whitted_bench's sphereflake at level 4, 7,381 spheres).
 Scene whittedSphereflake(int level);
 
 // scenes::sphereField(count) with shadows from its point light and, where
-// `directional_too`, from its directional light (issue 25's grid field at 10,000 spheres
+// `directional_too`, from its directional light (whitted_bench's grid field at 10,000 spheres
 // with both, and at 100,000 with the point light's alone).
 Scene shadowedField(int count, bool directional_too);
 

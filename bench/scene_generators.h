@@ -1,4 +1,4 @@
-// Seeded, deterministic scenes of many spheres for the benchmarks and tests (issue 8): each
+// Seeded, deterministic scenes of many spheres for the benchmarks and tests: each
 // returns a scene that passes rc::validateScene, with spheres[0] (the sphere the viewer's
 // drag edits) visible from the eye. Unless a scene says otherwise the camera is the AS4 one
 // (eye at the origin, viewport z = -3 spanning -1..1) and the lights are AS4-like (one

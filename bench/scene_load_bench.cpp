@@ -1,6 +1,6 @@
 // Reading a scene file, against sphere count: the loader (simdjson, then the range checks),
-// the fast reader alone, and the checked reader (nlohmann) that words the refusals and
-// that the loader used for every file before. The text is the sphere field of
+// the fast reader alone, and the checked reader (nlohmann) that words the refusals, which
+// every file would take without the fast one. The text is the sphere field of
 // many_spheres_bench (bench/scene_generators.h) as make_scene writes it; reading it from
 // disk is left out.
 // Names: scene_load/<reader>/<spheres>.

@@ -1,6 +1,6 @@
 // What the traced-frame benchmarks share (raytrace_bench, whitted_bench): rays per second by
 // kind as counters, a renderer's frames timed with their rays counted in one frame more,
-// untimed (the counts' atomics made PoCL's 4K frame 5x slower), and a drag on sphere 1.
+// untimed (the counts' atomics slow the frame: docs/experiments.md), and a drag on sphere 1.
 #pragma once
 
 #include "bench/frame_size.h"

@@ -1,4 +1,4 @@
-// Secondary rays at scale (issue 25): each Whitted scene at 1920x1080 and 3840x2160, our
+// Secondary rays at scale: each Whitted scene at 1920x1080 and 3840x2160, our
 // renderer beside the Embree tracer (bench/embree_tracer.h; secondary rays as packets and
 // as single rays) and beside our own frame of the same scene untraced (no shadows, no
 // mirrors: what a traced frame's cost is measured against), all in the same run. Then the

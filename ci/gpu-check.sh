@@ -2,7 +2,7 @@
 # What CI does here, on a machine with an NVIDIA GPU: register NVIDIA's OpenCL driver
 # (libnvidia-opencl, installed with the driver) through an ICD folder of its own, run the
 # kernel tests on it, then the benchmarks, and leave the results in OUT (default
-# build/gpu-check). For the device tool: one prepared run, about 10 minutes.
+# build/gpu-check), all in one run, so that a GPU machine held briefly is enough.
 #   bash ci/gpu-check.sh            (after ci/build.sh, or it builds if cmake is there)
 # Needs the ICD loader (libOpenCL.so.1) and the libraries build/raycaster links
 # (libsimdjson14, libglfw3, libepoxy0: `ldd build/raycaster`). Where the machine lacks

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Whole-process headless starts of AS4 and of the 10,000-sphere field (issue 8's cold-start
-# target: the field within 1.5x of AS4), alternating the two scenes, ROUNDS times each:
+# Whole-process headless starts of AS4 and of the 10,000-sphere field (the cold-start
+# target, docs/performance.md, *Start-up*: the field within 1.5x of AS4), alternating the two
+# scenes, ROUNDS times each:
 #   cold  every cache empty: a new POCL_CACHE_DIR and XDG_CACHE_HOME (the program cache and
 #         the launch tuning) for each start
 #   warm  both caches filled by an earlier start

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Memory growth over many frames (not run in CI: about 1.5 minutes). Compares the headless
+# Memory growth over many frames (not run in CI: it takes too long). Compares the headless
 # renderer's peak RSS/heap over 1k, 10k and 100k frames, and samples the viewer's VmRSS
 # (under Xvfb, fed 10,000 right-drag moves by xdotool) after every 500 moves, so a
 # per-frame leak shows as a rising column instead of a plateau.
@@ -19,7 +19,7 @@ work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 
 # ---- headless: peak RSS and (with heaptrack) peak heap for 1k, 10k and 100k frames ------
-# 10,000 64x64 frames take about 2 s, too short to sample RSS meaningfully, so the runs
+# 10,000 64x64 frames pass too quickly to sample RSS meaningfully, so the runs
 # are compared instead: a per-frame leak would make the longer runs' peaks larger.
 headless() {
     local frames=$1

@@ -15,9 +15,9 @@
 # build/tests/incremental_frames_test). Needs oclgrind and
 # oclgrind-kernel (Debian package oclgrind); OCLGRIND names another oclgrind binary.
 #
-# The kernels are built with -cl-opt-disable: at Oclgrind's default optimisation the
-# program has calls to llvm.experimental.noalias.scope.decl, an intrinsic Oclgrind 21.10
-# cannot run ("Undefined external function"), so no kernel can be created.
+# Workaround (Oclgrind 21.10): the kernels are built with -cl-opt-disable: at its default
+# optimisation the program has calls to llvm.experimental.noalias.scope.decl, an intrinsic
+# it cannot run ("Undefined external function"), so no kernel can be created.
 #
 # Workaround (Oclgrind 21.10): lanes 16 run without --uninitialized while it has the bug that
 # ci/oclgrind/README.md describes: it reports every shufflevector lane whose mask value is

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the host code, the viewer and the
 # tests in build-asan/ (Debug at -O1, the level ASan recommends; GCC like the main build),
-# then ctest there. At -O1 the tests took 0.7x the CPU time of -O0 in one run, but the build
-# took longer: the whole phase was 458 s against 428 at -O0, no gain. Any ASan, LSan
+# then ctest there. At -O1 the tests run faster than at -O0, but the build takes longer,
+# and the whole phase gains nothing (docs/experiments.md). Any ASan, LSan
 # or UBSan report fails the test that triggered it: UBSan does not recover, ASan aborts.
 # Reports that belong to PoCL/LLVM/the ICD loader are suppressed in
 # ci/sanitizer-suppressions/, each entry commented; none names our code.
@@ -31,19 +31,20 @@ export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/$BUILD/pocl-cache}"
 # on PoCL only, and the loader would otherwise load every implementation registered in
 # /etc/OpenCL/vendors. LeakSanitizer's fast unwinder cannot walk the frames of Mesa's
 # Clover on some CPUs (AMD EPYC, Zen 3), so its process-lifetime blocks come out with an
-# unknown caller that no suppression can name, and every kernel test failed at exit.
+# unknown caller that no suppression can name, and every kernel test fails at exit.
 # Loading only PoCL keeps the fast unwinder: fast_unwind_on_malloc=0 with every ICD
-# loaded passes too, but at 2.9x the time (docs/performance.md, CI time). Tests that
-# register other implementations set OCL_ICD_VENDORS themselves. tests/sanitizer_leak_canary.cpp checks a leak of ours is still reported.
+# loaded passes too, but takes far longer (docs/experiments.md). Tests that
+# register other implementations set OCL_ICD_VENDORS themselves.
+# tests/sanitizer_leak_canary.cpp checks a leak of ours is still reported.
 pocl_only="$PWD/$BUILD/opencl-vendors/pocl"
 [ -d "$pocl_only" ] || { echo "sanitize: CMake registered no PoCL ICD in $pocl_only" >&2; exit 1; }
 export OCL_ICD_VENDORS="$pocl_only"
 cd "$BUILD"
-# No test is excluded: with the kernels cached per build the ASan suite takes about a
-# minute on 2 cores, the 1920x1080 kernel tests included.
-# Workaround (LeakSanitizer, GCC 12): its own stop-the-world tracer sometimes segfaults at process exit after a
-# test has passed ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
-# error": google/sanitizers#1353, seen once in five CI runs here). Only when that signature
+# No test is excluded: with the kernels cached per build the ASan suite stays short, the
+# 1920x1080 kernel tests included (docs/performance.md, *CI time*).
+# Workaround (LeakSanitizer, GCC 12): its own stop-the-world tracer sometimes segfaults at
+# process exit after a test has passed ("Tracer caught signal 11 ... LeakSanitizer has
+# encountered a fatal error": google/sanitizers#1353). Only when that signature
 # is in the log are the failed tests run once more, and they must pass then; any other
 # failure fails at once. One test's process crashes the tracer every time (its log shows a
 # dynamic-TLS range of the main thread, 0x83a to 0x8000193c, that is no memory:

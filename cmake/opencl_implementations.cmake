@@ -41,7 +41,7 @@ find_library(RAYCASTER_INTEL_OPENCL_LIBRARY NAMES libintelocl.so
 # Workaround (Intel CPU runtime, opencl-rt 2021.2): not in an AddressSanitizer build. With
 # ASan's runtime loaded, it crashes (SEGV in FrontEndCompiler::ProcessResults) compiling
 # any kernel, a one-line one included, on the Intel Xeon with AVX-512 (on the AMD EPYC it
-# compiled). Its tests run in the main build.
+# compiles). Its tests run in the main build.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   file(REMOVE_RECURSE ${RAYCASTER_VENDOR_FOLDERS}/intel)
 elseif(RAYCASTER_INTEL_OPENCL_LIBRARY)

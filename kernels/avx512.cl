@@ -14,7 +14,8 @@
  *   takes to float's rounding (the error squares, to 2^-28 and 1.5 2^-28).
  * Each replaces three to ten instructions: the bits of the exponent and mantissa moved
  * by hand, an integer estimate and two more Newton steps, a best-line estimate and two
- * more Newton steps. Together about 0.83x the AS4 frame at 4K (docs/performance.md). */
+ * more Newton steps. Together they shorten the AS4 frame (docs/performance.md, *CPUs and
+ * kernel code paths*). */
 
 #include "raycaster_types.h"
 

@@ -92,7 +92,7 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
     const lvec3 inverse = lane_inverse(ray->dir);
     /* closest hit: the nearer child first, so that its hit culls the farther; occlusion:
      * the child towards the light first, which finds the blockers of the Whitted scenes
-     * sooner than either the nearer or the left child first (docs/performance.md) */
+     * sooner than either the nearer or the left child first (docs/experiments.md) */
     const uint negative = negative_axes(ray, asking);
     const uint upper_first = blocked ? ~negative : negative;
     uint stack[RC_BVH_STACK];

@@ -36,7 +36,7 @@ lvec3 camera_ray_direction(__constant const rc_camera* cam, vreal column, uint r
  * arithmetic. A build with RC_EXTENDED also keeps the pixels, so that a sphere that needs
  * the extended path can form the same rays in xreal (kernels/extended_intersection.cl).
  * It forms them each time rather than keeping them: on llvmpipe, 24 more registers per lane
- * held across the sphere loop made every frame of such a build 5x slower. */
+ * held across the sphere loop slow every frame of such a build (docs/experiments.md). */
 typedef struct {
     uvec3 eye;
     lvec3 dir;

@@ -116,8 +116,8 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
 /* Sphere k, which the host flagged for the extended path, for the work-item's rays. The
  * kernels call it from a loop over the flagged spheres alone (the all-spheres loop skips
  * them, the tile lists hold them apart): llvmpipe, which runs 8 work-items in one SIMD
- * register and both sides of a branch under a mask, made every sphere test of a build
- * with the path about 4x slower while the two paths shared one loop. */
+ * register and both sides of a branch under a mask, would slow every sphere test of a
+ * build with the path if the two paths shared one loop (docs/experiments.md). */
 void intersect_flagged_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
                               __global const rc_sphere_lo* spheres_lo,
                               __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,

@@ -119,8 +119,9 @@ xreal two_product(vreal a, vreal b)
 }
 #else
 /* Where the device has no fused multiply-add (RC_FMA 0: rusticl and Intel's CPU runtime
- * report none, and fma() is then emulated in software, at 10x the build time), Dekker's
- * product: Veltkamp's split a = hi + lo into 12-bit halves, whose products are exact. */
+ * report none, and fma() is then emulated in software, at a far longer build:
+ * docs/experiments.md), Dekker's product: Veltkamp's split a = hi + lo into 12-bit halves,
+ * whose products are exact. */
 #define RC_SPLIT_FACTOR 4097.0f /* 2^12 + 1 */
 
 xreal split_float(vreal a)

@@ -27,8 +27,9 @@ nearest_hit nearest_hit_none(void)
 {
     nearest_hit h;
     h.t = (vreal)(RC_NO_HIT);
-    /* each member set on its own: a copied 3-vector was moved in halves and read back
-     * whole, which stalled every work-item on the store (PoCL, AVX-512) */
+    /* each member set on its own. Workaround (PoCL 3.1, AVX-512): a copied 3-vector is
+     * moved in halves and read back whole, which stalls every work-item on the store
+     * (docs/experiments.md) */
     h.normal.x = h.normal.y = h.normal.z = (vreal)(0);
     h.point.x = h.point.y = h.point.z = (vreal)(0);
 #if RC_EXTENDED

@@ -11,8 +11,8 @@
 
 #include "avx512.cl"
 /* Workaround (clang 15, PoCL 3.1, on a CPU without AVX-512): every function taking or
- * returning a 16-lane vector drew "AVX vector argument ... without 'avx512f' enabled
- * changes the ABI" (-Wpsabi), 110 of them on a cold build's stderr. The ABI is the
+ * returning a 16-lane vector draws "AVX vector argument ... without 'avx512f' enabled
+ * changes the ABI" (-Wpsabi), one each on a cold build's stderr. The ABI is the
  * kernel's own, all of it in one module and inlined, so no caller on another ABI exists. */
 #if defined(__clang__)
 #pragma clang diagnostic ignored "-Wunknown-warning-option"
@@ -37,7 +37,7 @@ typedef rc_light_f32 rc_light;
  * division rather than native_sqrt/native_divide: their precision is the
  * implementation's, and Intel's CPU runtime gives a vectorised and a scalar call site
  * different results, so the tiled and all-spheres kernels would no longer agree bit for
- * bit. They cost under 1% of PoCL's instructions. */
+ * bit. They cost PoCL few instructions (docs/experiments.md). */
 #if RC_FAST
 #define RC_TEXTBOOK_ROOTS 1
 #else
@@ -46,7 +46,8 @@ typedef rc_light_f32 rc_light;
 
 /* For the few functions the compiler's heuristics leave as calls, whose vector arguments
  * and results then pass through memory (every vector register is caller-saved). Not in
- * an unoptimised build: there inlining leaves intrinsics that Oclgrind cannot run. */
+ * an unoptimised build. Workaround (Oclgrind 21.10): there inlining leaves intrinsics that
+ * it cannot run. */
 #if defined(__clang__) && defined(__OPTIMIZE__)
 #define RC_ALWAYS_INLINE __attribute__((always_inline))
 #else

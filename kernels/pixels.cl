@@ -30,7 +30,7 @@ vuint packed_pixels(lvec3 rho)
 /* One aligned vector store: `out` is a work-item's first pixel, and rows are padded to a
  * multiple of RC_LANES in a buffer aligned to at least a vector (the device's base
  * alignment, or the host frame's page), so it is aligned to RC_LANES pixels. vstore is
- * for any alignment, and PoCL split it into three stores. */
+ * for any alignment, and PoCL splits it into three stores. */
 void store_pixels(lvec3 rho, __global uint* out)
 {
     *(__global vuint*)out = packed_pixels(rho);
@@ -39,7 +39,8 @@ void store_pixels(lvec3 rho, __global uint* out)
 /* Every pixel of the work-item the background. Packed as a scalar and then spread to the
  * lanes: PoCL neither hoists the camera's loads out of its work-item loop nor
  * drops the 16-lane clamps, conversions and shifts of packing a uniform colour, which
- * cost about 5% of the AS4 frame at 4K, where three quarters of the tiles are empty. */
+ * weigh on the AS4 frame at 4K, three quarters of whose tiles are empty
+ * (docs/experiments.md). */
 void store_background(__constant const rc_camera* cam, __global uint* out)
 {
     const uint pixel = RC_RGBA8(uniform_channel_byte((real_t)cam->background[0]),

@@ -1,7 +1,8 @@
 /* max(x, 0)^k, the Phong highlight, for every lane at once.
  *
- * The built-in exp2/log2 are accurate but, on PoCL's CPU device, cost half the frame. In
- * float mode this file computes exp2(k log2 x) itself, branch-free and fully vectorised:
+ * The built-in exp2/log2 are accurate but, on PoCL's CPU device, cost much of the frame
+ * (docs/performance.md, *The AS4 frame*). In float mode this file computes exp2(k log2 x)
+ * itself, branch-free and fully vectorised:
  *   log2 x: x = m 2^e with m in [sqrt(1/2), sqrt(2)), log2 m = (2/ln 2) atanh(s),
  *           s = (m - 1)/(m + 1), |s| <= 0.1716, atanh s = s + s^3/3 + ... + s^9/9
  *           (truncation below s^11/11 < 3.5e-10, under float's rounding);

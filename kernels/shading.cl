@@ -77,9 +77,9 @@ typedef struct {
 
 light_sums light_sums_zero(void)
 {
-    /* each member set on its own: where `specular` was copied from `diffuse` and `diffuse`
-     * then replaced (kernels/drag_terms.cl with no lights), rusticl's `specular` came out
-     * NaN */
+    /* each member set on its own. Workaround (rusticl, Mesa 22.3): where `specular` is
+     * copied from `diffuse` and `diffuse` then replaced (kernels/drag_terms.cl with no
+     * lights), its `specular` comes out NaN */
     light_sums sums;
     sums.diffuse.x = sums.diffuse.y = sums.diffuse.z = (vreal)(0);
     sums.specular.x = sums.specular.y = sums.specular.z = (vreal)(0);
@@ -169,7 +169,8 @@ lvec3 combine_shading(__constant const rc_camera* cam, const lane_material* m,
 }
 
 /* Linear colour of each lane's hit, before clamping. Inlined: with AVX-512's shorter
- * highlight (kernels/avx512.cl) PoCL's inliner made it a call, and the frame 1.1x slower. */
+ * highlight (kernels/avx512.cl) PoCL's inliner makes it a call otherwise, which slows the
+ * frame (docs/experiments.md). */
 RC_ALWAYS_INLINE lvec3 shade(__constant const rc_camera* cam,
                              RC_LIGHT_SPACE const rc_light* lights,
                              __global const rc_light_lo* lights_lo, const nearest_hit* hit,
@@ -189,7 +190,7 @@ RC_ALWAYS_INLINE lvec3 shade(__constant const rc_camera* cam,
 /* The colour of every lane: its hit shaded, or the background where it hit nothing. Runs
  * of pixels that see only background (most of a sparse scene) skip the shading with one
  * uniform branch per work-item, not per lane, so the code stays vector. Inlined: as a
- * call, PoCL passed the hit through memory and kept the caller's vectors there. */
+ * call, PoCL passes the hit through memory and keeps the caller's vectors there. */
 RC_ALWAYS_INLINE lvec3 shade_hits(__constant const rc_camera* cam,
                                   RC_SPHERE_SPACE const rc_sphere* spheres,
                                   RC_LIGHT_SPACE const rc_light* lights,

@@ -76,12 +76,13 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
 }
 
 /* The two queries are calls where they walk the BVH or the lights' lists (inlined at every
- * place a path queries, the walk made Intel's compiler take about 50 s per program), and at
- * one lane whichever way they go. Workaround (Intel CPU runtime, opencl-rt 2021.2): at one
- * lane, a query inlined into the path's arithmetic came out differently from a called one,
- * one pixel in 19,200 1/255 apart between the BVH's program and the loop's (KernelBvh); at
- * more lanes the two agree. At more lanes the loop's queries stay inlinable: as calls,
- * PoCL's as4_mirrors frame took 1.3x as long and its drag 1.7x. */
+ * place a path queries, the walk makes Intel's compiler take far longer per program:
+ * docs/experiments.md), and at one lane whichever way they go.
+ * Workaround (Intel CPU runtime, opencl-rt 2021.2): at one lane, a query inlined into the
+ * path's arithmetic comes out differently from a called one, a few pixels 1/255 apart
+ * between the BVH's program and the loop's (KernelBvh); at more lanes the two agree. At more
+ * lanes the loop's queries stay inlinable: as calls, PoCL's as4_mirrors frame and its drag
+ * are slower (docs/experiments.md). */
 #if RC_BVH || RC_LIGHT_LISTS || RC_LANES == 1
 #define RC_QUERY RC_NEVER_INLINE
 #else
@@ -277,7 +278,8 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
 }
 
 /* trace_work_item's work, `record` a constant in each of its two calls, so that the
- * record pass's code is compiled out of every other frame's (it cost them about 10%). */
+ * record pass's code is compiled out of every other frame's (it slows them:
+ * docs/experiments.md). */
 RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
                                          RC_SPHERE_SPACE const rc_sphere* spheres,
                                          RC_LIGHT_SPACE const rc_light* lights,
@@ -297,7 +299,8 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
     store_pixels(path_colour(rest, edited), out);
     if (record)
         keep_work_item(&in->drag, &kept, rest, drag_item_of(column0, row, row_pitch), column0, row);
-    if (in->count_rays) /* atomics from every work-item: 5x the frame on PoCL, so on request */
+    if (in->count_rays) /* atomics from every work-item slow the frame (docs/experiments.md),
+                           so on request */
         add_ray_counts(in->ray_counts, &tally);
 }
 

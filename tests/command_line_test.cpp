@@ -299,8 +299,8 @@ TEST_F(RaycasterProgram, FailedStandardOutputIsAFailure)
     EXPECT_TRUE(fs::exists(folder_ / "work" / "a.bmp"));
 }
 
-// A cold build (every cache empty) prints only the program's own lines: on a CPU without
-// AVX-512 PoCL's compiler printed "110 warnings generated." (kernels/lanes.cl says why).
+// A cold build (every cache empty) prints only the program's own lines: on a CPU without AVX-512
+// PoCL's compiler would print "N warnings generated." (kernels/lanes.cl says why).
 TEST_F(RaycasterProgram, ColdBuildPrintsNoCompilerWarnings)
 {
     RC_REQUIRE_DEVICE(device);
@@ -366,7 +366,8 @@ TEST_F(RaycasterProgram, TuneOnlyKeepsTheShapeAndWritesNoImage)
     EXPECT_EQ(unkept.err.find("launch tuning:"), std::string::npos) << "tuned first";
 }
 
-// Regression: CLI11 read 0512 as octal (330 pixels), 010 frames as 8, and refused 09.
+// CLI11's own conversion reads 0512 as octal (330 pixels), 010 frames as 8, and refuses 09: the
+// program's takes decimal only.
 TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
 {
     expectUsageError("--headless --output a.bmp --width 0x10", {"--width", "0x10", "decimal"});
@@ -385,7 +386,7 @@ TEST_F(RaycasterProgram, IntegersAreDecimalOnly)
     EXPECT_EQ(image.height, 9);
 }
 
-// Regression: "--precision=" and "--scene=" took the next word as their value.
+// "--precision=" and "--scene=" are refused, not given the next word as their value.
 TEST_F(RaycasterProgram, EmptyValuesAfterAnEqualsSignAreRefused)
 {
     expectUsageError("--precision= --headless --output a.bmp",
@@ -422,8 +423,8 @@ TEST_F(RaycasterProgram, UnwritableOutputFailsBeforeRenderingAndWritesNothing)
     EXPECT_EQ(workFiles(), std::vector<fs::path>{"file"});
 }
 
-// Regression: "/etc/passwd/a.bmp" said "folder /etc/passwd does not exist" (it is a
-// file), and "-o .bmp" said "has extension ''".
+// The messages say what is wrong: "/etc/passwd/a.bmp" names a file where a folder should be, not a
+// folder that does not exist, and "-o .bmp" a name missing, not "has extension ''".
 TEST_F(RaycasterProgram, OutputPathMessagesSayWhatIsWrong)
 {
     expectUsageError("--headless --output .bmp", {"\".bmp\" has no name before its extension"});
@@ -441,8 +442,8 @@ TEST_F(RaycasterProgram, OutputPathMessagesSayWhatIsWrong)
         << o.err;
 }
 
-// Regression: without --output, a folder that cannot be written was named "./raycaster"
-// or not at all ("cannot write ./raycaster-0001.bmp: No such file or directory").
+// Without --output, a folder that cannot be written is named as it is: not "./raycaster", nor left
+// out ("cannot write ./raycaster-0001.bmp: No such file or directory").
 TEST_F(RaycasterProgram, UnwritableCurrentFolderIsNamed)
 {
     const Outcome o = run("--width 4 --height 4 --headless", "cd /proc &&");
@@ -515,8 +516,8 @@ TEST_F(RaycasterProgram, MissingDeviceTypeIsARuntimeFailure)
     EXPECT_TRUE(workFiles().empty());
 }
 
-// Regression: "no OpenCL gpu device on any of the 1 platform(s)", and for -t all
-// "no OpenCL any device"; the platforms found were not named.
+// The message names the device type and the platforms found: not "no OpenCL gpu device on any of
+// the 1 platform(s)", nor for -t all "no OpenCL any device".
 TEST_F(RaycasterProgram, NoDeviceMessageNamesTheTypeAndThePlatforms)
 {
     const std::string env = onlyPocl();
@@ -533,8 +534,8 @@ TEST_F(RaycasterProgram, NoDeviceMessageNamesTheTypeAndThePlatforms)
     EXPECT_TRUE(workFiles().empty());
 }
 
-// Regression: "device index 99 is out of range: platform 0 has 1 any device(s)" and
-// "platform 0 has no gpu device".
+// The messages name the platform and use no kind word: not "device index 99 is out of range:
+// platform 0 has 1 any device(s)" or "platform 0 has no gpu device".
 TEST_F(RaycasterProgram, DeviceIndexMessagesNameThePlatformAndNoKindWord)
 {
     const std::string env = onlyPocl();
@@ -736,9 +737,9 @@ TEST_F(RaycasterProgram, DefaultCpuDeviceIsTheFastestPlatformsNotTheFirst)
     }
 }
 
-// Regression: a PoCL kernel cache folder that could not be made (read-only HOME,
-// POCL_CACHE_DIR somewhere unwritable) read "no OpenCL any device on any of the 1
-// platform(s)": PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
+// A PoCL kernel cache folder that cannot be made (read-only HOME, POCL_CACHE_DIR somewhere
+// unwritable) is named as the likely cause, not "no OpenCL any device on any of the 1 platform(s)":
+// PoCL's clGetDeviceIDs then answers CL_DEVICE_NOT_FOUND.
 TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
 {
     const std::string env = onlyPocl();
@@ -766,9 +767,9 @@ TEST_F(RaycasterProgram, UncreatableKernelCacheIsNamedAsTheLikelyCause)
     EXPECT_TRUE(workFiles().empty());
 }
 
-// Regression: a PoCL kernel cache that exists but cannot be written to (a read-only
-// mount; here a file in its place) failed the build with an empty log: PoCL's
-// clBuildProgram answers CL_BUILD_PROGRAM_FAILURE when it cannot write the source there.
+// A PoCL kernel cache that exists but cannot be written to (a read-only mount; here a file in its
+// place) is named when the build fails with an empty log: PoCL's clBuildProgram answers
+// CL_BUILD_PROGRAM_FAILURE when it cannot write the source there.
 TEST_F(RaycasterProgram, UnwritableKernelCacheIsNamedWhenTheBuildFails)
 {
     const std::string env = onlyPocl();
@@ -962,7 +963,7 @@ TEST_F(RaycasterProgram, BadSceneFilesAreRefusedAndNothingIsWritten)
     EXPECT_FALSE(fs::exists(folder_ / "work" / "out.bmp"));
 }
 
-// Regression: --scene /dev/zero read until memory ran out.
+// --scene /dev/zero is refused at once, not read until memory runs out.
 TEST_F(RaycasterProgram, SceneThatIsNotARegularFileIsABadArgument)
 {
     expectUsageError("--headless --output out.bmp --scene /dev/zero",
@@ -999,8 +1000,8 @@ TEST_F(RaycasterProgram, FloatFloatModeRefusesValuesBeyondFloatsRange)
               0);
 }
 
-// Regression: the fp64 note printed "normal error inf, silhouette error -nan px" for a
-// radius of 1e200 at 2e200, and "normal error 4.8e+13" for a ksp of 1e38.
+// The fp64 note prints no NaN or absurd value: not "normal error inf, silhouette error -nan px" for
+// a radius of 1e200 at 2e200, nor "normal error 4.8e+13" for a ksp of 1e38.
 TEST_F(RaycasterProgram, PrecisionNotesPrintNoNanOrAbsurdValues)
 {
     RC_REQUIRE_DEVICE(device);
@@ -1043,8 +1044,8 @@ TEST_F(RaycasterProgram, ListDevicesNamesThePlatform)
     EXPECT_NE(o.out.find(device.getInfo<CL_DEVICE_NAME>()), std::string::npos) << o.out;
 }
 
-// Regression: Ctrl-C or SIGTERM while the image was being written left its temporary
-// file behind. A 8192x8192 PNG takes seconds to encode, with the temporary file open.
+// Ctrl-C or SIGTERM while the image is being written leaves no temporary file behind. A 8192x8192
+// PNG takes seconds to encode, with the temporary file open.
 // Whether `child` has an unnamed file (O_TMPFILE, host/image/temporary_file.h) open in
 // folder_/work: its /proc entry reads "FOLDER/#INODE (deleted)".
 bool writesUnnamedFile(pid_t child, const fs::path& folder)

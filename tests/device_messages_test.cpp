@@ -1,6 +1,6 @@
 // selectDevice's reasons, built from counts and names: no device needed.
-// Regression: the kind was pasted in as a word, "no OpenCL any device on any of the 1
-// platform(s)", "platform 0 has 1 any device(s)", and no platform was named.
+// The kind is a word of its own, not pasted in ("no OpenCL any device on any of the 1 platform(s)",
+// "platform 0 has 1 any device(s)"), and the platforms are named.
 #include "host/opencl/device.h"
 
 #include <gtest/gtest.h>

@@ -168,7 +168,7 @@ TEST_F(ImageFiles, NumberedFramesTakeTheFirstFreeNumberAndNeverOverwrite)
     EXPECT_EQ(entries().size(), 3u) << "no temporary file left behind";
 }
 
-// Regression: every output was chmod 0644, so under umask 077 it became world-readable.
+// A new file gets 0666 less the umask, not a fixed 0644: under umask 077 it is not world-readable.
 TEST_F(ImageFiles, NewFilesGetTheUmask)
 {
     const ScopedUmask mask(077);
@@ -179,7 +179,7 @@ TEST_F(ImageFiles, NewFilesGetTheUmask)
     EXPECT_EQ(permissionsOf(folder_ / "raycaster-0001.bmp"), 0600u);
 }
 
-// Regression: replacing a 0600 file made it 0644.
+// A replaced 0600 file stays 0600, not 0644.
 TEST_F(ImageFiles, ReplacedFileKeepsItsMode)
 {
     const ScopedUmask mask(022);
@@ -213,8 +213,8 @@ TEST_F(ImageFiles, ReplacedFileOrLinkCarriesNoSpecialBits)
     EXPECT_EQ(permissionsOf(target), 06711u);
 }
 
-// Regression: the temporary name was the target's plus 8 bytes, so a legal name of
-// 249-255 bytes failed (after the render).
+// The temporary name does not grow with the target's: 8 bytes longer, it would fail a legal name of
+// 249-255 bytes (after the render).
 TEST_F(ImageFiles, LongestLegalFileNameWorks)
 {
     const std::string name = std::string(255 - 4, 'n') + ".bmp"; // NAME_MAX on Linux

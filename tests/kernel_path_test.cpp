@@ -1,7 +1,8 @@
 // The AVX-512 switch and the kernel path: RAYCASTER_AVX512's values, the build option it
 // becomes, which path each device's program took, and that the two paths really are two:
 // on a CPU with AVX-512 the 4K AS4 frame differs between them in the last bit of a few
-// pixels (docs/performance.md), so a switch that did nothing would fail here.
+// pixels (docs/performance.md, *CPUs and kernel code paths*), so a switch that did nothing
+// would fail here.
 #include "environment_of.h"
 #include "host/errors.h"
 #include "host/opencl/kernel_path.h"
@@ -107,7 +108,7 @@ TEST(KernelPath, TheTwoPathsDifferInTheLastBitOfAFewPixelsOfThe4kFrame)
     const auto cmp = test::compareImages(a, b, 0);
     EXPECT_FALSE(cmp.beyond.empty()) << "the switch changed nothing";
     EXPECT_LE(cmp.max_delta, 1) << "more than the last bit: " << test::describe(cmp.beyond.front());
-    constexpr double kFewPixels = 1e-3; // docs/performance.md: 740 bytes of 33 million
+    constexpr double kFewPixels = 1e-3; // docs/performance.md, *CPUs and kernel code paths*
     EXPECT_LT(double(cmp.beyond.size()) / (double(kWidth) * kHeight), kFewPixels);
 }
 

@@ -3,9 +3,9 @@
 // depths 0, 1, 5 and 16, at every lane count; the hard cases; and that a scene without
 // shadows or mirrors builds no tracing code. A traced drag's frames: traced_drag_test.cpp.
 //
-// Tolerance (issue 24): at most 0.5% of the pixels more than 2/255 off. A path crosses
-// several float intersections, and a reflected ray that grazes a silhouette may hit in
-// float and miss in double (or the other way): those pixels may be far off, and few.
+// Tolerance (docs/spec.md, *Precision*): at most 0.5% of the pixels more than 2/255 off. A
+// path crosses several float intersections, and a reflected ray that grazes a silhouette may
+// hit in float and miss in double (or the other way): those pixels may be far off, and few.
 #include "bench/raytrace_scenes.h"
 #include "host/errors.h"
 #include "host/opencl/device.h"
@@ -167,7 +167,7 @@ TEST(KernelTrace, RayCountsAreWhatThePathsCast)
     EXPECT_EQ(plain.rayCounts().eye, 0u); // it counts nothing: no tracing code
 }
 
-// Issue 24's hard cases, in the default mode.
+// The hard cases of shadows and mirrors (docs/spec.md, *Hard cases*), in the default mode.
 TEST(KernelTrace, HardCasesMatchTheReference)
 {
     RC_REQUIRE_DEVICE(device);

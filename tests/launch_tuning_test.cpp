@@ -43,7 +43,7 @@ TEST(LaunchCache, StoresTheShapeUnderExactlyItsKeyAndRejectsOthers)
     }
     EXPECT_EQ(cache.shape("other"), std::nullopt);
     const fs::path entry = fs::directory_iterator(folder / "launch")->path();
-    // An entry from before groups were tuned: the lanes, and the default shape.
+    // An entry without a group line: the lanes, and the default shape.
     std::ofstream(entry, std::ios::trunc) << "key\nlanes 4\n";
     EXPECT_EQ(cache.shape("key"), (LaunchShape{4, std::nullopt}));
     for (const char* bad :
@@ -196,7 +196,7 @@ TEST(LaunchTuning, EveryGroupShapeGivesTheSamePixels)
     RC_REQUIRE_DEVICE(device);
     const Scene scene = as4Scene();
     const GroupShape too_large{unsigned(2 * device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>()), 1};
-    // programs built once per lane count (Intel's runtime keeps none itself: 1.7 s each)
+    // programs built once per lane count (Intel's runtime keeps none itself)
     const fs::path programs = test::freshTestFolder("group-shapes");
     for (const unsigned lanes : {1u, 16u})
         for (const TileMode tiles : {TileMode::Never, TileMode::Always})

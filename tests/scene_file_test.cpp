@@ -267,9 +267,9 @@ TEST(SceneFile, SyntaxErrorsGiveLineAndColumn)
     EXPECT_THROW(parseSceneFile(truncated, "half.json"), UsageError);
 }
 
-// Regression (found by fuzz/scene_file_fuzzer): a document nested thousands of levels
-// deep parsed fine, then the message for "camera is an array" dumped it recursively and
-// overflowed the stack. Deep nesting is now refused while parsing.
+// A document nested thousands of levels deep (found by fuzz/scene_file_fuzzer) is refused while
+// parsing: parsed, the message for "camera is an array" would dump it recursively and overflow the
+// stack.
 TEST(SceneFile, DeepNestingIsRefusedNotAStackOverflow)
 {
     constexpr std::size_t kDepth = 200000; // far past any stack's recursion budget
@@ -289,8 +289,8 @@ TEST(SceneFile, DeepNestingIsRefusedNotAStackOverflow)
               std::string::npos);
 }
 
-// Regression: an integer above INT64_MAX (stored as uint64) wrapped to a negative
-// number in the message ("image.width is -1").
+// An integer above INT64_MAX (stored as uint64) is named as written, not wrapped to a negative
+// number ("image.width is -1").
 TEST(SceneFile, HugeUnsignedIntegersAreNamedAsWritten)
 {
     EXPECT_EQ(refusal([](Json& j) {
@@ -341,10 +341,9 @@ double bestSeconds(const std::function<void()>& parse)
     return best;
 }
 
-// Regression: the depth-limiting callback parse grew much faster than the file (100k
-// lights took 4.8 s). Compared with nlohmann's plain DOM parse of the same text, which is
-// linear, so the bound holds in Debug and sanitizer builds too: the old parse took
-// dozens of times as long at 100k lights.
+// The parse is linear in the file, as a depth-limiting callback parse is not. Compared with
+// nlohmann's plain DOM parse of the same text, which is linear, so the bound holds in Debug and
+// sanitizer builds too.
 TEST(SceneFile, LargeArrayParsesInLinearTime)
 {
     constexpr int kLights = 100000;
@@ -365,8 +364,8 @@ TEST(SceneFile, LargeArrayParsesInLinearTime)
               << " s)\n";
 }
 
-// Regression: --scene /dev/zero read until memory ran out; a FIFO with no writer blocked
-// forever.
+// --scene /dev/zero is refused, not read until memory runs out; a FIFO with no writer, not waited
+// on forever.
 TEST(SceneFile, FifosAndDevicesAreRefusedAtOnce)
 {
     const auto folder = test::freshTestFolder("scene-file-test");
@@ -404,7 +403,7 @@ TEST(SceneFile, FilesOverTheSizeLimitAreRefusedUnread)
     std::filesystem::remove_all(folder);
 }
 
-// Regression: {"radius": 1, "radius": -1} was accepted, the last value winning.
+// {"radius": 1, "radius": -1} is refused, not taken with the last value winning.
 TEST(SceneFile, RepeatedKeysAreRefusedWithThePath)
 {
     std::string text = kMinimal;
@@ -419,8 +418,8 @@ TEST(SceneFile, RepeatedKeysAreRefusedWithThePath)
               "twice.json: the document has the key \"camera\" twice; allowed: each key once");
 }
 
-// Regression: unknown keys and light types were echoed whole and raw: a 5 MB key gave a
-// 5 MB message, and a newline in a key could forge a "raycaster:" line.
+// Unknown keys and light types are echoed quoted, escaped and cut: echoed whole and raw, a 5 MB key
+// would give a 5 MB message, and a newline in a key could forge a "raycaster:" line.
 TEST(SceneFile, EchoedTextIsQuotedEscapedAndCut)
 {
     EXPECT_EQ(refusal([](Json& j) { j["spheres"][0]["x\nraycaster: \x1b[2J"] = 1; }),

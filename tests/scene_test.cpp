@@ -78,8 +78,8 @@ TEST(SceneValidation, RefusesDegenerateGeometry)
               std::string::npos);
 }
 
-// Regression: viewports with edges of 1e-100 to about 1.5e-81 were refused as degenerate
-// though the range allows them: their area underflowed. Every scale in the range is taken.
+// Viewports with edges of 1e-100 to about 1.5e-81 lie within the range and are accepted, not
+// refused as degenerate because their area underflows. Every scale in the range is taken.
 TEST(SceneValidation, TinyAndHugeViewportsWithinTheRangeAreAccepted)
 {
     for (double scale : {1.5e-81, 1e-90, 1e-99, 1e90, 1e99}) {
@@ -107,8 +107,8 @@ TEST(SceneValidation, EyeOnTheViewportsPlaneIsRefused)
               "allowed: an eye off that plane");
 }
 
-// Regression: [1e-320, 0, 0] was reported as "is [0, 0, 0]", and numbers were printed at
-// 17 digits ("0.10000000000000001") or too few.
+// Values are printed at full precision: [1e-320, 0, 0] as written, not as "is [0, 0, 0]", and
+// numbers at neither 17 digits ("0.10000000000000001") nor too few.
 TEST(SceneValidation, PrintsValuesAtFullPrecision)
 {
     EXPECT_EQ(validationMessage([](Scene& s) {
@@ -127,8 +127,8 @@ TEST(SceneValidation, PrintsValuesAtFullPrecision)
               "scene.json: spheres[0].radius is -5e-324; allowed: > 0");
 }
 
-// Regression: a viewport scaled by 1e200 or 1e-200 was called "degenerate (its corners lie
-// on one line)" because its area overflowed or underflowed.
+// A viewport scaled by 1e200 or 1e-200 is said to be out of range, not "degenerate (its corners lie
+// on one line)" because its area overflows or underflows.
 TEST(SceneValidation, ViewportOutOfRangeIsSaidSo)
 {
     for (double scale : {1e200, 1e-200}) {

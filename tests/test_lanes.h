@@ -1,6 +1,7 @@
-// The lane counts a kernel test runs where it lists several. rusticl's compiler takes 10 to
-// 20 s for each traced program: its tests took 650 of a cold ctest's 1,700 CPU-seconds, most
-// of them the traced tests' lane counts, so there they run at 16 lanes (its fastest) alone.
+// The lane counts a kernel test runs where it lists several. rusticl's compiler is slow on
+// each traced program, and the traced tests' lane counts make up most of its tests' share of
+// a cold ctest (docs/performance.md, *CI time*), so there they run at 16 lanes (its fastest)
+// alone.
 // PoCL's three code generations and Intel's runtime run every count a test lists.
 #pragma once
 

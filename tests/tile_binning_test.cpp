@@ -1,7 +1,8 @@
 // The per-tile sphere lists against exact geometry, in double: every sphere that a pixel's
 // exact ray hits (at any t > 0, not only the nearest) must be in that pixel's tile's list,
 // with a nearest_t no greater than the hit's t; lists are sorted front to back; and what
-// cannot be seen is left out. Plus the hard geometry the issue names and the limits.
+// cannot be seen is left out. Plus the hard geometry of docs/spec.md, *Hard cases*, and the
+// limits.
 #include "covering_scenes.h"
 #include "host/errors.h"
 #include "host/reference/reference.h"

@@ -32,7 +32,7 @@ struct LightLists {
 inline constexpr int kCubeFaces = 6;
 inline constexpr int kLightHeaderWords = RC_LIGHT_HEADER_WORDS;
 // A light's cube map starts at the power of two nearest above sqrt(spheres) cells a side
-// (docs/performance.md, *Shadow rays: the lights' cell lists*, has the measurement),
+// (docs/performance.md, *Shadows and mirrors*, has the measurement),
 // within these bounds, and halves while its lists pass the budget.
 inline constexpr int kFewestLightCells = 8;
 inline constexpr int kMostLightCells = 256;

@@ -34,10 +34,9 @@ struct DeviceChoice {
 // All platforms; an empty list (not an error) when the ICD loader finds none.
 std::vector<cl::Platform> findPlatforms();
 
-// CPU platforms by the AS4 frame they gave at 3840x2160 on the 2-core CI machine, fastest
-// first (docs/performance.md): PoCL 18 ms, Intel's runtime 31 ms, rusticl on llvmpipe
-// 240 ms. Matched as parts of CL_PLATFORM_NAME; a platform in neither list ranks after
-// the first and before the second.
+// CPU platforms by their AS4 frame at 3840x2160, fastest first (docs/performance.md, *OpenCL
+// implementations*): PoCL, Intel's runtime, rusticl on llvmpipe. Matched as parts of
+// CL_PLATFORM_NAME; a platform in neither list ranks after the first and before the second.
 inline constexpr const char* kFastCpuPlatforms[] = {kPoclPlatformName, "Intel(R) OpenCL"};
 inline constexpr const char* kSlowCpuPlatforms[] = {"rusticl", "Clover"};
 

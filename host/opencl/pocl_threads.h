@@ -1,10 +1,8 @@
 // PoCL's worker threads, one per core, pinned to their cores (POCL_AFFINITY=1) unless the
 // user chose otherwise. Unpinned, a frame rendered after an idle, as between two drag
-// events, was slow: at 1920x1080 a drag frame's kernel took 1.26 to 1.48 ms with 25 ms between
-// frames, against 0.86 to 0.87 ms pinned (render_bench drag_after_idle). At 4K two unpinned
-// threads after an idle did little better than one thread rendering back to back, which
-// suggests they were rescheduled onto one core. The viewer's drag frames took 7 to 15%
-// less pinned (docs/performance.md); frames rendered back to back did not change.
+// events, is slow: the threads come back as if rescheduled onto one core (render_bench
+// drag_after_idle). Pinned, the viewer's drag frames are faster, and frames rendered back to
+// back are the same (docs/performance.md, *The viewer*).
 #pragma once
 
 namespace rc {

@@ -16,8 +16,8 @@ std::string programCacheKey(const cl::Device& device, const std::string& options
 // Whether the program cache keeps `device`'s programs: every device's but PoCL's while
 // PoCL keeps its own kernel cache. That one holds the built program and each kernel that
 // ran; handing the binary back (CL_PROGRAM_BINARIES) makes PoCL compile every kernel once
-// more, for any work-group size, only to serialise it: 1.4 to 2.0 s of a 3.0 to 3.7 s
-// first start (docs/performance.md, Start-up).
+// more, for any work-group size, only to serialise it: much of a first start
+// (docs/experiments.md).
 bool programCacheKeeps(const cl::Device& device);
 
 // Builds the kernels for `device` with `options`, from `cache`'s binary where it holds one that the

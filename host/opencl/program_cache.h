@@ -1,7 +1,8 @@
 // Built OpenCL programs kept on disk (CL_PROGRAM_BINARIES), so that a later start on the
-// same device, driver and build options skips the compiler: 1.7 s a start on Intel's CPU
-// runtime, which keeps nothing itself. PoCL and Mesa keep caches of their own; this one
-// is used for every device but PoCL (programCacheKeeps in host/opencl/program.h says why).
+// same device, driver and build options skips the compiler: a compile every start on
+// Intel's CPU runtime, which keeps nothing itself (docs/performance.md, *Start-up*). PoCL
+// and Mesa keep caches of their own; this one is used for every device but PoCL
+// (programCacheKeeps in host/opencl/program.h says why).
 //
 // Each entry is one file, named by a stable hash of its key and holding the key itself,
 // so a hash collision or a foreign file is a miss, never a wrong program. Files are
@@ -10,7 +11,7 @@
 // the least recently used removed first. The count is sized for every variant a user's
 // scenes build on a few devices (each light count, depth, lane count and precision mode is
 // a program of its own), since a dropped program costs a full compile when it comes back
-// (docs/performance.md, CI time).
+// (docs/performance.md, *CI time*).
 #pragma once
 
 #include <cstddef>

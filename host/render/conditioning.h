@@ -49,7 +49,7 @@ std::vector<bool> spheresBeyondFloat(const Scene& scene, int width, int height,
                                      EditedSphereExponent exponent);
 
 // The extended path for this device: fp64 on a CPU device that has it (faster there:
-// docs/performance.md), else float-float.
+// docs/experiments.md), else float-float.
 ExtendedPath preferredExtendedPath(const cl::Device& device);
 
 struct ArithmeticChoice {

@@ -16,7 +16,8 @@ namespace {
 // it tests, and a tested sphere costs about the same in both kernels (the list walk adds
 // one load and one compare), so the lists win when the tests they leave, counting the
 // early exit behind spheres that cover a whole tile, are at most this share of the
-// all-spheres loop's pixels x spheres. docs/performance.md has the measurement behind it.
+// all-spheres loop's pixels x spheres (docs/design.md, *Tile lists and the cost rule*;
+// docs/performance.md, *Many spheres*, has the measurement behind it).
 constexpr double kTiledShareOfTests = 0.9;
 
 } // namespace

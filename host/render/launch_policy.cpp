@@ -24,12 +24,12 @@ LaunchPolicy::LaunchPolicy(const cl::Device& device, unsigned lanes, TileSize ti
 
 // The launch shape: the one asked for or measured where the kernel can take it, else the
 // default. On a CPU device (lanes > 1) the default work-group is fixed, so that PoCL
-// compiles one work-group function for every image size (about 150 ms each time it meets
-// a new local size; a resizing window would pay it per size) and the global size is padded
-// to it; the kernel skips work-items past the image. Measured at 512x512 and 3840x2160,
-// 8x1 is as fast as PoCL's own choice. Scalar work-items (GPUs) get 16x8 groups, which lie inside
-// one tile of the default 16x16, so a group walks one list; either shape only where the kernel's
-// CL_KERNEL_WORK_GROUP_SIZE allows it, else the driver's choice.
+// compiles one work-group function for every image size (a compile each time it meets a
+// new local size; a resizing window would pay it per size) and the global size is padded to
+// it; the kernel skips work-items past the image. 8x1 is as fast as PoCL's own choice at
+// small and 4K sizes alike (docs/experiments.md). Scalar work-items (GPUs) get 16x8 groups,
+// which lie inside one tile of the default 16x16, so a group walks one list; either shape only
+// where the kernel's CL_KERNEL_WORK_GROUP_SIZE allows it, else the driver's choice.
 cl::NDRange LaunchPolicy::frameShape(const cl::Kernel& kernel) const
 {
     const std::size_t most = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_);

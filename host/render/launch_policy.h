@@ -37,9 +37,8 @@ private:
     unsigned lanes_;
     TileSize tile_;
     std::optional<GroupShape> group_;
-    // Each kernel's shape, asked of the driver on its first launch only. Workaround (PoCL
-    // 3.1, LeakSanitizer): asking at construction, for kernels that may never run, made
-    // the exit-time leak tracer crash in the cold-cache sanitizer run.
+    // Each kernel's shape, asked of the driver on its first launch only, so that a kernel
+    // that never runs (the drag's, in a headless run) costs no query.
     struct Known {
         cl_kernel kernel = nullptr;
         cl::NDRange shape;

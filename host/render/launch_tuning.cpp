@@ -40,8 +40,8 @@ struct Candidate {
 // each in turn, kTuningFrames rounds, so that a shared machine's drift from one second to
 // the next falls on all of them alike. Each is judged by its fastest frame: another
 // program's load only ever adds time, so the fastest of five is the one it disturbed
-// least (with the median, a tuning beside a busy build chose 4 lanes at 512x512, where 16
-// are 2.7x faster: 0.44 against 1.18 ms on PoCL, tuned alone). A frame timed across a
+// least (with the median, a tuning beside a busy build can choose a lane count far slower
+// than the one it chooses alone: docs/experiments.md). A frame timed across a
 // pause is timed again; past kMaxRetimedFrames for one candidate the run gives up. A
 // candidate the device cannot build or run (out of resources for its group, say) is left
 // out. All of a stage's renderers are alive at once: at 4K, 33 MB of pixels each, and
@@ -141,8 +141,9 @@ const LaunchTiming& choose(const std::vector<LaunchTiming>& timings, const Launc
 std::vector<GroupShape> groupCandidates(unsigned lanes)
 {
     // Work-items of `lanes` pixels in a row: wider rows, two rows, squarer. Not the driver's
-    // choice: PoCL compiles its work-group function again for every new global size (about
-    // 150 ms), which a tuning at one size cannot see and a resizing window would pay at each.
+    // choice: PoCL compiles its work-group function again for every new global size
+    // (docs/experiments.md), which a tuning at one size cannot see and a resizing window would
+    // pay at each.
     if (lanes > 1)
         return {{16, 1}, {32, 1}, {8, 2}, {4, 4}};
     return {{8, 8}, {16, 16}, {32, 4}, {32, 8}, {64, 4}, kDriversGroup};

@@ -2,8 +2,8 @@
 // kernel, with the scene and (at most kMaxTuningPixels of) the image size it will render, then
 // a few work-group shapes at the fastest count, and the choice is kept in the launch cache,
 // where every later Renderer with lanes 0 finds it. The widths a device reports are only the
-// starting guess: Intel's CPU runtime and rusticl report 1 and are 4-7x slower there than
-// at 16, and rusticl's own work-group choice beats the fixed 8x1 by about 15% (4K, AS4).
+// starting guess: Intel's CPU runtime and rusticl report 1 and are far slower there than
+// at 16, and rusticl's own work-group choice can beat the fixed 8x1 (docs/experiments.md).
 #pragma once
 
 #include "host/render/launch_shape.h"
@@ -14,7 +14,8 @@
 
 namespace rc {
 
-// The real size up to 4K: which count wins depends on it (PoCL: 8 lanes at 1 MP, 16 at 4K).
+// The real size up to 4K: which count wins depends on it (docs/performance.md, *OpenCL
+// implementations*).
 inline constexpr long kMaxTuningPixels = 3840L * 2160L;
 inline constexpr int kTuningFrames = 5; // timed, after one untimed frame per candidate
 // The default is kept unless another candidate is faster by more than this share: a shared

@@ -31,7 +31,8 @@ struct ProgramConfig {
     bool spheres_in_constant = true; // __constant where it fits the device, else __global
     bool lights_in_constant = true;
     // The tiled kernels' tile, a build constant so that a work-item finds its tile with
-    // shifts (or a multiply) instead of two integer divisions: 0.97x the AS4 frame at 4K.
+    // shifts (or a multiply) instead of two integer divisions (docs/performance.md, *The AS4
+    // frame*).
     TileSize tile{};
     int highlight_floor_log2 = 0; // host/render/highlight_floor.h
     // shadow and reflected rays (kernels/trace.cl), where some light casts shadows or some
@@ -52,7 +53,8 @@ struct ProgramConfig {
 
 inline constexpr unsigned kMaxLanes = 16;
 // Every CPU runtime measured (PoCL, Intel's, rusticl on llvmpipe) is fastest at 16 lanes,
-// though Intel's and rusticl report a preferred float width of 1 (docs/performance.md).
+// though Intel's and rusticl report a preferred float width of 1 (docs/performance.md,
+// *OpenCL implementations*).
 inline constexpr unsigned kCpuLaneGuess = 16;
 
 bool isSupportedLaneCount(unsigned lanes);
@@ -70,8 +72,8 @@ enum class SecondaryRays {
     Bvh,        // the BVH, whatever the scene (the tests compare the two)
 };
 
-// Where Auto takes the BVH: docs/performance.md, *Secondary rays: the BVH against every
-// sphere*, has the measurement.
+// Where Auto takes the BVH: docs/performance.md, *Shadows and mirrors*, has the
+// measurement.
 inline constexpr std::size_t kBvhFromSpheres = 16;
 
 // Whether shadow rays towards point lights take the lights' cell lists
@@ -82,8 +84,8 @@ enum class ShadowLists {
     On, // whatever the scene (the tests compare the ways)
 };
 
-// Where Auto takes the lights' lists: docs/performance.md, *Shadow rays: the lights' cell
-// lists*, has the measurement.
+// Where Auto takes the lights' lists: docs/performance.md, *Shadows and mirrors*, has the
+// measurement.
 inline constexpr std::size_t kLightListsFromSpheres = 16;
 
 struct ProgramRequest {

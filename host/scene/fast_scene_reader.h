@@ -1,5 +1,5 @@
-// Reading a scene file with simdjson: about ten times as fast as nlohmann's parser on a
-// large file (a 10,000-sphere scene is 1.6 MB), and no messages. It accepts only what the
+// Reading a scene file with simdjson: much faster than nlohmann's parser on a large file
+// (docs/performance.md, *Start-up*), and no messages. It accepts only what the
 // checked reader (host/scene/checked_scene_reader.h) accepts, and reads it as the same
 // scene; anything else, including what the checked reader would accept but simdjson
 // refuses (a byte-order mark, an integer beyond 64 bits), is left to the checked reader.

@@ -1,6 +1,6 @@
-// Scene files: the JSON schema of issue 4, read strictly (unknown keys are errors,
-// every number finite) with messages that name the file, the JSON path, the value
-// and what is allowed.
+// Scene files: the JSON schema of host/scene/scene_schema.h, read strictly (unknown keys
+// are errors, every number finite) with messages that name the file, the JSON path, the
+// value and what is allowed.
 #pragma once
 
 #include "host/scene/scene.h"

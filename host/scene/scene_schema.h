@@ -1,4 +1,4 @@
-// The scene file's schema (issue 4), written once over a JSON node type, so that the fast
+// The scene file's schema, written once over a JSON node type, so that the fast
 // reader (simdjson: host/scene/fast_scene_reader.h) and the checked one (nlohmann, with
 // the messages: host/scene/checked_scene_reader.h) read the same fields the same way.
 //

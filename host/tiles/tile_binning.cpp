@@ -177,17 +177,17 @@ constexpr std::uint32_t kEveryTile = std::numeric_limits<std::uint32_t>::max();
 constexpr std::size_t kSpheresPerWorker = 4096; // fewer are not worth a thread
 
 // Entries a worker counts on its own before adding them to the shared total: one atomic
-// add per sphere made the two workers fight over its cache line (13% of the walk at
-// 100,000 spheres). A worker stops within about this many entries of passing the limit.
+// add per sphere makes the workers fight over its cache line (docs/performance.md, *Binning
+// against the frame*). A worker stops within about this many entries of passing the limit.
 constexpr std::size_t kEntriesPerSharedCount = 1 << 16;
 
 // Finds the tiles of many spheres at once, depth first down the cone tree: each node
 // takes the spheres that passed its parent and hands on to each child those that pass
 // the child's cone, and a leaf keeps those that pass its edge planes as well. A sphere at
-// a time walked the same nodes with a branch and a dependent load per test (about 30
-// cycles each, 49 tests per sphere of the 100,000 field at 1080p); a node's spheres in a
-// row are a short loop without either. Adds to `total` as it goes and stops once `total`
-// passes `max_entries` (the caller then refuses the scene).
+// a time would walk the same nodes with a branch and a dependent load per test
+// (docs/experiments.md); a node's spheres in a row are a short loop without either. Adds to
+// `total` as it goes and stops once `total` passes `max_entries` (the caller then refuses
+// the scene).
 class BatchWalk {
 public:
     BatchWalk(TileConeTree& tree, const std::vector<SphereBound>& bounds, std::size_t max_entries,
@@ -307,7 +307,8 @@ void boundSpheres(const Scene& scene, const BinningTolerance& tolerance, std::ui
 }
 
 // The spheres' bounds and touched tiles, found by one worker per slice of the spheres (the
-// bounds too: on one thread they were a quarter of the 100,000-sphere field's binning).
+// bounds too: on one thread they are a large share of a large field's binning,
+// docs/performance.md, *Binning against the frame*).
 // A single worker computes only the cones its walks reach; several share every cone,
 // computed before they start.
 std::vector<std::vector<TouchedTile>> touchedTilesInParallel(TileConeTree& tree, const Scene& scene,

@@ -73,9 +73,9 @@ void TileConeTree::makeChildren(TileConeNode& parent)
 void TileConeTree::expandAll()
 {
     // Every node will be written: where none beyond the root is made yet, they are first
-    // touched in order, as zeroing them at allocation used to (in one set of runs, the
-    // scattered first writes of the expansion alone made 100,000 spheres at 4K bin about
-    // a tenth slower). Nodes already made by walks are left as they are.
+    // touched in order, as zeroing them at allocation would, since the expansion's scattered
+    // first writes alone slow a large scene's binning (docs/performance.md, *Binning against
+    // the frame*). Nodes already made by walks are left as they are.
     if (!nodes_[kRoot].expanded) {
         const std::size_t count = nodesOver(grid_.tileCount());
         std::uninitialized_default_construct_n(nodes_.get() + 1, count - 1);

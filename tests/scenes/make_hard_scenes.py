@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hard-case scenes of spec-notes ("Hard cases a float renderer must survive")
+"""Writes the hard-case scenes of docs/spec.md, "Hard cases"
 into this folder as scene files. Run it again after changing a case; the JSON files are
 checked in so the tests need no Python."""
 import json

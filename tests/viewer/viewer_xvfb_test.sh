@@ -5,7 +5,7 @@
 # Usage: viewer_xvfb_test.sh RAYCASTER_BINARY        (needs Xvfb, xdotool, python3)
 set -euo pipefail
 
-readonly STEP_TIMEOUT_S=20  # any single wait; the whole script stays well under 60 s
+readonly STEP_TIMEOUT_S=20  # any single wait; the whole script stays well under its timeout
 readonly FRAME_S=0.2        # about a frame, between input steps
 readonly SIZE=512           # the window's starting size, the default --width/--height
 readonly TEST_NAME=viewer_xvfb_test
