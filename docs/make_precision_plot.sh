@@ -11,7 +11,8 @@
 #       docs/bench-raytrace.json
 # The third file, raytrace_bench's JSON on PoCL (docs/performance.md, *Shadows and mirrors*),
 # adds the traced scenes' panels: its scenes named <scene>, <scene>_fast and <scene>_double
-# are the precise, fast and double modes.
+# are the precise, fast and double modes. The tables of these JSONs come from
+# docs/make_performance.py (kinds precision and trace in docs/performance.md).
 # Needs /usr/bin/python3 (standard library) and gnuplot (Debian: gnuplot-nox).
 set -euo pipefail
 pocl=${1:-docs/precision_pocl.json}

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Turns many_spheres_bench's JSON into docs/sphere_count.png (ms per frame against sphere
 # count on the grid fields, log-log: tile lists, the all-spheres loop and Embree, at
-# 1920x1080 and 3840x2160) and prints the markdown table of every scene.
-#   build/bench/many_spheres_bench --benchmark_format=json --benchmark_repetitions=3 \
-#       --benchmark_report_aggregates_only=true > docs/many_spheres.json
+# 1920x1080 and 3840x2160). The tables of the same JSON (every scene, the cost rule, the
+# binning) come from docs/make_performance.py (kinds many_spheres, cost_rule and binning in
+# docs/performance.md).
+#   build/bench/many_spheres_bench --max_frame_seconds=10 --benchmark_format=json \
+#       --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > docs/many_spheres.json
 #   bash docs/make_sphere_count_plot.sh docs/many_spheres.json
 # Needs python3 (standard library) and gnuplot (Debian: gnuplot-nox).
 set -euo pipefail
@@ -29,18 +31,6 @@ with open(sys.argv[2], "w") as out:
                 if s == size and scene.startswith("field/") and renderer in by:
                     out.write(f'{by[renderer]["spheres"]:.0f} {by[renderer]["real_time"]:.3f}\n')
             out.write("\n\n")
-def ms(by, name):
-    return f'{by[name]["real_time"]:.3g}' if name in by else "skipped"
-as4 = {size: by["ours"]["real_time"] for (scene, size), by in rows.items() if scene == "as4" and "ours" in by}
-print("| scene | size | spheres | tile lists (ms) | x AS4 | binning (ms) | tests/pixel | all spheres (ms) | Embree (ms) | Embree / ours |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for (scene, size), by in sorted(rows.items(), key=lambda kv: (kv[0][1], kv[1].get("ours", {}).get("spheres", 0), kv[0][0])):
-    o = by.get("ours")
-    if not o:
-        continue
-    ratio = f'{by["embree"]["real_time"] / o["real_time"]:.1f}x' if "embree" in by else ""
-    print(f'| {scene} | {size} | {o["spheres"]:.0f} | {o["real_time"]:.3g} | {o["real_time"] / as4[size]:.2f} | '
-          f'{o["binning_ms"]:.3g} | {o["tests_per_pixel"]:.3g} | {ms(by, "ours_all_spheres")} | {ms(by, "embree")} | {ratio} |')
 PY
 
 gnuplot <<GP

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Turns whitted_bench's JSON into docs/whitted_scaling.png (ms per frame against sphere
 # count, log-log: shadows alone on the grid fields and mirrors with shadows on the
-# clutter, ours and Embree's two ways, at 960x540) and prints the markdown table of the
-# Whitted scenes: each traced frame against the same scene untraced and against Embree.
+# clutter, ours and Embree's two ways, at 960x540). The tables of the same JSON (the
+# Whitted scenes, the scaling points, the sphereflake's parts and the builds) come from
+# docs/make_performance.py (kinds whitted and whitted_parts in docs/performance.md).
 #   POCL_AFFINITY=1 build/bench/whitted_bench --benchmark_format=json \
 #       --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > docs/bench-whitted.json
 #   bash docs/make_whitted_plot.sh docs/bench-whitted.json
@@ -35,29 +36,6 @@ with open(sys.argv[2], "w") as out:
             for spheres, ms in points:
                 out.write(f"{spheres:.0f} {ms:.3f}\n")
             out.write("\n\n")
-def rays(r):
-    return f'{r["all_Mrays_per_s"]:.3g}'
-print("| scene | size | spheres | ours (ms) | untraced (ms) | x untraced | Mrays/s | "
-      "Embree packets (ms) | Embree single (ms) | best Embree / ours | Embree Mrays/s |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for (scene, size), by in sorted(rows.items(), key=lambda kv: (kv[0][1], kv[0][0])):
-    o, u = by.get("ours"), by.get("ours_untraced")
-    embree = [by[s] for s in ("embree_packets", "embree_single") if s in by]
-    if not o or not u or not embree:
-        continue
-    best = min(embree, key=lambda r: r["real_time"])
-    cell = lambda name: f'{by[name]["real_time"]:.3g}' if name in by else ""
-    print(f'| {scene} | {size} | {o["spheres"]:.0f} | {o["real_time"]:.3g} | {u["real_time"]:.3g} | '
-          f'{o["real_time"] / u["real_time"]:.1f} | {rays(o)} | {cell("embree_packets")} | '
-          f'{cell("embree_single")} | {best["real_time"] / o["real_time"]:.2f} | {rays(best)} |')
-print()
-for (scene, size), by in sorted(rows.items()):
-    if "ours_drag" in by and "ours" in by:
-        d = by["ours_drag"]["real_time"]
-        print(f'drag on {scene} at {size}: {d:.3g} ms a step, {d / by["ours"]["real_time"]:.2f} x its frame')
-for r in json.load(open(sys.argv[1]))["benchmarks"]:
-    if r["run_name"].split("/")[0] in ("bvh_build", "light_lists_build") and r.get("aggregate_name") == "median":
-        print(f'{r["run_name"].replace("/real_time", "")}: {r["real_time"]:.3g} ms for {r["spheres"]:.0f} spheres')
 PY
 
 gnuplot <<GP

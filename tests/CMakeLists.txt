@@ -139,7 +139,8 @@ foreach(bench_kernel_test tile_kernel_scenes_test kernel_trace_test traced_drag_
     raycaster_on_every_implementation(${bench_kernel_test})
   endif()
 endforeach()
-# The README's commands, as a reader runs them (tests/readme_commands_test.sh).
+# The commands of the README and the user documents, as a reader runs them
+# (tests/readme_commands_test.sh).
 add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:raycaster>)
@@ -147,6 +148,18 @@ set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 # host/'s rooms include only lower rooms (ci/check_rooms.sh holds the table).
 add_test(NAME rooms_include_only_lower_rooms
          COMMAND bash ${CMAKE_SOURCE_DIR}/ci/check_rooms.sh ${CMAKE_SOURCE_DIR})
+# docs/performance.md's and the README's tables are what docs/make_performance.py makes of
+# their JSONs.
+add_test(NAME performance_tables_are_generated
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/docs/make_performance.py --check
+                 ${CMAKE_SOURCE_DIR}/docs/performance.md ${CMAKE_SOURCE_DIR}/README.md)
+# The documents speak of the program alone (ci/check_docs_words.sh), and every citation of a
+# document's section names a heading it has (ci/check_doc_references.py).
+add_test(NAME docs_speak_of_the_program
+         COMMAND bash ${CMAKE_SOURCE_DIR}/ci/check_docs_words.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME doc_references_resolve
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/ci/check_doc_references.py
+                 ${CMAKE_SOURCE_DIR})
 # The AVX-512 path compiled for an AVX-512 CPU by clang, on any machine (it runs only on
 # one that has it): ci/avx512_compile_check.sh.
 find_program(RAYCASTER_OPENCL_CLANG NAMES clang-14 clang)
