@@ -225,6 +225,13 @@ void addOptions(CLI::App& app, CommandLine& o, RawWords& raw)
     app.add_flag("--no-tune", o.no_tune,
                  "in the window, tune nothing in the background (it otherwise does, once per "
                  "device and kernel build, while the window is idle)");
+    app.add_option("--move-budget", o.move_budget_ms,
+                   "in the window, the longest a frame may take while the camera moves, in "
+                   "ms: a view whose whole frame takes longer shows its moving frames at a "
+                   "fraction of the size, then the exact frame once the camera rests; 0: "
+                   "every frame exact")
+        ->check(finiteWithin(0, kMaxMoveBudgetMs, "a number of milliseconds in [0, 1000000]"))
+        ->capture_default_str();
     app.add_option("-p,--platform", raw.platform, "OpenCL platform index (see --list-devices)")
         ->transform(intWithin(0, kMaxDeviceIndex));
     app.add_option("-d,--device", raw.device,

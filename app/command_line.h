@@ -16,6 +16,10 @@
 namespace rc {
 
 inline constexpr int kMaxFrames = 100000;
+// The longest a frame may take while the window's camera moves (25 frames a second), and
+// the most --move-budget takes.
+inline constexpr double kDefaultMoveBudgetMs = 40;
+inline constexpr double kMaxMoveBudgetMs = 1e6;
 // --edit's bound before the scene is read (which then bounds it by its sphere count).
 inline constexpr int kMaxEditedSphere = std::numeric_limits<int>::max();
 inline constexpr const char* kVersion = "0.1.0";
@@ -36,6 +40,8 @@ struct CommandLine {
     bool tune = false;      // time every lane count first and keep the fastest
     bool tune_only = false; // tune (as --tune), keep the choice and render nothing
     bool no_tune = false;   // the window tunes nothing in the background
+    // the window's moving frames: previews beyond it (viewer/move_preview.h); 0: all exact
+    double move_budget_ms = kDefaultMoveBudgetMs;
     TileMode tiles = TileMode::Auto;
     DeviceRequest device;
     bool list_devices = false;

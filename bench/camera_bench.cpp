@@ -4,8 +4,13 @@
 // kernel and the read-back. One repetition is one orbit; the counters are the medians over
 // its steps, in ms: the step, and each stage of it.
 //
+// moving/ times the same steps as the window renders them while the camera moves: where a
+// whole frame takes longer than the default move budget, at the preview's size
+// (viewer/move_preview.h), with the divisor and the whole frame's time as counters.
+//
 //   POCL_AFFINITY=1 build/bench/camera_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
+#include "app/command_line.h"
 #include "bench/bench_run.h"
 #include "bench/each_device.h"
 #include "bench/frame_size.h"
@@ -14,6 +19,7 @@
 #include "bench/scene_generators.h"
 #include "host/render/renderer.h"
 #include "host/scene/camera_motion.h"
+#include "viewer/move_preview.h"
 
 #include <benchmark/benchmark.h>
 
@@ -83,28 +89,60 @@ struct OrbitCase {
     FrameSize size;
 };
 
-void orbitSteps(benchmark::State& state, const cl::Device& device, OrbitCase c)
+constexpr int kWholeFramesTimed = 3; // for the whole frame's median, as the window knows it
+
+// The whole frame's median time at `size`, kernel and read-back.
+double wholeFrameMs(Renderer& renderer, FrameSize size, Image& image)
+{
+    std::vector<double> ms;
+    for (int k = 0; k < kWholeFramesTimed; ++k) {
+        const Clock::time_point start = Clock::now();
+        renderer.render(size.width, size.height, image);
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    return median(ms);
+}
+
+// `moving`: at the size the window renders while the camera moves, each step's divisor
+// from the steps before (viewer/move_preview.h), starting from a whole frame's time.
+void orbitSteps(benchmark::State& state, const cl::Device& device, OrbitCase c, bool moving)
 {
     const Scene& scene = c.scene->scene();
     Renderer renderer(device, scene);
     const std::vector<Camera> cameras = orbitOf(scene);
     Image image;
     renderer.render(c.size.width, c.size.height, image); // warm-up: program, memory
+    MovePreview preview(moving ? kDefaultMoveBudgetMs : 0);
+    if (moving) {
+        const double whole_ms = wholeFrameMs(renderer, c.size, image);
+        preview.wholeFrameTook(whole_ms);
+        state.counters["whole_frame_ms"] = whole_ms;
+    }
     StepTimes times;
+    std::vector<double> divisors;
     std::size_t k = 0;
     for (auto _ : state) {
         k = (k + 1) % cameras.size();
+        const int divisor = preview.divisor();
+        const Size size = previewSize({c.size.width, c.size.height}, divisor);
         const Clock::time_point start = Clock::now();
         renderer.setCamera(cameras[k]);
         const Clock::time_point camera_set = Clock::now();
-        renderer.render(c.size.width, c.size.height, image);
+        renderer.render(size.width, size.height, image);
         const Clock::time_point end = Clock::now();
         benchmark::DoNotOptimize(image.rgba.data());
-        times.add(std::chrono::duration<double, std::milli>(end - start).count(),
-                  std::chrono::duration<double, std::milli>(camera_set - start).count(),
+        const double step_ms = std::chrono::duration<double, std::milli>(end - start).count();
+        times.add(step_ms, std::chrono::duration<double, std::milli>(camera_set - start).count(),
                   renderer.lastFrameStages());
+        divisors.push_back(divisor);
+        if (divisor > 1) // as the window learns from its frames
+            preview.previewTook(step_ms, divisor);
+        else
+            preview.wholeFrameTook(step_ms);
     }
     times.report(state);
+    if (moving)
+        state.counters["divisor"] = median(divisors);
     state.SetLabel(renderer.tiling().tiled ? "tile lists" : "all spheres");
 }
 
@@ -122,13 +160,18 @@ void registerOrbits()
         {lazy("sphereflake_4_whitted", [] { return scenes::whittedSphereflake(4); }), quarter},
     };
     forEachDevice([&](const cl::Device& device, const std::string& device_name) {
-        for (const OrbitCase& c : cases)
-            benchmark::RegisterBenchmark(
-                ("orbit/" + device_name + "/" + c.scene->name() + "/" + c.size.name()).c_str(),
-                [device, c](benchmark::State& st) { orbitSteps(st, device, c); })
-                ->Unit(benchmark::kMillisecond)
-                ->UseRealTime()
-                ->Iterations(kOrbitSteps);
+        for (const bool moving : {false, true})
+            for (const OrbitCase& c : cases)
+                benchmark::RegisterBenchmark((std::string(moving ? "moving/" : "orbit/") +
+                                              device_name + "/" + c.scene->name() + "/" +
+                                              c.size.name())
+                                                 .c_str(),
+                                             [device, c, moving](benchmark::State& st) {
+                                                 orbitSteps(st, device, c, moving);
+                                             })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime()
+                    ->Iterations(kOrbitSteps);
     });
 }
 

@@ -53,7 +53,7 @@ cd "$BUILD"
 # leak check alone off, its ASan and UBSan checks on, and must pass then.
 readonly TRACER_CRASH="LeakSanitizer has encountered a fatal error"
 log=$(mktemp)
-readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera|pick)$'
+readonly WINDOW_TESTS='^viewer_(xvfb|drag_4k|drag_mirrors|tuning|camera|camera_previews|pick)$'
 if ! ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "$WINDOW_TESTS" |
     tee "$log"; then
     grep -q "$TRACER_CRASH" "$log" || { rm -f "$log"; exit 1; }

@@ -582,16 +582,22 @@ CAMERA_STAGES = ("camera", "marks", "binning", "lists", "kernel", "read")
 
 
 def kind_camera(run):
-    """camera_bench: per scene the median step of an orbit and its stages."""
+    """camera_bench: per scene the median step of an orbit and its stages; then, where the
+    JSON has them, the moving/ steps: the window's previews while the camera moves."""
     rows, labels = [], set()
-    for name in run.names(r"orbit/[^/]+/[^/]+/\d+x\d+"):
-        _, _, scene, size = name.split("/")
+    for name in run.names(r"(orbit|moving)/[^/]+/[^/]+/\d+x\d+"):
+        kind, _, scene, size = name.split("/")
         b = run.get(name)
+        if b is None:
+            continue
         labels.add(b.get("label", ""))
-        rows.append([scene, size, num(b["step_median_ms"])] +
+        divisor = b.get("divisor", 1)
+        shown = "exact" if kind == "orbit" else (
+            "exact (within the budget)" if divisor == 1 else f"preview at 1/{count(divisor)}")
+        rows.append([scene, size, shown, num(b["step_median_ms"])] +
                     [num(b.get(f"{stage}_ms")) for stage in CAMERA_STAGES])
     note = f" (label: {', '.join(sorted(l for l in labels if l))})" if any(labels) else ""
-    header = ["scene", "size", "step"] + list(CAMERA_STAGES)
+    header = ["scene", "size", "frames", "step"] + list(CAMERA_STAGES)
     return (source_line(run, note="; each cell the median over an orbit's steps, in ms",
                         path_note=note) +
             [""] + table(header, rows))

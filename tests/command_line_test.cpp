@@ -141,7 +141,7 @@ TEST_F(RaycasterProgram, HelpAndVersionExitZero)
     EXPECT_EQ(help.status, 0);
     for (const char* flag :
          {"--headless", "--output", "--width", "--height", "--edit", "--ksm", "--ksp", "--frames",
-          "--platform", "--device", "--type", "--list-devices", "--camera"})
+          "--platform", "--device", "--type", "--list-devices", "--camera", "--move-budget"})
         EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
     const Outcome version = run("--version");
     EXPECT_EQ(version.status, 0);
@@ -166,6 +166,15 @@ TEST_F(RaycasterProgram, BadMaterialValuesAreRefusedWithTheRange)
     expectUsageError("--headless --output a.bmp --ksp inf", {"--ksp", "inf", "finite"});
     expectUsageError("--headless --output a.bmp --ksp -1", {"--ksp", "-1", ">= 0"});
     expectUsageError("--headless --output a.bmp --ksp NaN", {"--ksp", "NaN"});
+}
+
+TEST_F(RaycasterProgram, BadMoveBudgetsAreRefusedWithTheRange)
+{
+    expectUsageError("--headless --output a.bmp --move-budget -1",
+                     {"--move-budget", "-1", "[0, 1000000]"});
+    expectUsageError("--headless --output a.bmp --move-budget 1e7", {"--move-budget", "1e7"});
+    expectUsageError("--headless --output a.bmp --move-budget nan", {"--move-budget", "nan"});
+    expectUsageError("--headless --output a.bmp --move-budget fast", {"--move-budget", "fast"});
 }
 
 // --edit names a sphere of the scene, counted from 1; the scene bounds it, so its range is
@@ -200,6 +209,7 @@ TEST_F(RaycasterProgram, OtherBadArgumentsAreUsageErrors)
 TEST_F(RaycasterProgram, CameraFlagRendersThatCamera)
 {
     RC_REQUIRE_DEVICE(device);
+    (void)device; // the program picks its own: this only skips where there is none
     ASSERT_EQ(run("--headless --output plain.bmp").status, 0);
     const Outcome same =
         run("--headless --output same.bmp --camera '" + cameraJson(as4Scene().camera) + "'");

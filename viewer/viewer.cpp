@@ -5,6 +5,8 @@
 // One loop iteration: wait for events (GLFW runs the callbacks, which only record what
 // happened in ViewerInput), then render at most one frame for everything that came in, show it,
 // and save it if asked. So a burst of cursor motion costs one kernel run, not one per event.
+// While the camera moves, a view too slow for the move budget shows previews, and its exact
+// frame once the camera rests (viewer/move_preview.h).
 #include "viewer/viewer.h"
 
 #include "app/render_setup.h"
@@ -19,6 +21,7 @@
 #include "viewer/fitted_renderer.h"
 #include "viewer/frame_saving.h"
 #include "viewer/glfw_window.h"
+#include "viewer/move_preview.h"
 #include "viewer/texture_presenter.h"
 #include "viewer/viewer_input.h"
 #include "viewer/window_title.h"
@@ -79,6 +82,8 @@ public:
         while (!window_.shouldClose()) {
             if (tuning_ || remaking_.valid())
                 glfwWaitEventsTimeout(kTuningPollSeconds);
+            else if (preview_shown_) // the exact frame follows once the camera rests
+                glfwWaitEventsTimeout(kRestSeconds);
             else
                 glfwWaitEvents();
             step();
@@ -97,14 +102,25 @@ private:
         takeMaterialChange();
         takePick(size);
         const bool moved = takeCameraChange();
-        const bool resized = Size{image_.width, image_.height} != size;
+        const bool resized = frame_for_ != size;
         if ((moved || resized) && !size.empty())
             coverTheView(size);
         if ((stale_ || resized) && !size.empty())
-            renderFrame(size, resized);
+            renderFrame(size, resized, moved && !resized ? movingDivisor() : 1);
+        else if (preview_shown_ && cameraRests() && !size.empty())
+            renderFrame(size, false, 1);
         if (shown_ != frames_ || input_.needs_redraw)
             present(size);
-        saveRequested();
+        saveRequested(size);
+    }
+
+    // What a moving frame divides the window's width and height by: 1 while a whole frame
+    // fits the move budget.
+    int movingDivisor() const { return move_preview_.divisor(); }
+
+    bool cameraRests() const
+    {
+        return std::chrono::duration<double>(Clock::now() - last_move_at_).count() >= kRestSeconds;
     }
 
     void startTuningIfWanted()
@@ -143,7 +159,7 @@ private:
             log_ << "raycaster: keeping " << describeLaunch(now) << std::endl;
             return;
         }
-        const Size size = image_.width > 0 ? Size{image_.width, image_.height} : Size{};
+        const Size size = frame_for_;
         remade_after_picks_ = picks_;
         remaking_ = std::async(
             std::launch::async, [this, size, scene = scene_, options = renderer_options_] {
@@ -169,8 +185,7 @@ private:
             remade->setCamera(input_.camera.camera());
             renderer_ = std::move(remade);
             // built for the options of its start: the view may have moved on since
-            const Size shown{image_.width, image_.height};
-            coverTheView(shown.empty() ? reference_ : shown);
+            coverTheView(frame_for_.empty() ? reference_ : frame_for_);
             stale_ = true; // the next frame is the new renderer's, whole
             log_ << "raycaster: now launching " << describeLaunch(renderer_->renderer())
                  << " (measured in the background)" << std::endl;
@@ -242,6 +257,7 @@ private:
         input_.camera_changed = false;
         stale_ = true;
         camera_frame_due_ = true;
+        last_move_at_ = Clock::now();
         return true;
     }
 
@@ -273,13 +289,16 @@ private:
         }
     }
 
-    // Kernel plus upload: what the title reports.
-    void renderFrame(Size size, bool resized)
+    // Kernel plus upload, what the title reports, for a window of `size`: at size over
+    // `divisor` for a moving frame's preview, else exact.
+    void renderFrame(Size size, bool resized, int divisor)
     {
         if (tuning_)
             tuning_->pauseForFrame();
+        const bool preview = divisor > 1;
         const Clock::time_point start = Clock::now();
-        const PixelRect changed = renderer_->renderChanges(size, image_);
+        const PixelRect changed =
+            renderer_->renderChanges(preview ? previewSize(size, divisor) : size, image_);
         const Clock::time_point rendered = Clock::now();
         presenter_.upload(image_, changed);
         const Clock::time_point end = Clock::now();
@@ -291,13 +310,21 @@ private:
             drag_uploads_.add(end - rendered);
         }
         if (camera_frame_due_ && !resized)
-            camera_frames_.add(end - start);
+            (preview ? preview_frames_ : camera_frames_).add(end - start);
+        if (preview) {
+            move_preview_.previewTook(last_frame_ms_, divisor);
+            preview_divisor_ = divisor;
+        } else if (!drag_frame_due_) { // a drag's frames re-shade a part only
+            move_preview_.wholeFrameTook(last_frame_ms_);
+        }
+        frame_for_ = size;
+        preview_shown_ = preview;
         drag_frame_due_ = false;
         camera_frame_due_ = false;
         stale_ = false;
         ++frames_;
         window_.setTitle(windowTitle(device_name_, last_frame_ms_, scene_.edited_sphere + 1,
-                                     input_.drag.values()));
+                                     input_.drag.values(), divisor));
     }
 
     void present(Size size)
@@ -316,10 +343,14 @@ private:
         shown_ = frames_;
     }
 
-    void saveRequested()
+    void saveRequested(Size size)
     {
         if (image_.rgba.empty())
             return; // nothing rendered yet (a minimised window): keep the request
+        if (input_.saves_requested > 0 && preview_shown_ && !size.empty()) {
+            renderFrame(size, false, 1); // a save is the exact frame
+            present(size);
+        }
         for (; input_.saves_requested > 0; --input_.saves_requested)
             if (saveFrame(image_, out_, log_))
                 logSave();
@@ -357,11 +388,15 @@ private:
 
     void logCameraFrames() const
     {
-        if (camera_frames_.count() == 0)
-            return;
-        log_ << "raycaster: camera frames: " << camera_frames_.count() << ", median " << std::fixed
-             << std::setprecision(2) << camera_frames_.medianMilliseconds()
-             << " ms (kernel plus upload)" << std::endl;
+        if (camera_frames_.count() > 0)
+            log_ << "raycaster: camera frames: " << camera_frames_.count() << ", median "
+                 << std::fixed << std::setprecision(2) << camera_frames_.medianMilliseconds()
+                 << " ms (kernel plus upload)" << std::endl;
+        if (preview_frames_.count() > 0)
+            log_ << "raycaster: moving previews: " << preview_frames_.count() << ", median "
+                 << std::fixed << std::setprecision(2) << preview_frames_.medianMilliseconds()
+                 << " ms, the last at 1/" << preview_divisor_ << " of the width and height"
+                 << std::endl;
     }
 
     void logDragLatency() const
@@ -400,7 +435,13 @@ private:
     FrameTimes drag_frames_;
     FrameTimes drag_kernels_, drag_uploads_; // the two parts of each drag frame
     bool camera_frame_due_ = false;          // the next frame shows a camera move
-    FrameTimes camera_frames_;
+    FrameTimes camera_frames_;               // exact frames that showed a camera move
+    FrameTimes preview_frames_;              // moving frames rendered as previews
+    Size frame_for_;                         // the window's size the last frame is for
+    bool preview_shown_ = false;             // the last frame is a moving frame's preview
+    int preview_divisor_ = 1;                // the last preview's
+    MovePreview move_preview_{options_.move_budget_ms};
+    Clock::time_point last_move_at_;         // the last camera move taken
     std::optional<BackgroundTuning> tuning_; // while one runs
     Clock::time_point last_frame_at_;        // when the last frame was on its way to the screen
     // the renderer made again after a tuning, until taken (its destructor waits for it),

@@ -32,11 +32,14 @@ std::string formatKsp(double ksp)
 }
 
 std::string windowTitle(const std::string& device_name, double frame_ms, std::size_t sphere,
-                        MaterialValues material)
+                        MaterialValues material, int preview_divisor)
 {
+    const std::string preview =
+        preview_divisor > 1 ? " (preview 1/" + std::to_string(preview_divisor) + ")" : "";
     return std::string(kWindowTitlePrefix) + kSeparator + device_name + kSeparator +
-           fixed(frame_ms, kMsDecimals) + " ms" + kSeparator + "sphere " + std::to_string(sphere) +
-           ": ksm " + fixed(material.ksm, kKsmDecimals) + " ksp " + formatKsp(material.ksp);
+           fixed(frame_ms, kMsDecimals) + " ms" + preview + kSeparator + "sphere " +
+           std::to_string(sphere) + ": ksm " + fixed(material.ksm, kKsmDecimals) + " ksp " +
+           formatKsp(material.ksp);
 }
 
 std::string startingWindowTitle(const std::string& device_name)

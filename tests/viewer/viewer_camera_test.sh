@@ -4,6 +4,10 @@
 # them `s` saves a frame that must equal, byte for byte, --headless with the camera, size
 # and material the viewer logs; after `r` the saved frame must equal the first one. Also
 # prints the viewer's camera-frame statistics (median, kernel plus upload).
+# With CAMERA_FLAGS="--move-budget 0.001" every moving frame is a preview: the title must
+# lose its "(preview" once the camera rests, with no input (the exact frame follows by
+# itself), the log must count the previews, and the saved frames must still be exact.
+# Without it the AS4 frame fits the default budget, and no preview may appear.
 # Usage: viewer_camera_test.sh RAYCASTER_BINARY (needs Xvfb, xdotool)
 set -euo pipefail
 
@@ -16,7 +20,11 @@ readonly TEST_NAME=viewer_camera_test
 source "$(dirname "$0")/xvfb_session.sh"
 xvfb_session_begin "$@"
 
+read -r -a camera_flags <<<"${CAMERA_FLAGS:-}"
+previews_expected=false
+[[ ${CAMERA_FLAGS:-} == *--move-budget* ]] && previews_expected=true
 frames_logged() { viewer_alive && (($(grep -c 'saved at' viewer.log) >= $1)); }
+title_lacks() { viewer_alive && [[ $(xdotool getwindowname "$wid" 2>/dev/null) != *"$1"* ]]; }
 
 # drag BUTTON DX DY: from the window's centre, in DRAG_STEPS moves
 drag() {
@@ -39,7 +47,7 @@ save() {
 }
 
 start_xvfb "${WIDTH}x${HEIGHT}"
-open_viewer " ms " --no-tune --width "$WIDTH" --height "$HEIGHT"
+open_viewer " ms " --no-tune --width "$WIDTH" --height "$HEIGHT" "${camera_flags[@]}"
 save 1
 
 # ---- every way to move --------------------------------------------------------------------
@@ -49,6 +57,10 @@ drag 2 30 -20                         # pan
 xdotool mousemove --window "$wid" $((WIDTH / 2)) $((HEIGHT / 2))
 xdotool click 4 click 4 click 5       # the wheel: two steps in, one out
 xdotool key Up Up Left Prior          # travel
+if $previews_expected; then
+    wait_for "the exact frame once the camera rests" title_lacks "(preview"
+    note "the exact frame followed the previews by itself"
+fi
 sleep 0.3
 save 2
 cmp -s raycaster-0001.bmp raycaster-0002.bmp && fail "the camera did not move"
@@ -75,6 +87,11 @@ timeout "$STEP_TIMEOUT_S" "$binary" --headless --ksm "${BASH_REMATCH[1]}" --ksp 
 cmp -s moved.bmp raycaster-0002.bmp || fail "the moved frame differs from --headless --camera"
 note "the moved frame equals --headless --camera ${BASH_REMATCH[5]}"
 
-stats=$(grep 'camera frames:' viewer.log) || fail "no camera-frame statistics: $(cat viewer.log)"
+if $previews_expected; then
+    stats=$(grep 'moving previews:' viewer.log) || fail "no previews were shown: $(cat viewer.log)"
+else
+    ! grep 'moving previews:' viewer.log || fail "a view within the move budget showed previews"
+    stats=$(grep 'camera frames:' viewer.log) || fail "no camera-frame statistics: $(cat viewer.log)"
+fi
 note "${stats#raycaster: }"
 note "PASS"

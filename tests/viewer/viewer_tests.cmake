@@ -6,6 +6,7 @@ if(RAYCASTER_BUILD_VIEWER)
     ${CMAKE_CURRENT_LIST_DIR}/drag_mapping_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/aspect_camera_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/camera_control_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/move_preview_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/window_title_test.cpp)
   target_link_libraries(viewer_unit_test PRIVATE raycaster_viewer GTest::gtest_main)
   gtest_discover_tests(viewer_unit_test)
@@ -30,6 +31,12 @@ if(RAYCASTER_BUILD_VIEWER)
   add_test(NAME viewer_camera
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_camera_test.sh $<TARGET_FILE:raycaster>)
   set_tests_properties(viewer_camera PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # The same with every moving frame a preview: the exact frame follows once the camera
+  # rests, and every save is exact.
+  add_test(NAME viewer_camera_previews
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/viewer_camera_test.sh $<TARGET_FILE:raycaster>)
+  set_tests_properties(viewer_camera_previews PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "CAMERA_FLAGS=--move-budget 0.001")
 
   # A left click picks the edited sphere; its drag's saved frame equals --headless --edit.
   add_test(NAME viewer_pick

@@ -13,6 +13,14 @@ TEST(WindowTitle, NamesDeviceTimeAndMaterial)
               "raycaster \u2014 pthread \u2014 3.21 ms \u2014 sphere 12: ksm 0.50 ksp 20.5");
 }
 
+TEST(WindowTitle, APreviewSaysItsFraction)
+{
+    EXPECT_EQ(windowTitle("pthread", 12.4, 1, {1.0, 150.0}, 2),
+              "raycaster \u2014 pthread \u2014 12.40 ms (preview 1/2) \u2014 sphere 1: ksm 1.00 "
+              "ksp 150");
+    EXPECT_EQ(windowTitle("pthread", 12.4, 1, {1.0, 150.0}, 1).find("preview"), std::string::npos);
+}
+
 TEST(WindowTitle, StartsWithRaycaster)
 {
     EXPECT_EQ(startingWindowTitle("gpu").rfind("raycaster", 0), 0u);
