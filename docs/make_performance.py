@@ -286,8 +286,9 @@ def kind_implementations(run):
 
 
 def many_spheres_scenes(run):
-    """The scenes of many_spheres_bench (by spheres, then name), its sizes, and
-    (scene, size) -> {renderer: name} for its frames."""
+    """The scenes of many_spheres_bench (by spheres, then name), its sizes,
+    (scene, size) -> {renderer: name} for its frames, and get(scene, size, renderer): that
+    frame's benchmark, or None."""
     names = {}
     for name in run.names(r"(ours|ours_all_spheres|ours_tiles_on|embree)/.+/\d+x\d+"):
         renderer, *scene, size = name.split("/")
@@ -298,7 +299,8 @@ def many_spheres_scenes(run):
             spheres[scene] = run.get(by["ours"])["spheres"]
     scenes = sorted(spheres, key=lambda sc: (spheres[sc], sc))
     sizes = sorted({size for _, size in names}, key=pixels)
-    return scenes, sizes, names
+    get = lambda scene, size, renderer: run.get(names.get((scene, size), {}).get(renderer, ""))
+    return scenes, sizes, names, get
 
 
 def joined(values):
@@ -314,8 +316,7 @@ def joined(values):
 def kind_many_spheres(run):
     """many_spheres_bench: every scene, the default renderer against the all-spheres loop
     and Embree, one row per scene with a value per size."""
-    scenes, sizes, names = many_spheres_scenes(run)
-    get = lambda scene, size, renderer: run.get(names.get((scene, size), {}).get(renderer, ""))
+    scenes, sizes, names, get = many_spheres_scenes(run)
 
     def every_sphere(scene, size):
         name = names.get((scene, size), {}).get("ours_all_spheres")
@@ -348,8 +349,7 @@ def kind_many_spheres(run):
 def kind_cost_rule(run):
     """many_spheres_bench's around_eye/N and covering/N: the lists forced on against the
     all-spheres loop, and which one `--tiles auto` runs."""
-    scenes, sizes, names = many_spheres_scenes(run)
-    get = lambda scene, size, renderer: run.get(names.get((scene, size), {}).get(renderer, ""))
+    scenes, sizes, _, get = many_spheres_scenes(run)
     rows = []
     scenes = [sc for sc in scenes if any(get(sc, s, "ours_tiles_on") for s in sizes)]
     scenes.sort(key=lambda sc: (sc.split("/")[0], int(sc.split("/")[-1])))
@@ -372,10 +372,10 @@ def kind_cost_rule(run):
 
 def kind_binning(run):
     """many_spheres_bench: the binning of each scene against its frame."""
-    scenes, sizes, names = many_spheres_scenes(run)
+    scenes, sizes, _, get = many_spheres_scenes(run)
     rows = []
     for scene in scenes:
-        ours = [run.get(names.get((scene, s), {}).get("ours", "")) for s in sizes]
+        ours = [get(scene, s, "ours") for s in sizes]
         alone = [run.get(f"binning/{scene}/{s}") for s in sizes]
         rows.append([scene, count(next(b for b in ours if b)["spheres"]),
                      ", ".join(num(b.get("binning_ms")) if b else "" for b in ours),
@@ -498,17 +498,24 @@ def whitted_scenes(run):
     return rows
 
 
+def best_embree(by):
+    """The faster of the Embree tracer's two ways (packets, single rays), or None."""
+    return min((by[s] for s in ("embree_packets", "embree_single") if by.get(s)), key=ms,
+               default=None)
+
+
+def by_size_then_scene(scenes):
+    """whitted_scenes' items, the smaller size first, then by scene name."""
+    return sorted(scenes.items(), key=lambda kv: (pixels(kv[0][1]), kv[0][0]))
+
+
 def kind_whitted(run):
     """whitted_bench: each Whitted scene traced, untraced and by Embree."""
     rows = []
-    scenes = whitted_scenes(run)
-    for (scene, size), by in sorted(scenes.items(), key=lambda kv: (pixels(kv[0][1]),
-                                                                   kv[0][0])):
-        o, u = by.get("ours"), by.get("ours_untraced")
-        embree = [by[s] for s in ("embree_packets", "embree_single") if by.get(s)]
-        if not o or not u or not embree:
+    for (scene, size), by in by_size_then_scene(whitted_scenes(run)):
+        o, u, best = by.get("ours"), by.get("ours_untraced"), best_embree(by)
+        if not o or not u or not best:
             continue
-        best = min(embree, key=ms)
         rows.append([scene, size, count(o["spheres"]), num(ms(o)), num(ms(u)),
                      ratio(ms(o), ms(u)), num(o["all_Mrays_per_s"]),
                      num(ms(by.get("embree_packets"))), num(ms(by.get("embree_single"))),
@@ -523,8 +530,6 @@ def kind_whitted_parts(run):
     """whitted_bench beyond the scenes' table: the cost against sphere count, the
     sphereflake's shadows and mirrors apart, its drag, and the one-off builds."""
     scenes = whitted_scenes(run)
-    best = lambda by: min((by[s] for s in ("embree_packets", "embree_single") if by.get(s)),
-                          key=ms, default=None)
     scaling = {}
     for (scene, size), by in scenes.items():
         m = re.fullmatch(r"scaling_(shadows|mirrors)_(\d+)", scene)
@@ -535,8 +540,8 @@ def kind_whitted_parts(run):
         row = [str(n), size]
         for kind in ("shadows", "mirrors"):
             by = kinds.get(kind, {})
-            row += [num(ms(by.get("ours"))), num(ms(best(by))) if by else "",
-                    ratio(ms(best(by)), ms(by.get("ours"))) if by else ""]
+            row += [num(ms(by.get("ours"))), num(ms(best_embree(by))) if by else "",
+                    ratio(ms(best_embree(by)), ms(by.get("ours"))) if by else ""]
         rows.append(row)
     lines = source_line(run) + [""] + table(
         ["spheres", "size", "shadows (grid field): ours, ms", "best Embree, ms",
@@ -544,14 +549,13 @@ def kind_whitted_parts(run):
          "Embree / ours"], rows)
 
     parts = []
-    for (scene, size), by in sorted(scenes.items(), key=lambda kv: (pixels(kv[0][1]),
-                                                                   kv[0][0])):
+    for (scene, size), by in by_size_then_scene(scenes):
         m = re.fullmatch(r"(.+)_(shadows_only|mirrors_only)", scene)
         base = scenes.get((m.group(1), size), {}) if m else {}
         if m and by.get("ours"):
             parts.append([f"{m.group(1)}, {m.group(2).replace('_', ' ')}", size,
-                          num(ms(by["ours"])), num(ms(best(by))),
-                          ratio(ms(best(by)), ms(by["ours"])),
+                          num(ms(by["ours"])), num(ms(best_embree(by))),
+                          ratio(ms(best_embree(by)), ms(by["ours"])),
                           ratio(ms(by["ours"]), ms(base.get("ours_untraced"))),
                           ratio(ms(by["ours"]), ms(base.get("ours")))])
         if by.get("ours_drag"):

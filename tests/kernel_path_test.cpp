@@ -108,7 +108,7 @@ TEST(KernelPath, TheTwoPathsDifferInTheLastBitOfAFewPixelsOfThe4kFrame)
     const auto cmp = test::compareImages(a, b, 0);
     EXPECT_FALSE(cmp.beyond.empty()) << "the switch changed nothing";
     EXPECT_LE(cmp.max_delta, 1) << "more than the last bit: " << test::describe(cmp.beyond.front());
-    constexpr double kFewPixels = 1e-3; // docs/performance.md, *CPUs and kernel code paths*
+    constexpr double kFewPixels = 1e-3; // far more than the paths differ by (docs/accuracy.md)
     EXPECT_LT(double(cmp.beyond.size()) / (double(kWidth) * kHeight), kFewPixels);
 }
 

@@ -106,17 +106,13 @@ private:
         if ((moved || resized) && !size.empty())
             coverTheView(size);
         if ((stale_ || resized) && !size.empty())
-            renderFrame(size, resized, moved && !resized ? movingDivisor() : 1);
+            renderFrame(size, resized, moved && !resized ? move_preview_.divisor() : 1);
         else if (preview_shown_ && cameraRests() && !size.empty())
             renderFrame(size, false, 1);
         if (shown_ != frames_ || input_.needs_redraw)
             present(size);
         saveRequested(size);
     }
-
-    // What a moving frame divides the window's width and height by: 1 while a whole frame
-    // fits the move budget.
-    int movingDivisor() const { return move_preview_.divisor(); }
 
     bool cameraRests() const
     {
