@@ -67,6 +67,7 @@ add_library(raycaster_host STATIC
   host/reference/reference.cpp
   host/accel/bvh.cpp
   host/accel/light_lists.cpp
+  host/accel/shadow_casters.cpp
   host/render/conditioning.cpp
   host/render/view_precision.cpp
   host/render/float_range.cpp

@@ -9,10 +9,12 @@
  *   tile_offsets .. tile_columns: the tile lists (kernels/tile_frame.cl);
  *   edited_ksm, edited_ksp: the edited sphere's ksm and ksp (RC_EDITED_SPHERE), a drag's values;
  *   width, height, row_pitch, pixels: the frame (kernels/pixels.cl);
- *   mirrors, bvh_nodes, bvh_spheres, light_offsets, light_entries, ray_counts, count_rays:
- *     each sphere's kr, the secondary rays' BVH where RC_BVH (kernels/bvh.cl), the point
- *     lights' cell lists where RC_LIGHT_LISTS (kernels/light_lists.cl), and where a traced
- *     frame counts its rays where count_rays is not 0 (kernels/trace.cl);
+ *   mirrors, bvh_nodes, bvh_spheres, light_offsets, light_entries, caster_offsets, casters,
+ *     ray_counts, count_rays: each sphere's kr, the secondary rays' BVH where RC_BVH
+ *     (kernels/bvh.cl), the point lights' cell lists where RC_LIGHT_LISTS
+ *     (kernels/light_lists.cl), the spheres that can hide each light from another where not
+ *     RC_BVH (host/accel/shadow_casters.h), and where a traced frame counts its rays where
+ *     count_rays is not 0 (kernels/trace.cl);
  *   drag_slot_of_item .. drag_pass: a traced drag's memory and pass (kernels/traced_drag.cl). */
 
 #include "scene_memory.cl"
@@ -27,6 +29,7 @@
         uint row_pitch, __global uint *pixels, __global const RC_REAL *mirrors,                \
         __global const rc_bvh_node *bvh_nodes, __global const uint *bvh_spheres,               \
         __global const uint *light_offsets, __global const rc_tile_entry *light_entries,       \
+        __global const uint *caster_offsets, __global const uint *casters,                     \
         __global uint *ray_counts, uint count_rays, __global int *drag_slot_of_item,           \
         __global real_t *drag_slots, uint drag_capacity, __global uint *drag_next_slot,        \
         __global int *drag_rect, uint drag_pass

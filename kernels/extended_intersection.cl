@@ -38,7 +38,8 @@ int may_cross(RC_SPHERE_SPACE const rc_sphere* s, const primary_ray* ray)
                          fabs(center.y) + fabs(center.z);
     const real_t slack = RC_CROSSING_SLACK * FLT_EPSILON * scale;
     const real_t reach = radius + slack;
-    const real_t room = (real_t)2 * reach * slack + RC_SQUARE_ROUNDINGS * FLT_EPSILON * reach * reach;
+    const real_t room =
+        (real_t)2 * reach * slack + RC_SQUARE_ROUNDINGS * FLT_EPSILON * reach * reach;
     return RC_ANY(excess <= room);
 }
 
@@ -120,7 +121,8 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
  * build with the path if the two paths shared one loop (docs/experiments.md). */
 void intersect_flagged_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
                               __global const rc_sphere_lo* spheres_lo,
-                              __constant const rc_camera* cam, __constant const rc_camera_lo* cam_lo,
+                              __constant const rc_camera* cam,
+                              __constant const rc_camera_lo* cam_lo,
                               RC_MASK k, const primary_ray* ray, nearest_hit* best)
 {
 #if RC_EXTENDED

@@ -51,8 +51,8 @@ lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK i
 }
 
 /* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
- * `asking`. Where those lanes meet only the sphere they leave (a shadow ray from a sphere
- * that no other sphere's silhouette covers), its root 2b is all there is. */
+ * `asking`. Where those lanes meet only the sphere they leave (a reflected ray from a
+ * sphere that no other sphere's silhouette covers), its root 2b is all there is. */
 lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_crossing* x,
                              vmask asking)
 {
@@ -110,9 +110,10 @@ RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
 }
 
 /* A light on a sphere's surface (docs/spec.md, "Shadows and mirrors": "strictly
- * between") puts a root at t_max itself, which rounding moves to either side. A root's absolute error is a few roundings
- * of |o - c| + R (the terms it is formed from), so a root within RC_ENDPOINT_ROUNDINGS of
- * those of t_max counts as the light's own point, not as a blocker. */
+ * between") puts a root at t_max itself, which rounding moves to either side. A root's
+ * absolute error is a few roundings of |o - c| + R (the terms it is formed from), so a
+ * root within RC_ENDPOINT_ROUNDINGS of those of t_max counts as the light's own point, not
+ * as a blocker. */
 #define RC_ENDPOINT_ROUNDINGS 64
 #if RC_USE_DOUBLE
 #define RC_UNIT_ROUNDOFF DBL_EPSILON
@@ -120,28 +121,63 @@ RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
 #define RC_UNIT_ROUNDOFF FLT_EPSILON
 #endif
 
+/* Where a root counts as the light's own point: RC_ENDPOINT_ROUNDINGS roundings of `scale`,
+ * |o - c| + R, before t_max. */
+vreal before_light(vreal t_max, vreal scale)
+{
+    return t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+}
+
 /* Whether sphere k's surface lies at a t in (0, t_max) along each lane's ray, in the lanes
- * `asking` that `blocked` does not hold yet; adds them to it. The endpoint margin's square
+ * `asking` that `blocked` does not hold yet and that do not leave sphere k; adds them to
+ * it. The sphere a shadow ray leaves is own_sphere_hides's. The endpoint margin's square
  * root only where some root lies before t_max: most tests (every one towards a directional
- * light that nothing blocks, the sphere a ray leaves towards a light it faces) have none. */
+ * light that nothing blocks) have none. */
 RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
                                      const lane_ray* ray, vreal t_max, vmask asking,
                                      vmask* blocked)
 {
     const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
-    if (!RC_ANY(asking & ~*blocked & x.crosses))
+    const vmask open = asking & ~*blocked & ~x.leaves;
+    if (!RC_ANY(open & x.crosses))
         return;
-    const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking & ~*blocked);
+    const lane_roots r = lane_sphere_roots(&spheres[k], &x, open);
     const vmask near_ahead = (r.near_t > (real_t)0) & (r.near_t < t_max);
     const vmask far_ahead = (r.far_t > (real_t)0) & (r.far_t < t_max);
-    const vmask candidate = asking & ~*blocked & r.crosses & (near_ahead | far_ahead);
+    const vmask candidate = open & r.crosses & (near_ahead | far_ahead);
     if (!RC_ANY(candidate))
         return;
     const vreal scale = sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
-    const vreal before_light = t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
-    const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < before_light);
-    const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < before_light);
+    const vreal last = before_light(t_max, scale);
+    const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < last);
+    const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < last);
     *blocked |= candidate & (near_between | far_between);
+}
+
+/* The radius of the sphere each lane's hit lies on, for its shadow rays (own_sphere_hides).
+ * One pass per distinct sphere among the lanes `lanes`, as gather_material. */
+vreal own_radius_of(RC_SPHERE_SPACE const rc_sphere* spheres, const nearest_hit* hit, vmask lanes)
+{
+    vreal radius = (vreal)(0);
+    vmask pending = lanes & (hit->sphere >= (vmask)(0));
+    while (RC_ANY(pending)) {
+        const RC_MASK k = lanes_max(select((vmask)(-1), hit->sphere, pending));
+        const vmask here = hit->sphere == (vmask)(k);
+        radius = select(radius, (vreal)((real_t)spheres[k].radius), here);
+        pending &= ~here;
+    }
+    return radius;
+}
+
+/* Whether the sphere a shadow ray leaves hides its light, t_max away, the ray's unit
+ * direction l making l.n = `l_dot_n` with the outward normal there: where its other root,
+ * -2 R l.n, lies in (0, t_max) short of the endpoint margin (scale 2R, |o - c| + R with
+ * o on the sphere). Seen from outside that is where l.n < 0 and the light lies beyond the
+ * sphere. No branch, and no test of the sphere's centre: every lane leaves a sphere. */
+vmask own_sphere_hides(vreal radius, vreal l_dot_n, vreal t_max)
+{
+    const vreal other = (real_t)-2 * radius * l_dot_n;
+    return (other > (real_t)0) & (other < before_light(t_max, (real_t)2 * radius));
 }
 
 #endif

@@ -108,6 +108,7 @@ surface_view surface_view_of(const nearest_hit* hit, lvec3 dir)
 typedef struct {
     vreal lambert;
     vreal r_dot_v;
+    vreal l_dot_n;
 } light_geometry;
 
 light_geometry light_geometry_of(lvec3 l, const surface_view* s)
@@ -116,6 +117,7 @@ light_geometry light_geometry_of(lvec3 l, const surface_view* s)
     const vreal l_dot_n = lvec3_dot(l, s->n);
     g.r_dot_v = (real_t)2 * l_dot_n * s->n_dot_v - lvec3_dot(l, s->v);
     g.lambert = fmax(l_dot_n, (vreal)(0));
+    g.l_dot_n = l_dot_n;
     return g;
 }
 

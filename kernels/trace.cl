@@ -1,12 +1,15 @@
 /* Shadow rays and mirror reflections (docs/spec.md, "Shadows and mirrors"), built only
- * where a scene asks (RC_TRACE: some light casts shadows or some material reflects; RC_MAX_DEPTH: the
- * most reflections a path takes, 0 for shadows alone). A path is a loop, not recursion:
- * each lane carries its ray, the weight its reflections have left (the product of their
- * kr) and its colour so far, and the loop runs while any lane is still reflecting.
+ * where a scene asks (RC_TRACE: some light casts shadows or some material reflects;
+ * RC_SHADOWS: some light casts shadows; RC_MAX_DEPTH: the most reflections a path takes, 0
+ * for shadows alone). A path is a loop, not recursion: each lane carries its ray, the
+ * weight its reflections have left (the product of their kr) and its colour so far, and
+ * the loop runs while any lane is still reflecting.
  *
  * What a ray meets goes through two queries (kernels/ray_queries.cl), the closest hit and
- * whether a segment is occluded, over every sphere in index order or, where the program
- * has one (RC_BVH), through the BVH (kernels/bvh.cl); the same hits either way. */
+ * whether a segment is occluded, over every sphere in index order (for shadow rays, the
+ * light's casters: host/accel/shadow_casters.h) or, where the program has one (RC_BVH),
+ * through the BVH (kernels/bvh.cl); the same hits either way. A shadow ray's own sphere,
+ * the one it leaves, is decided apart (own_sphere_hides). */
 
 #include "bvh.cl"
 #include "light_lists.cl"
@@ -15,7 +18,8 @@
 
 /* What the entry kernels hand a traced frame beyond the scene: the sphere count for the
  * secondary rays' loops (the tile lists serve eye rays only), each sphere's kr, the BVH,
- * the point lights' cell lists, where the rays are counted, if asked, and a drag's memory.
+ * the point lights' cell lists, the spheres that can hide each light from another
+ * (host/accel/shadow_casters.h), where the rays are counted, if asked, and a drag's memory.
  * Declared in every build, so that the tiled kernels' shared work-item can take it: null
  * where a kernel does not trace. */
 typedef struct {
@@ -25,6 +29,8 @@ typedef struct {
     __global const uint* bvh_spheres;
     __global const uint* light_offsets; /* host/accel/light_lists.h, where RC_LIGHT_LISTS */
     __global const rc_tile_entry* light_entries;
+    __global const uint* caster_offsets; /* where the program has neither the BVH nor lists */
+    __global const uint* casters;
     __global uint* ray_counts;
     uint count_rays;
     drag_memory drag;
@@ -34,7 +40,7 @@ typedef struct {
 #define RC_TRACE_INPUTS_OF_ENTRY                                                                   \
     {                                                                                              \
         scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, light_offsets,         \
-            light_entries, ray_counts, count_rays,                                                 \
+            light_entries, caster_offsets, casters, ray_counts, count_rays,                       \
         {                                                                                          \
             drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass     \
         }                                                                                          \
@@ -52,12 +58,10 @@ uint lane_total(vmask counts)
 #if RC_LANES == 1
     return (uint)counts;
 #else
-    RC_MASK each[RC_LANES];
-    RC_CAT(vstore, RC_LANES)(counts, 0, each);
-    uint total = 0;
-    for (int i = 0; i < RC_LANES; ++i)
-        total += (uint)each[i];
-    return total;
+    /* folded, not stored and summed: a private array stays in memory, and PoCL gives
+     * every private in memory an array per work-item of the group (docs/experiments.md) */
+    const rc_mask2 c2 = RC_FOLD_TO_2(counts, RC_ADD);
+    return (uint)(c2.x + c2.y);
 #endif
 }
 
@@ -104,17 +108,21 @@ RC_QUERY nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres,
     return best;
 }
 
-/* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray, in the
- * lanes `asking`. Stops once every asking lane is blocked. */
+/* Whether a sphere other than the one each lane's ray leaves has its surface at a t in
+ * (0, t_max) along the ray towards light k, in the lanes `asking`: through the BVH where
+ * the program has one, else testing the spheres that can hide light k from another
+ * (host/accel/shadow_casters.h), the others being unable to. Stops once every asking lane
+ * is blocked. */
 RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_inputs* in,
-                               const lane_ray* ray, vreal t_max, vmask asking)
+                        int light, const lane_ray* ray, vreal t_max, vmask asking)
 {
     vmask blocked = (vmask)(0);
 #if RC_BVH
     bvh_occluded(spheres, in->bvh_nodes, in->bvh_spheres, ray, t_max, asking, &blocked);
 #else
-    for (int k = 0; k < in->sphere_count; ++k) {
-        occlusion_test(spheres, k, ray, t_max, asking, &blocked);
+    const uint end = in->caster_offsets[light + 1];
+    for (uint j = in->caster_offsets[light]; j < end; ++j) {
+        occlusion_test(spheres, (int)in->casters[j], ray, t_max, asking, &blocked);
         if (!RC_ANY(asking & ~blocked))
             break;
     }
@@ -135,7 +143,7 @@ RC_QUERY vmask light_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const tr
                                    t_max, from_light, asking);
     }
 #endif
-    return occluded(spheres, in, ray, t_max, asking);
+    return occluded(spheres, in, k, ray, t_max, asking);
 }
 
 /* Light k seen from each lane's hit: the unit vector towards it, and how far along it the
@@ -165,13 +173,20 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
 /* shade() of kernels/shading.cl, with each shadowing light's rays: a light that some
  * sphere hides from a lane adds nothing there. The lanes `every_light` cast a shadow ray
  * to every shadowing light, whether or not it lights them, and where `seen` is not null
- * what they see of each light is kept there (kernels/traced_drag.cl). */
-lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                   const trace_inputs* in, RC_LIGHT_SPACE const rc_light* lights,
-                   const nearest_hit* hit, const lane_material* m, lvec3 dir, vmask shading,
-                   vmask every_light, ray_tally* tally, kept_lights* seen)
+ * what they see of each light is kept there (kernels/traced_drag.cl). Inlined: as a call,
+ * its pointer arguments keep the hit, the material and the tally in memory, which PoCL
+ * makes arrays per work-item of the group, and the frame slower (docs/experiments.md). */
+RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
+                                    RC_SPHERE_SPACE const rc_sphere* spheres,
+                                    const trace_inputs* in, RC_LIGHT_SPACE const rc_light* lights,
+                                    const nearest_hit* hit, const lane_material* m, lvec3 dir,
+                                    vmask shading, vmask every_light, ray_tally* tally,
+                                    kept_lights* seen)
 {
     const surface_view s = surface_view_of(hit, dir);
+#if RC_SHADOWS
+    const vreal own_radius = own_radius_of(spheres, hit, shading);
+#endif
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
         const light_path path = light_path_of(lights, k, hit);
@@ -180,11 +195,15 @@ lvec3 shade_traced(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sph
         /* only where the light adds something: a ray per lane that it lights */
         const vmask lit = shading & (every_light | (g.lambert > (real_t)0) | (spec > (real_t)0));
         vmask hidden = (vmask)(0);
+#if RC_SHADOWS
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere};
-            hidden = light_occluded(spheres, in, k, &shadow, path.distance, lit);
+            hidden = lit & own_sphere_hides(own_radius, g.l_dot_n, path.distance);
+            if (RC_ANY(lit & ~hidden))
+                hidden |= light_occluded(spheres, in, k, &shadow, path.distance, lit & ~hidden);
             tally->shadow += lanes_set(lit);
         }
+#endif
         if (seen) {
             seen->lambert[k] = select(g.lambert, (vreal)(RC_HIDDEN_LAMBERT), hidden);
             seen->highlight[k] = highlight_log2(g.r_dot_v);

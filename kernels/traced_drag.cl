@@ -145,9 +145,12 @@ void note_changed(__global int* rect, uint column0, uint row)
     atomic_max(&rect[3], (int)(row + 1));
 }
 
-/* The record pass's end of a work-item: its slot, or why it has none. */
-void keep_work_item(const drag_memory* drag, const kept_hits* kept, lvec3 rest, size_t item,
-                    uint column0, uint row)
+/* The record pass's end of a work-item: its slot, or why it has none. This and the other
+ * functions here that take the drag's memory or a material by pointer are inlined: as
+ * calls they keep the entry kernel's trace_inputs in memory, in every pass
+ * (kernels/trace.cl, shade_traced). */
+RC_ALWAYS_INLINE void keep_work_item(const drag_memory* drag, const kept_hits* kept, lvec3 rest,
+                                     size_t item, uint column0, uint row)
 {
     if (!RC_ANY(kept->hits > (vmask)(0))) {
         drag->slot_of_item[item] = RC_DRAG_NO_EDITED_HIT;
@@ -179,7 +182,8 @@ void keep_work_item(const drag_memory* drag, const kept_hits* kept, lvec3 rest, 
 }
 
 /* light k's max(l.n, 0) and highlight at a hit, as shade_traced has them, from what was kept */
-void add_kept_light(light_sums* sums, vreal kept_lambert, vreal highlight, vreal ksp, uvec3 intensity)
+void add_kept_light(light_sums* sums, vreal kept_lambert, vreal highlight, vreal ksp,
+                    uvec3 intensity)
 {
     const vmask hidden = kept_lambert == (vreal)(RC_HIDDEN_LAMBERT);
     add_diffuse(sums, select(kept_lambert, (vreal)(0), hidden), intensity);
@@ -187,9 +191,11 @@ void add_kept_light(light_sums* sums, vreal kept_lambert, vreal highlight, vreal
 }
 
 /* The colour the edited sphere adds along each lane's path, from slot `slot`. */
-lvec3 edited_sum_from(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-                      RC_LIGHT_SPACE const rc_light* lights, const lane_material* m,
-                      __global const real_t* slots, int slot)
+RC_ALWAYS_INLINE lvec3 edited_sum_from(__constant const rc_camera* cam,
+                                       RC_SPHERE_SPACE const rc_sphere* spheres,
+                                       RC_LIGHT_SPACE const rc_light* lights,
+                                       const lane_material* m, __global const real_t* slots,
+                                       int slot)
 {
     lvec3 sum = lvec3_filled((real_t)0);
     for (int h = 0; h < RC_TRACED_DRAG_HITS; ++h) {
@@ -212,9 +218,11 @@ lvec3 edited_sum_from(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_
 /* In a drag's RC_PASS_RESHADE, the work-item from (column0, row): 1 where it is done
  * (reshaded, or nothing of it changes), 0 where it traces its paths again, as in every
  * other pass. */
-int reshaded(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sphere* spheres,
-             RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag, real_t edited_ksm,
-             real_t edited_ksp, uint column0, uint row, uint row_pitch, __global uint* out)
+RC_ALWAYS_INLINE int reshaded(__constant const rc_camera* cam,
+                              RC_SPHERE_SPACE const rc_sphere* spheres,
+                              RC_LIGHT_SPACE const rc_light* lights, const drag_memory* drag,
+                              real_t edited_ksm, real_t edited_ksp, uint column0, uint row,
+                              uint row_pitch, __global uint* out)
 {
     if (drag->pass != RC_PASS_RESHADE)
         return 0;

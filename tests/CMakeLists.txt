@@ -75,6 +75,7 @@ target_compile_definitions(fast_scene_reader_test PRIVATE RAYCASTER_SOURCE_DIR="
 raycaster_gtest(float_float_test float_float_test.cpp)
 raycaster_gtest(bvh_test bvh_test.cpp)
 raycaster_gtest(light_lists_test light_lists_test.cpp)
+raycaster_gtest(shadow_casters_test shadow_casters_test.cpp)
 raycaster_gtest(camera_motion_test camera_motion_test.cpp)
 raycaster_gtest(kernel_bvh_test kernel_bvh_test.cpp)
 raycaster_gtest(hard_cases_test hard_cases_test.cpp)

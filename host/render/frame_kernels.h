@@ -33,6 +33,8 @@ enum EntryArg : cl_uint {
     kArgBvhSpheres,
     kArgLightOffsets,
     kArgLightEntries,
+    kArgCasterOffsets, // host/accel/shadow_casters.h
+    kArgCasters,
     kArgRayCounts,
     kArgCountRays,
     kArgDragSlotOfItem, // a traced drag's memory (host/render/traced_drag.h)

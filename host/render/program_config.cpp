@@ -141,6 +141,7 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     c.point_count = unsigned(lightsOf<PointLight>(scene).size());
     c.highlight_floor_log2 = highlightFloorLog2(scene);
     c.traced = traced;
+    c.shadows = traced && castsShadows(scene);
     c.edited_sphere = scene.edited_sphere;
     c.max_depth = reflects(scene) ? unsigned(scene.max_depth) : 0;
     c.bvh = traced &&
@@ -181,7 +182,7 @@ std::string buildOptions(const ProgramConfig& config)
         o << " -DRC_AVX512=0";
     if (config.traced) // a scene without shadows or mirrors builds no tracing code
         o << " -DRC_TRACE=1 -DRC_MAX_DEPTH=" << config.max_depth
-          << " -DRC_BVH=" << (config.bvh ? 1 : 0);
+          << " -DRC_BVH=" << (config.bvh ? 1 : 0) << " -DRC_SHADOWS=" << (config.shadows ? 1 : 0);
     if (config.light_lists)
         o << " -DRC_LIGHT_LISTS=1";
     return o.str();

@@ -38,6 +38,7 @@ struct ProgramConfig {
     // shadow and reflected rays (kernels/trace.cl), where some light casts shadows or some
     // material reflects; the reflections a path takes at most (0: shadows only)
     bool traced = false;
+    bool shadows = false; // some light casts shadows: a traced program's shadow rays
     unsigned max_depth = 0;
     bool bvh = false; // a tracing program's secondary rays walk the BVH (kernels/bvh.cl)
     // a tracing program's shadow rays towards point lights take the lights' cell lists

@@ -2,6 +2,7 @@
 
 #include "host/accel/bvh.h"
 #include "host/accel/light_lists.h"
+#include "host/accel/shadow_casters.h"
 #include "host/errors.h"
 #include "host/opencl/read_only_buffer.h"
 #include "host/render/scene_layout.h"
@@ -45,6 +46,7 @@ template <class Real> void SceneBuffers::upload(FrameKernels& kernels)
     kernels.set(kArgMirrors, mirrors_);
     uploadBvh(kernels);
     uploadLightLists(kernels);
+    uploadShadowCasters(kernels);
 }
 
 void SceneBuffers::checkFits(std::size_t bytes, const std::string& what) const
@@ -91,6 +93,19 @@ void SceneBuffers::uploadLightLists(FrameKernels& kernels)
     light_entries_ = readOnlyBuffer(context_, lists.entries);
     kernels.set(kArgLightOffsets, light_offsets_);
     kernels.set(kArgLightEntries, light_entries_);
+}
+
+// The spheres that can hide each light from another, for a tracing program's all-spheres
+// shadow rays (placeholders where it walks the BVH or does not trace).
+void SceneBuffers::uploadShadowCasters(FrameKernels& kernels)
+{
+    ShadowCasters casters;
+    if (config_.shadows && !config_.bvh)
+        casters = findShadowCasters(scene_);
+    caster_offsets_ = readOnlyBuffer(context_, casters.offsets);
+    casters_ = readOnlyBuffer(context_, casters.spheres);
+    kernels.set(kArgCasterOffsets, caster_offsets_);
+    kernels.set(kArgCasters, casters_);
 }
 
 // The extended path's inputs, no sphere marked yet: the marks follow per camera and size

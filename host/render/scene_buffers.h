@@ -41,6 +41,7 @@ private:
     void checkFits(std::size_t bytes, const std::string& what) const;
     void uploadBvh(FrameKernels& kernels);
     void uploadLightLists(FrameKernels& kernels);
+    void uploadShadowCasters(FrameKernels& kernels);
     void uploadRemainders(FrameKernels& kernels);
     void setExtendedList(const std::vector<std::uint32_t>& spheres, FrameKernels& kernels);
 
@@ -53,6 +54,7 @@ private:
     cl::Buffer mirrors_; // each sphere's kr, for a tracing program (kernels/trace.cl)
     cl::Buffer bvh_nodes_, bvh_spheres_;       // its BVH, where it walks one (kernels/bvh.cl)
     cl::Buffer light_offsets_, light_entries_; // the point lights' cell lists, where it has them
+    cl::Buffer caster_offsets_, casters_;      // each light's casters, where it has no BVH
     cl::Buffer camera_lo_, spheres_lo_, lights_lo_; // the extended path's (SceneRemainders)
     std::vector<bool> extended_marks_;
     cl::Buffer extended_spheres_; // their indices, for the all-spheres kernel
