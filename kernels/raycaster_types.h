@@ -107,11 +107,11 @@ typedef struct rc_bvh_node {
 /* Reals per sphere in a tracing program's mirror array: kr (r, g, b) and a zero. */
 #define RC_MIRROR_REALS 4
 
-/* What a tracing program counts of each frame's rays, in this order. */
-#define RC_RAY_KIND_EYE 0
-#define RC_RAY_KIND_SHADOW 1
-#define RC_RAY_KIND_REFLECTED 2
-#define RC_RAY_KINDS 3
+/* What a tracing program counts of each frame's rays, in this order (its eye rays are one
+ * per pixel, which the host knows). */
+#define RC_RAY_KIND_SHADOW 0
+#define RC_RAY_KIND_REFLECTED 1
+#define RC_RAY_KINDS 2
 
 /* The kernels' names. */
 #define RC_KERNEL_NAME "render_frame"

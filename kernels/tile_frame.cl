@@ -47,11 +47,9 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 #endif
     if (nothing_listed) {
         /* nothing can be seen here: the background, and nothing else */
+        /* a traced drag's record pass finds its index entry already marked as having no
+         * hit on the edited sphere (host/render/traced_drag.cpp) */
         store_background(cam, out);
-#if RC_TRACE
-        if (traced)
-            trace_background_item(traced, width, row_pitch, column0, row);
-#endif
         if (terms)
             record_no_edited_sphere(terms, spans);
         return;

@@ -48,9 +48,10 @@ typedef struct {
 
 #if RC_TRACE
 
-/* The rays a work-item cast, by kind, one count per lane until the end (lane_total). */
+/* The secondary rays a work-item cast, by kind, one count per lane until the end
+ * (lane_total). */
 typedef struct {
-    vmask eye, shadow, reflected;
+    vmask shadow, reflected;
 } ray_tally;
 
 uint lane_total(vmask counts)
@@ -74,7 +75,6 @@ vmask lanes_in_image(uint width, uint column0)
 /* Adds a work-item's tally to the frame's counts (RC_RAY_KIND_* of raycaster_types.h). */
 void add_ray_counts(__global uint* counts, const ray_tally* tally)
 {
-    atomic_add(&counts[RC_RAY_KIND_EYE], lane_total(tally->eye));
     atomic_add(&counts[RC_RAY_KIND_SHADOW], lane_total(tally->shadow));
     atomic_add(&counts[RC_RAY_KIND_REFLECTED], lane_total(tally->reflected));
 }
@@ -308,7 +308,7 @@ RC_ALWAYS_INLINE void trace_work_item_as(__constant const rc_camera* cam,
                                          const int record)
 {
     const vmask in_image = lanes_in_image(width, column0);
-    ray_tally tally = {lanes_set(in_image), (vmask)(0), (vmask)(0)};
+    ray_tally tally = {(vmask)(0), (vmask)(0)};
     kept_hits kept;
     if (record)
         kept_hits_none(&kept);
@@ -339,18 +339,6 @@ RC_ALWAYS_INLINE void trace_work_item(__constant const rc_camera* cam,
     else
         trace_work_item_as(cam, spheres, lights, in, hit, dir, edited_ksm, edited_ksp, width,
                            row_pitch, column0, row, out, 0);
-}
-
-/* A work-item whose tile lists nothing: its lanes in the image cast an eye ray each, and
- * none of its paths meets the edited sphere. */
-void trace_background_item(const trace_inputs* in, uint width, uint row_pitch, uint column0,
-                           uint row)
-{
-    if (in->count_rays)
-        atomic_add(&in->ray_counts[RC_RAY_KIND_EYE],
-                   lane_total(lanes_set(lanes_in_image(width, column0))));
-    if (in->drag.pass == RC_PASS_RECORD)
-        in->drag.slot_of_item[drag_item_of(column0, row, row_pitch)] = RC_DRAG_NO_EDITED_HIT;
 }
 
 #endif

@@ -19,10 +19,11 @@ void RayCounter::count(bool on, FrameKernels& kernels)
     kernels.set(kArgCountRays, cl_uint(on_ ? 1 : 0));
 }
 
-void RayCounter::startFrame(const cl::CommandQueue& queue)
+void RayCounter::startFrame(const cl::CommandQueue& queue, std::uint64_t pixels)
 {
     if (!on_)
         return;
+    pixels_ = pixels;
     // Zeroed by a write. Workaround (Oclgrind 21.10): it does not take a fill as
     // initialising the buffer.
     static const cl_uint kZeros[RC_RAY_KINDS] = {};
@@ -36,7 +37,7 @@ RayCounts RayCounter::read(const cl::CommandQueue& queue) const
         return {};
     cl_uint counts[RC_RAY_KINDS] = {};
     queue.enqueueReadBuffer(counts_, CL_TRUE, 0, sizeof(counts), counts);
-    return {counts[RC_RAY_KIND_EYE], counts[RC_RAY_KIND_SHADOW], counts[RC_RAY_KIND_REFLECTED]};
+    return {pixels_, counts[RC_RAY_KIND_SHADOW], counts[RC_RAY_KIND_REFLECTED]};
 }
 
 } // namespace rc

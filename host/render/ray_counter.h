@@ -1,5 +1,6 @@
-// The rays a tracing program's frames cast, by kind, counted on the device where asked
-// (kernels/trace.cl; an atomic per work-item and kind, so only on request).
+// The rays a tracing program's frames cast, by kind: shadow and reflected rays counted on
+// the device where asked (kernels/trace.cl; an atomic per work-item and kind, so only on
+// request), eye rays one per pixel.
 #pragma once
 
 #include "host/opencl/opencl.h"
@@ -20,16 +21,17 @@ public:
     RayCounter(const cl::Context& context, bool traced, FrameKernels& kernels);
 
     void count(bool on, FrameKernels& kernels); // for the frames that follow
-    // Before each frame: zeroes the counts where they are counted.
-    void startFrame(const cl::CommandQueue& queue);
+    // Before each frame of `pixels` pixels: zeroes the counts where they are counted.
+    void startFrame(const cl::CommandQueue& queue, std::uint64_t pixels);
     // The last frame's counts, once it is done; zeros where nothing counted.
     RayCounts read(const cl::CommandQueue& queue) const;
 
 private:
     bool traced_;
     bool on_ = false;
-    bool counted_ = false; // some frame counted
-    cl::Buffer counts_;    // RC_RAY_KINDS
+    bool counted_ = false;     // some frame counted
+    std::uint64_t pixels_ = 0; // the last frame's, each an eye ray
+    cl::Buffer counts_;        // RC_RAY_KINDS
 };
 
 } // namespace rc

@@ -116,7 +116,7 @@ void Renderer::prepareFrame(int width, int height, Image& out)
 // The frame's kernel: the tile lists' where they win, else every sphere's.
 void Renderer::launchFrame()
 {
-    rays_.startFrame(queue_);
+    rays_.startFrame(queue_, std::uint64_t(memory_.width()) * std::uint64_t(memory_.height()));
     const cl::Kernel& kernel = tiles_.tiled() ? kernels_.tiles() : kernels_.allSpheres();
     const unsigned columns = memory_.rowPitch() / program_.config.lanes;
     launched_group_ = launch_.enqueueFrame(queue_, kernel, columns, unsigned(memory_.height()));

@@ -47,6 +47,7 @@ void TracedDrag::allocate(std::size_t items, FrameKernels& kernels)
     rect_ = std::move(rect);
     items_ = items;
     capacity_ = capacity;
+    no_edited_hits_.assign(std::max<std::size_t>(items, 1), RC_DRAG_NO_EDITED_HIT);
     kernels.set(kArgDragSlotOfItem, slot_of_item_);
     kernels.set(kArgDragSlots, slots_);
     kernels.set(kArgDragCapacity, cl_uint(capacity_));
@@ -75,6 +76,8 @@ bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, uns
     static const std::array<cl_int, RC_DRAG_RECT_ENTRIES> kNothing{INT_MAX, INT_MAX, 0, 0};
     queue.enqueueWriteBuffer(next_slot_, CL_FALSE, 0, sizeof(kFirstSlot), &kFirstSlot);
     queue.enqueueWriteBuffer(rect_, CL_FALSE, 0, sizeof(kNothing), kNothing.data());
+    queue.enqueueWriteBuffer(slot_of_item_, CL_FALSE, 0, sizeof(cl_int) * no_edited_hits_.size(),
+                             no_edited_hits_.data());
     pass_ = RC_PASS_RECORD;
     kernels.set(kArgDragPass, pass_);
     return true;

@@ -12,6 +12,7 @@
 #include "host/render/program_config.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace rc {
 
@@ -52,6 +53,9 @@ private:
     std::size_t most_bytes_;
     cl::Buffer slot_of_item_, slots_, next_slot_, rect_;
     std::size_t items_ = 0, capacity_ = 0;
+    // RC_DRAG_NO_EDITED_HIT for every index entry, what a record pass starts from: a
+    // work-item that sees only background writes nothing (kernels/tile_frame.cl)
+    std::vector<cl_int> no_edited_hits_;
     int width_ = 0, height_ = 0;
     bool recorded_ = false; // the slots hold this camera and size
     cl_uint pass_ = 0;
