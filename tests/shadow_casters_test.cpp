@@ -103,6 +103,22 @@ TEST(ShadowCasters, ALightInsideASphereListsIt)
     EXPECT_TRUE(lists(c, 0, 2));
 }
 
+// The kernel holds centres in float at their own coordinates, so far from the origin a
+// sphere that passes a hull by what float rounds away there is listed; at the origin not.
+TEST(ShadowCasters, FarFromTheOriginTheSlackGrowsWithTheCoordinates)
+{
+    constexpr double kMiss = 2e-3; // beyond the slack at the origin, within float at 1e4
+    const auto casters = [](Vec3 at) {
+        Scene s;
+        s.spheres = {{at, 1, {1, 1, 1}, {}}, {at + Vec3{5, 2 + kMiss, 0}, 1, {1, 1, 1}, {}}};
+        s.lights = {DirectionalLight{{-1, 0, 0}, {1, 1, 1}, true}};
+        return findShadowCasters(s);
+    };
+    EXPECT_TRUE(casters({0, 0, 0}).spheres.empty());
+    const std::vector<std::uint32_t> far = casters({1e4, 1e4, 1e4}).spheres;
+    EXPECT_NE(std::find(far.begin(), far.end(), 1u), far.end());
+}
+
 TEST(ShadowCasters, BeyondThePairsTestedEveryShadowingLightListsEverySphere)
 {
     Scene s;

@@ -8,8 +8,9 @@ namespace rc {
 namespace {
 
 // Room for the kernel's float rounding, far beyond it (a few roundings of the lengths
-// involved, at 6e-8 each), as in host/accel/light_lists.cpp: each reach widened by this
-// share of the lengths it is formed from.
+// involved, at 6e-8 each): each reach widened by this share of the lengths it is formed
+// from and of the magnitudes of the points, since the kernel holds centres and lights in
+// float at their own coordinates, rounded by their size.
 constexpr double kReachSlack = 1e-4;
 
 // Where a light is: a point (a point light) or the unit direction towards it, without end
@@ -24,6 +25,12 @@ struct LightShape {
 constexpr int kHullSearchSteps = 60;
 constexpr double kGoldenRatio = 0.6180339887498949;
 
+// How large the coordinates are that the kernel rounds: the centres, and a point light.
+double magnitudes(const Sphere& i, const Sphere& j, const LightShape& light)
+{
+    return length(i.center) + length(j.center) + (light.endless ? 0.0 : length(light.at));
+}
+
 // The capsule of radius r_i about the segment from c_i to a point light, or about the ray
 // from c_i towards a directional light, holds the hull of sphere i and the light; for a
 // directional light it is that hull. Whether sphere j comes within r_j of it.
@@ -36,7 +43,8 @@ bool nearLightPath(const Sphere& i, const Sphere& j, const LightShape& light)
     if (!light.endless)
         s = std::min(s, 1.0);
     const double reach = i.radius + j.radius;
-    return length(q - s * along) <= reach + kReachSlack * (length(q) + length(along) + reach);
+    const double span = length(q) + length(along) + reach + magnitudes(i, j, light);
+    return length(q - s * along) <= reach + kReachSlack * span;
 }
 
 // Whether sphere j comes within r_j of the hull of sphere i and point light L: the union
@@ -57,7 +65,7 @@ bool nearPointLightHull(const Sphere& i, const Sphere& j, Vec3 light)
             lo = a;
     }
     const double nearest = std::min({distance(0), distance(1), distance(0.5 * (lo + hi))});
-    const double span = length(q) + length(v) + i.radius + j.radius;
+    const double span = length(q) + length(v) + i.radius + j.radius + magnitudes(i, j, {light});
     return nearest <= j.radius + kReachSlack * span;
 }
 

@@ -76,7 +76,9 @@ bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, uns
     static const std::array<cl_int, RC_DRAG_RECT_ENTRIES> kNothing{INT_MAX, INT_MAX, 0, 0};
     queue.enqueueWriteBuffer(next_slot_, CL_FALSE, 0, sizeof(kFirstSlot), &kFirstSlot);
     queue.enqueueWriteBuffer(rect_, CL_FALSE, 0, sizeof(kNothing), kNothing.data());
-    queue.enqueueWriteBuffer(slot_of_item_, CL_FALSE, 0, sizeof(cl_int) * no_edited_hits_.size(),
+    // waited for: a frame that fails before the record pass's end must not leave the write
+    // reading a vector that a later allocate() replaces
+    queue.enqueueWriteBuffer(slot_of_item_, CL_TRUE, 0, sizeof(cl_int) * no_edited_hits_.size(),
                              no_edited_hits_.data());
     pass_ = RC_PASS_RECORD;
     kernels.set(kArgDragPass, pass_);
