@@ -162,8 +162,10 @@ vreal power_from_log2(vreal log2_x, vreal k)
     return select(select(RC_POW_EXP2(y), (vreal)(0), below_floor), (vreal)(1), k_zero);
 }
 
-/* max(x, 0)^k, as power_from_log2. */
-vreal specular_power(vreal cos_angle, vreal k)
+/* max(x, 0)^k, as power_from_log2. Inlined into a traced path's shading (kernels/trace.cl),
+ * where it takes fewer instructions; a call in the plain frame's, whose speed was measured
+ * with it so (docs/experiments.md). */
+RC_ALWAYS_INLINE vreal specular_power_inline(vreal cos_angle, vreal k)
 {
     const vreal x = fmax(cos_angle, (vreal)(0));
     const vmask k_zero = (vmask)(k == (vreal)(0));
@@ -177,6 +179,11 @@ vreal specular_power(vreal cos_angle, vreal k)
     if (!RC_ANY(needed | k_zero))
         return (vreal)(0);
     return power_from_log2(RC_POW_LOG2(x), k);
+}
+
+vreal specular_power(vreal cos_angle, vreal k)
+{
+    return specular_power_inline(cos_angle, k);
 }
 
 /* log2 max(x, 0), -inf where x <= 0: what a drag keeps of a highlight, since k changes.

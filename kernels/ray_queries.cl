@@ -154,21 +154,6 @@ RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, i
     *blocked |= candidate & (near_between | far_between);
 }
 
-/* The radius of the sphere each lane's hit lies on, for its shadow rays (own_sphere_hides).
- * One pass per distinct sphere among the lanes `lanes`, as gather_material. */
-vreal own_radius_of(RC_SPHERE_SPACE const rc_sphere* spheres, const nearest_hit* hit, vmask lanes)
-{
-    vreal radius = (vreal)(0);
-    vmask pending = lanes & (hit->sphere >= (vmask)(0));
-    while (RC_ANY(pending)) {
-        const RC_MASK k = lanes_max(select((vmask)(-1), hit->sphere, pending));
-        const vmask here = hit->sphere == (vmask)(k);
-        radius = select(radius, (vreal)((real_t)spheres[k].radius), here);
-        pending &= ~here;
-    }
-    return radius;
-}
-
 /* Whether the sphere a shadow ray leaves hides its light, t_max away, the ray's unit
  * direction l making l.n = `l_dot_n` with the outward normal there: where its other root,
  * -2 R l.n, lies in (0, t_max) short of the endpoint margin (scale 2R, |o - c| + R with

@@ -25,9 +25,12 @@ lane_material no_material(void)
 }
 
 /* Fills the lanes `here` with sphere `k`'s material (the edited sphere's ksm/ksp come from the
- * kernel's arguments, so a drag needs no upload). */
-void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK k,
-                   real_t edited_ksm, real_t edited_ksp, vmask here)
+ * kernel's arguments, so a drag needs no upload). Inlined into a traced path's gather
+ * (kernels/trace.cl), where it takes fewer instructions; a call in the plain frame's, which
+ * inlined takes more (docs/experiments.md). */
+RC_ALWAYS_INLINE void take_material_inline(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s,
+                                           RC_MASK k, real_t edited_ksm, real_t edited_ksp,
+                                           vmask here)
 {
     const real_t ksm = (k == RC_EDITED_SPHERE) ? edited_ksm : (real_t)s->ksm;
     const real_t ksp = (k == RC_EDITED_SPHERE) ? edited_ksp : (real_t)s->ksp;
@@ -39,6 +42,12 @@ void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK
     m->ks = select(m->ks, (vreal)((real_t)s->ks), here);
     m->ksp = select(m->ksp, (vreal)(ksp), here);
     m->ksm = select(m->ksm, (vreal)(ksm), here);
+}
+
+void take_material(lane_material* m, RC_SPHERE_SPACE const rc_sphere* s, RC_MASK k,
+                   real_t edited_ksm, real_t edited_ksp, vmask here)
+{
+    take_material_inline(m, s, k, edited_ksm, edited_ksp, here);
 }
 
 /* One pass per distinct sphere among the lanes' hits (the largest index still pending,

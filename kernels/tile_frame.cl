@@ -46,9 +46,9 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
     const int nothing_listed = begin == end;
 #endif
     if (nothing_listed) {
-        /* nothing can be seen here: the background, and nothing else */
-        /* a traced drag's record pass finds its index entry already marked as having no
-         * hit on the edited sphere (host/render/traced_drag.cpp) */
+        /* nothing can be seen here: the background, and nothing else (a traced drag's
+         * record pass finds its index entry already marked as having no hit on the edited
+         * sphere: host/render/traced_drag.cpp) */
         store_background(cam, out);
         if (terms)
             record_no_edited_sphere(terms, spans);

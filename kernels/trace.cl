@@ -29,7 +29,7 @@ typedef struct {
     __global const uint* bvh_spheres;
     __global const uint* light_offsets; /* host/accel/light_lists.h, where RC_LIGHT_LISTS */
     __global const rc_tile_entry* light_entries;
-    __global const uint* caster_offsets; /* where the program has neither the BVH nor lists */
+    __global const uint* caster_offsets; /* where the program has no BVH */
     __global const uint* casters;
     __global uint* ray_counts;
     uint count_rays;
@@ -170,6 +170,44 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
     return p;
 }
 
+/* What a path needs of the sphere each lane hit, zeros where it hit none: its material, its
+ * radius (for its shadow rays' own-sphere rule, own_sphere_hides) and its kr. All three in one
+ * pass per distinct sphere among the lanes, as gather_material (kernels/shading.cl). */
+typedef struct {
+    lane_material m;
+    vreal radius;
+    lvec3 kr;
+} lane_surface;
+
+RC_ALWAYS_INLINE lane_surface gather_surface(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                             __global const RC_REAL* mirrors, vmask sphere,
+                                             real_t edited_ksm, real_t edited_ksp)
+{
+    lane_surface s;
+    s.m = no_material();
+    vreal radius = (vreal)(0);
+    lvec3 kr = lvec3_filled((real_t)0);
+    vmask pending = sphere >= (vmask)(0);
+    while (RC_ANY(pending)) {
+        const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
+        const vmask here = sphere == (vmask)(k);
+        take_material_inline(&s.m, &spheres[k], k, edited_ksm, edited_ksp, here);
+#if RC_SHADOWS
+        radius = select(radius, (vreal)((real_t)spheres[k].radius), here);
+#endif
+#if RC_MAX_DEPTH > 0
+        __global const RC_REAL* m = mirrors + RC_MIRROR_REALS * k;
+        kr.x = select(kr.x, (vreal)((real_t)m[0]), here);
+        kr.y = select(kr.y, (vreal)((real_t)m[1]), here);
+        kr.z = select(kr.z, (vreal)((real_t)m[2]), here);
+#endif
+        pending &= ~here;
+    }
+    s.radius = radius;
+    s.kr = kr;
+    return s;
+}
+
 /* shade() of kernels/shading.cl, with each shadowing light's rays: a light that some
  * sphere hides from a lane adds nothing there. The lanes `every_light` cast a shadow ray
  * to every shadowing light, whether or not it lights them, and where `seen` is not null
@@ -179,19 +217,16 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
 RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
                                     RC_SPHERE_SPACE const rc_sphere* spheres,
                                     const trace_inputs* in, RC_LIGHT_SPACE const rc_light* lights,
-                                    const nearest_hit* hit, const lane_material* m, lvec3 dir,
-                                    vmask shading, vmask every_light, ray_tally* tally,
-                                    kept_lights* seen)
+                                    const nearest_hit* hit, const lane_material* m,
+                                    vreal own_radius, lvec3 dir, vmask shading,
+                                    vmask every_light, ray_tally* tally, kept_lights* seen)
 {
     const surface_view s = surface_view_of(hit, dir);
-#if RC_SHADOWS
-    const vreal own_radius = own_radius_of(spheres, hit, shading);
-#endif
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
         const light_path path = light_path_of(lights, k, hit);
         light_geometry g = light_geometry_of(path.l, &s);
-        vreal spec = specular_power(g.r_dot_v, m->ksp);
+        vreal spec = specular_power_inline(g.r_dot_v, m->ksp);
         /* only where the light adds something: a ray per lane that it lights */
         const vmask lit = shading & (every_light | (g.lambert > (real_t)0) | (spec > (real_t)0));
         vmask hidden = (vmask)(0);
@@ -215,24 +250,6 @@ RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
         add_specular(&sums, spec, intensity);
     }
     return combine_shading(cam, m, &sums);
-}
-
-/* Each lane's kr at the sphere it hit, zero where it hit none. One pass per distinct
- * sphere among the lanes, as gather_material. */
-lvec3 gather_mirror(__global const RC_REAL* mirrors, vmask sphere)
-{
-    lvec3 kr = {(vreal)(0), (vreal)(0), (vreal)(0)};
-    vmask pending = sphere >= (vmask)(0);
-    while (RC_ANY(pending)) {
-        const RC_MASK k = lanes_max(select((vmask)(-1), sphere, pending));
-        const vmask here = sphere == (vmask)(k);
-        __global const RC_REAL* m = mirrors + RC_MIRROR_REALS * k;
-        kr.x = select(kr.x, (vreal)((real_t)m[0]), here);
-        kr.y = select(kr.y, (vreal)((real_t)m[1]), here);
-        kr.z = select(kr.z, (vreal)((real_t)m[2]), here);
-        pending &= ~here;
-    }
-    return kr;
 }
 
 /* The mirror direction of unit `dir` about unit `n`, renormalised: d - 2 (d.n) n. */
@@ -269,17 +286,19 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         const vmask on_edited = alive & (hit.sphere == (vmask)(RC_EDITED_SPHERE));
         const int keeping = kept && RC_ANY(on_edited);
         kept_lights seen;
-        const lane_material m = gather_material(spheres, shaded_sphere, edited_ksm, edited_ksp);
-        const lvec3 direct =
-            shade_traced(cam, spheres, in, lights, &hit, &m, dir, alive,
-                         keeping ? on_edited : (vmask)(0), tally, keeping ? &seen : 0);
+        const lane_surface surface =
+            gather_surface(spheres, mirrors, shaded_sphere, edited_ksm, edited_ksp);
+        const lvec3 direct = shade_traced(cam, spheres, in, lights, &hit, &surface.m,
+                                          surface.radius, dir, alive,
+                                          keeping ? on_edited : (vmask)(0), tally,
+                                          keeping ? &seen : 0);
         rest = add_path_share(rest, weight, direct, alive & ~on_edited);
         *edited = add_path_share(*edited, weight, direct, on_edited);
         if (keeping)
             keep_hit(kept, on_edited, weight, &seen);
         if (depth == RC_MAX_DEPTH)
             break;
-        const lvec3 kr = gather_mirror(mirrors, shaded_sphere);
+        const lvec3 kr = surface.kr;
         weight = lvec3_mul(weight, kr);
         alive &= (kr.x != (real_t)0) | (kr.y != (real_t)0) | (kr.z != (real_t)0);
         if (!RC_ANY(alive))
