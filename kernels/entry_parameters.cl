@@ -1,7 +1,7 @@
 /* The parameters every entry kernel takes first, in this order, so that the host sets
  * each one once for all of them (host/render/frame_kernels.h names them). A kernel
  * ignores what it does not use: render_frame the tile lists, the tiled kernels the
- * extended spheres' index list, a build without RC_TRACE the last three.
+ * extended spheres' index list, a build without RC_TRACE everything from `mirrors` on.
  *   cam .. lights_lo: the scene (kernels/scene_memory.cl) and the extended path's
  *     remainders of it (kernels/extended_real.cl);
  *   sphere_count: the spheres every-sphere loops test (scene_sphere_count);
@@ -15,7 +15,10 @@
  *     (kernels/light_lists.cl), the spheres that can hide each light from another where not
  *     RC_BVH (host/accel/shadow_casters.h), and where a traced frame counts its rays where
  *     count_rays is not 0 (kernels/trace.cl);
- *   drag_slot_of_item .. drag_pass: a traced drag's memory and pass (kernels/traced_drag.cl). */
+ *   drag_slot_of_item .. drag_pass: a traced drag's memory and pass (kernels/traced_drag.cl);
+ *   first_column, first_row: the work-item that global id (0, 0) renders, (0, 0) but in a
+ *     traced drag's reshade, which launches only the work-items that meet the edited sphere
+ *     (host/render/traced_drag.h); render_tile_subset finds its own. */
 
 #include "scene_memory.cl"
 #define RC_ENTRY_PARAMETERS                                                                    \
@@ -32,4 +35,14 @@
         __global const uint *caster_offsets, __global const uint *casters,                     \
         __global uint *ray_counts, uint count_rays, __global int *drag_slot_of_item,           \
         __global real_t *drag_slots, uint drag_capacity, __global uint *drag_next_slot,        \
-        __global int *drag_rect, uint drag_pass
+        __global int *drag_rect, uint drag_pass, uint first_column, uint first_row
+
+/* The first pixel of an entry kernel's work-item (RC_LANES of one row): its column and row.
+ * Only a traced program launches a part of the frame. */
+#if RC_TRACE
+#define RC_WORK_ITEM_COLUMN0 (((uint)get_global_id(0) + first_column) * RC_LANES)
+#define RC_WORK_ITEM_ROW ((uint)get_global_id(1) + first_row)
+#else
+#define RC_WORK_ITEM_COLUMN0 ((uint)get_global_id(0) * RC_LANES)
+#define RC_WORK_ITEM_ROW ((uint)get_global_id(1))
+#endif

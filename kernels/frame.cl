@@ -3,7 +3,8 @@
  * the tests compare the tiled kernel with it bit for bit.
  * One work-item shades RC_LANES neighbouring pixels of one row.
  * Global size: (row_pitch / RC_LANES rounded up to the work-group size, height rounded
- * up likewise); work-items past the image return at once.
+ * up likewise), or a traced drag's rectangle of work-items likewise (RC_WORK_ITEM_COLUMN0);
+ * work-items past the image return at once.
  * Output: RGBA8, row 0 at the bottom (docs/spec.md's j), row_pitch pixels per row.
  * Build-time constants: RC_SPHERE_COUNT for a small scene (the loop is then unrolled);
  * otherwise the count is the `sphere_count` argument, so build time never grows with the
@@ -16,8 +17,8 @@
 
 __kernel void render_frame(RC_ENTRY_PARAMETERS)
 {
-    const uint column0 = (uint)get_global_id(0) * RC_LANES;
-    const uint row = (uint)get_global_id(1);
+    const uint column0 = RC_WORK_ITEM_COLUMN0;
+    const uint row = RC_WORK_ITEM_ROW;
     if (row >= height || column0 >= width)
         return;
     const int count = scene_sphere_count(sphere_count);

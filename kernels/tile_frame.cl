@@ -99,8 +99,8 @@ tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* 
 __kernel void render_tiles(RC_ENTRY_PARAMETERS)
 
 {
-    const uint column0 = (uint)get_global_id(0) * RC_LANES;
-    const uint row = (uint)get_global_id(1);
+    const uint column0 = RC_WORK_ITEM_COLUMN0;
+    const uint row = RC_WORK_ITEM_ROW;
     if (row >= height || column0 >= width)
         return;
     const uint tile = (row / RC_TILE_HEIGHT) * tile_columns + column0 / RC_TILE_WIDTH;

@@ -43,6 +43,8 @@ enum EntryArg : cl_uint {
     kArgDragNextSlot,
     kArgDragRect,
     kArgDragPass,
+    kArgFirstColumn, // the work-item global id (0, 0) renders: a traced drag's reshade
+    kArgFirstRow,    // launches only its part of the frame (TracedDrag::passPixels)
     kEntryArgCount,
 };
 

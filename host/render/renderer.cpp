@@ -1,6 +1,7 @@
 #include "host/render/renderer.h"
 
 #include "host/errors.h"
+#include "host/render/round_up.h"
 
 #include <chrono>
 #include <cmath>
@@ -113,13 +114,16 @@ void Renderer::prepareFrame(int width, int height, Image& out)
     memory_.bind(out, kernels_);
 }
 
-// The frame's kernel: the tile lists' where they win, else every sphere's.
-void Renderer::launchFrame()
+// The frame's kernel on `pixels`, the frame or a traced drag's part of it (whose first
+// work-item TracedDrag passes): the tile lists' where they win, else every sphere's.
+void Renderer::launchFrame(const PixelRect& pixels)
 {
     rays_.startFrame(queue_, std::uint64_t(memory_.width()) * std::uint64_t(memory_.height()));
     const cl::Kernel& kernel = tiles_.tiled() ? kernels_.tiles() : kernels_.allSpheres();
-    const unsigned columns = memory_.rowPitch() / program_.config.lanes;
-    launched_group_ = launch_.enqueueFrame(queue_, kernel, columns, unsigned(memory_.height()));
+    const unsigned lanes = program_.config.lanes;
+    const unsigned columns =
+        roundUp(unsigned(pixels.x1), lanes) / lanes - unsigned(pixels.x0) / lanes;
+    launched_group_ = launch_.enqueueFrame(queue_, kernel, columns, unsigned(pixels.height()));
 }
 
 void Renderer::render(int width, int height, Image& out)
@@ -128,7 +132,7 @@ void Renderer::render(int width, int height, Image& out)
     stages_ = {};
     prepareFrame(width, height, out);
     const Clock::time_point launched = Clock::now();
-    launchFrame();
+    launchFrame({0, 0, int(memory_.rowPitch()), height});
     queue_.finish();
     stages_.kernel_ms = millisecondsSince(launched);
     const Clock::time_point finished = Clock::now();
@@ -170,7 +174,7 @@ PixelRect Renderer::renderTracedChanges(Image& out)
                             kernels_))
         return {};
     try {
-        launchFrame();
+        launchFrame(traced_drag_.passPixels());
     } catch (...) {
         traced_drag_.abandon(kernels_);
         throw;

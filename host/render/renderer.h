@@ -135,7 +135,7 @@ public:
 
 private:
     void prepareFrame(int width, int height, Image& out);
-    void launchFrame();
+    void launchFrame(const PixelRect& pixels);
     PixelRect renderTracedChanges(Image& out);
 
     cl::Device device_;

@@ -23,7 +23,22 @@ TracedDrag::TracedDrag(const cl::Context& context, const cl::Device& device,
       most_bytes_(most_bytes ? most_bytes : kMaxTracedDragBytes)
 {
     allocate(0, kernels);
-    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
+    setPass(RC_PASS_RENDER, kernels);
+}
+
+// The pass's argument, and the work-item its launch starts from (passPixels).
+void TracedDrag::setPass(cl_uint pass, FrameKernels& kernels)
+{
+    pass_ = pass;
+    const PixelRect launched = passPixels();
+    kernels.set(kArgDragPass, pass_);
+    kernels.set(kArgFirstColumn, cl_uint(launched.x0) / config_.lanes);
+    kernels.set(kArgFirstRow, cl_uint(launched.y0));
+}
+
+PixelRect TracedDrag::passPixels() const
+{
+    return pass_ == RC_PASS_RESHADE ? changed_ : PixelRect{0, 0, width_, height_};
 }
 
 // An index entry for each of `items` work-items, and as many slots as fit the bound; one
@@ -61,8 +76,7 @@ bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, uns
     if (recorded_ && width == width_ && height == height_) {
         if (changed_.empty())
             return false;
-        pass_ = RC_PASS_RESHADE;
-        kernels.set(kArgDragPass, pass_);
+        setPass(RC_PASS_RESHADE, kernels);
         return true;
     }
     const std::size_t items = std::size_t(row_pitch / config_.lanes) * std::size_t(height);
@@ -80,21 +94,21 @@ bool TracedDrag::begin(const cl::CommandQueue& queue, int width, int height, uns
     // reading a vector that a later allocate() replaces
     queue.enqueueWriteBuffer(slot_of_item_, CL_TRUE, 0, sizeof(cl_int) * no_edited_hits_.size(),
                              no_edited_hits_.data());
-    pass_ = RC_PASS_RECORD;
-    kernels.set(kArgDragPass, pass_);
+    setPass(RC_PASS_RECORD, kernels);
     return true;
 }
 
 void TracedDrag::abandon(FrameKernels& kernels)
 {
     recorded_ = false;
-    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
+    setPass(RC_PASS_RENDER, kernels);
 }
 
 PixelRect TracedDrag::end(const cl::CommandQueue& queue, FrameKernels& kernels)
 {
-    kernels.set(kArgDragPass, cl_uint(RC_PASS_RENDER));
-    if (pass_ == RC_PASS_RESHADE)
+    const bool reshade = pass_ == RC_PASS_RESHADE;
+    setPass(RC_PASS_RENDER, kernels);
+    if (reshade)
         return changed_;
     std::array<cl_int, RC_DRAG_RECT_ENTRIES> rect{};
     queue.enqueueReadBuffer(rect_, CL_TRUE, 0, sizeof(rect), rect.data());

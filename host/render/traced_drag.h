@@ -36,6 +36,9 @@ public:
     // frame need not run.
     bool begin(const cl::CommandQueue& queue, int width, int height, unsigned row_pitch,
                FrameKernels& kernels);
+    // The pixels the frame between begin() and end() must run on: in a reshade the work-items
+    // that meet the edited sphere (the only ones it changes), else the whole frame.
+    PixelRect passPixels() const;
     // After it: the pixels that may have changed. Sets the pass back to RC_PASS_RENDER.
     PixelRect end(const cl::CommandQueue& queue, FrameKernels& kernels);
     // Where the frame between them failed: nothing kept, and the pass back to RC_PASS_RENDER.
@@ -45,6 +48,7 @@ public:
     std::size_t capacity() const { return capacity_; }
 
 private:
+    void setPass(cl_uint pass, FrameKernels& kernels);
     void allocate(std::size_t items, FrameKernels& kernels);
 
     cl::Context context_;
