@@ -66,13 +66,12 @@ TEST(KernelTrace, TheThreeScenesMatchTheReferenceAtEveryLaneCount)
 TEST(KernelTrace, RandomScenesMatchTheReferenceAtDepths0To16)
 {
     RC_REQUIRE_DEVICE(device);
-    // a program per depth: a slow compiler builds the two ends alone
-    const std::vector<int> depths =
-        test::compilesSlowly(device) ? std::vector<int>{0, 16} : std::vector<int>{0, 1, 5, 16};
-    for (int depth : depths)
+    // a program per scene: a slow compiler builds them at its fastest-building lane count
+    const unsigned lanes = test::compilesSlowly(device) ? test::kSlowCompilerLanes : 0;
+    for (int depth : {0, 1, 5, 16})
         for (unsigned seed : {1u, 2u, 3u}) {
             const Scene scene = test::randomTracedScene(seed, depth);
-            expectTracedMatchesReference(renderTraced(device, scene, 160, 120), scene,
+            expectTracedMatchesReference(renderTraced(device, scene, 160, 120, lanes), scene,
                                          "seed " + std::to_string(seed) + " depth " +
                                              std::to_string(depth));
         }

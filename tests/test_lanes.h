@@ -1,7 +1,8 @@
 // The lane counts a kernel test runs where it lists several. rusticl's compiler is slow on
-// each traced program, and the traced tests' lane counts make up most of its tests' share of
-// a cold ctest (docs/performance.md, *CI time*), so there they run at 16 lanes (its fastest)
-// alone.
+// each traced program, slower the more lanes it has (as4_mirrors at 256x256: 2 s to build and
+// run at 1 lane, 24 s at 16), and the traced tests' programs make up most of its tests' share
+// of a cold ctest (docs/performance.md, *CI time*), so there they run at 1 lane alone. Its
+// other tests run its default, 16 lanes.
 // PoCL's three code generations and Intel's runtime run every count a test lists.
 #pragma once
 
@@ -14,7 +15,7 @@
 
 namespace rc::test {
 
-inline constexpr unsigned kSlowCompilerLanes = 16;
+inline constexpr unsigned kSlowCompilerLanes = 1;
 
 inline bool compilesSlowly(const cl::Device& device)
 {
@@ -23,7 +24,7 @@ inline bool compilesSlowly(const cl::Device& device)
     return platform.find("rusticl") != std::string::npos;
 }
 
-// `all`, or on a slow compiler kSlowCompilerLanes alone (the largest of `all` if it lacks it).
+// `all`, or on a slow compiler kSlowCompilerLanes alone (the smallest of `all` if it lacks it).
 inline std::vector<unsigned> lanesToTest(const cl::Device& device,
                                          std::initializer_list<unsigned> all)
 {
@@ -31,7 +32,7 @@ inline std::vector<unsigned> lanesToTest(const cl::Device& device,
         return all;
     if (std::find(all.begin(), all.end(), kSlowCompilerLanes) != all.end())
         return {kSlowCompilerLanes};
-    return {std::max(all)};
+    return {std::min(all)};
 }
 
 // Whether `lanes` is one of those lanesToTest keeps of `all`.
