@@ -9,11 +9,16 @@
 
 #if RC_TRACE
 
-/* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none). */
+/* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none); for a
+ * shadow ray towards a point light, that light's position, the same in every lane, where
+ * `towards_point` is not 0 (occlusion_test tests each sphere from the segment's end nearer
+ * to it). */
 typedef struct {
     lvec3 origin;
     lvec3 dir;
     vmask leaving;
+    uvec3 light;
+    int towards_point;
 } lane_ray;
 
 /* The roots along each lane's ray that count for one sphere, ascending, and whether
@@ -33,21 +38,27 @@ typedef struct {
     vmask leaves, crosses;
 } lane_crossing;
 
+/* The crossing of a line from o along unit `dir` with sphere `index`, `from_center` o - c. */
+lane_crossing crossing_from(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, lvec3 from_center,
+                            lvec3 dir, vmask leaving)
+{
+    const real_t radius = (real_t)s->radius;
+    lane_crossing x;
+    x.from_center = from_center;
+    x.b = -lvec3_dot(dir, x.from_center);
+    const lvec3 closest = lvec3_madd(x.from_center, x.b, dir);
+    x.disc = radius * radius - lvec3_dot(closest, closest);
+    x.leaves = leaving == (vmask)(index);
+    x.crosses = (x.disc >= (real_t)0) | x.leaves;
+    return x;
+}
+
 lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
                                    const lane_ray* ray)
 {
     const uvec3 c = sphere_vec3(s->center);
-    const real_t radius = (real_t)s->radius;
-    lane_crossing x;
-    x.from_center.x = ray->origin.x - c.x;
-    x.from_center.y = ray->origin.y - c.y;
-    x.from_center.z = ray->origin.z - c.z;
-    x.b = -lvec3_dot(ray->dir, x.from_center);
-    const lvec3 closest = lvec3_madd(x.from_center, x.b, ray->dir);
-    x.disc = radius * radius - lvec3_dot(closest, closest);
-    x.leaves = ray->leaving == (vmask)(index);
-    x.crosses = (x.disc >= (real_t)0) | x.leaves;
-    return x;
+    const lvec3 from_center = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+    return crossing_from(s, index, from_center, ray->dir, ray->leaving);
 }
 
 /* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
@@ -121,23 +132,55 @@ RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
 #define RC_UNIT_ROUNDOFF FLT_EPSILON
 #endif
 
-/* Where a root counts as the light's own point: RC_ENDPOINT_ROUNDINGS roundings of `scale`,
- * |o - c| + R, before t_max. */
+/* How far from the light's end a root counts as the light's own point: RC_ENDPOINT_ROUNDINGS
+ * roundings of `scale`, |o - c| + R. */
+vreal endpoint_margin(vreal scale)
+{
+    return (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+}
+
+/* Where a root from the receiver counts as the light's own point: past this. */
 vreal before_light(vreal t_max, vreal scale)
 {
-    return t_max - (real_t)(RC_ENDPOINT_ROUNDINGS * RC_UNIT_ROUNDOFF) * scale;
+    return t_max - endpoint_margin(scale);
 }
+
+/* A shadow ray towards a point light tests a sphere from the light, along -d, in the lanes
+ * whose segment is more than RC_FROM_LIGHT_RATIO times as long as the light's distance
+ * from the sphere's centre (the receiver then lies at least 16 times farther from it than
+ * the light): a root's error grows with the distance from the origin to the centre, and
+ * from a far receiver a small sphere near the light is otherwise lost in the endpoint
+ * margin (before_light), its shadow with it. Elsewhere either end gives the shadow, and the
+ * receiver's keeps the test as cheap as it was: t_max squared is the same for every sphere
+ * a query tests. */
+#define RC_FROM_LIGHT_RATIO 17
 
 /* Whether sphere k's surface lies at a t in (0, t_max) along each lane's ray, in the lanes
  * `asking` that `blocked` does not hold yet and that do not leave sphere k; adds them to
- * it. The sphere a shadow ray leaves is own_sphere_hides's. The endpoint margin's square
- * root only where some root lies before t_max: most tests (every one towards a directional
- * light that nothing blocks) have none. */
+ * it. The sphere a shadow ray leaves is own_sphere_hides's. Towards a point light a lane far
+ * from the sphere tests from the light (RC_FROM_LIGHT_RATIO), and a root within the endpoint
+ * margin of the light's end is the light's own point. The margin's square root only where
+ * some root lies in (0, t_max): most tests (every one towards a directional light that
+ * nothing blocks) have none. */
 RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
                                      const lane_ray* ray, vreal t_max, vmask asking,
                                      vmask* blocked)
 {
-    const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+    const uvec3 c = sphere_vec3(spheres[k].center);
+    lvec3 from_center = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+    lvec3 dir = ray->dir;
+    vmask from_light = (vmask)(0);
+    if (ray->towards_point) {
+        const uvec3 light = uvec3_sub(ray->light, c);
+        const real_t far = (real_t)(RC_FROM_LIGHT_RATIO * RC_FROM_LIGHT_RATIO) *
+                           (light.x * light.x + light.y * light.y + light.z * light.z);
+        from_light = t_max * t_max > (vreal)(far);
+        if (RC_ANY(from_light)) {
+            from_center = lvec3_select(from_center, lvec3_uniform(light), from_light);
+            dir = lvec3_select(dir, lvec3_scale(dir, (vreal)(-1)), from_light);
+        }
+    }
+    const lane_crossing x = crossing_from(&spheres[k], k, from_center, dir, ray->leaving);
     const vmask open = asking & ~*blocked & ~x.leaves;
     if (!RC_ANY(open & x.crosses))
         return;
@@ -148,9 +191,11 @@ RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, i
     if (!RC_ANY(candidate))
         return;
     const vreal scale = sqrt(lvec3_dot(x.from_center, x.from_center)) + (real_t)spheres[k].radius;
-    const vreal last = before_light(t_max, scale);
-    const vmask near_between = (r.near_t > (real_t)0) & (r.near_t < last);
-    const vmask far_between = (r.far_t > (real_t)0) & (r.far_t < last);
+    /* the light's end: t_max from the receiver, 0 from the light */
+    const vreal first = select((vreal)(0), endpoint_margin(scale), from_light);
+    const vreal last = select(before_light(t_max, scale), t_max, from_light);
+    const vmask near_between = (r.near_t > first) & (r.near_t < last);
+    const vmask far_between = (r.far_t > first) & (r.far_t < last);
     *blocked |= candidate & (near_between | far_between);
 }
 

@@ -85,12 +85,13 @@ void add_ray_counts(__global uint* counts, const ray_tally* tally)
  * Workaround (Intel CPU runtime, opencl-rt 2021.2): at one lane, a query inlined into the
  * path's arithmetic comes out differently from a called one, a few pixels 1/255 apart
  * between the BVH's program and the loop's (KernelBvh); at more lanes the two agree. At more
- * lanes the loop's queries stay inlinable: as calls, PoCL's as4_mirrors frame and its drag
- * are slower (docs/experiments.md). */
+ * lanes the loop's queries are inlined: as calls, PoCL's as4_mirrors frame and its drag are
+ * slower, and its heuristics make occluded() a call once occlusion_test tests from either
+ * end (docs/experiments.md). */
 #if RC_BVH || RC_LIGHT_LISTS || RC_LANES == 1
 #define RC_QUERY RC_NEVER_INLINE
 #else
-#define RC_QUERY
+#define RC_QUERY RC_ALWAYS_INLINE
 #endif
 
 /* The closest hit with t > 0 of each lane's ray, in the lanes `asking`: through the BVH
@@ -232,7 +233,8 @@ RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
         vmask hidden = (vmask)(0);
 #if RC_SHADOWS
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
-            const lane_ray shadow = {hit->point, path.l, hit->sphere};
+            const lane_ray shadow = {hit->point, path.l, hit->sphere, light_vec3(lights[k].vec),
+                                     k >= RC_DIRECTIONAL_COUNT};
             hidden = lit & own_sphere_hides(own_radius, g.l_dot_n, path.distance);
             if (RC_ANY(lit & ~hidden))
                 hidden |= light_occluded(spheres, in, k, &shadow, path.distance, lit & ~hidden);
