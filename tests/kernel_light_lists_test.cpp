@@ -1,8 +1,9 @@
 // Shadow rays towards point lights through their cell lists (kernels/light_lists.cl)
 // against the every-sphere loop, bit for bit: the same image and the same ray counts on
 // seeded random scenes of shadows and mirrors, on the Whitted sphereflake, with a light
-// inside a sphere and one on a sphere's surface, and where a light's lists would pass the
-// budget (it keeps the loop), at 16 lanes and one, with the BVH for the other rays too.
+// inside a sphere and one on a sphere's surface, with spheres by a light and a far receiver,
+// and where a light's lists would pass the budget (it keeps the loop), at 16 lanes and one,
+// with the BVH for the other rays too.
 #include "bench/raytrace_scenes.h"
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,34 @@ TEST(KernelLightLists, LightsInsideAndOnSpheres)
                "inside a sphere");
     expectSame(device, withPointLightAt(scene, s.center + Vec3{0, s.radius, 0}),
                "on a sphere's surface");
+}
+
+// Small spheres just by the light shadowing a ground 1e4 away: from there the float ray to
+// the light strays from the true segment by far more than the lists' slack near the light,
+// and those spheres are tested from the light (kernels/ray_queries.cl, occlusion_test).
+TEST(KernelLightLists, FarReceiversOfSpheresByTheLight)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = scenes::as4Shadows();
+    const Light ambient = scene.lights.front();
+    const Vec3 light{0, 0, -5};
+    const Sphere small = scene.spheres[2], ground = scene.spheres[1];
+    scene.spheres.clear();
+    constexpr int kSmallSpheres = 24;
+    for (int k = 0; k < kSmallSpheres; ++k) { // a spiral of spheres, 0.03 to 0.5 away
+        const double angle = 2.4 * k, reach = 0.03 + 0.02 * k, lean = 0.04 * (k % 7);
+        Sphere s = small;
+        s.center = light + Vec3{lean * std::cos(angle), lean * std::sin(angle), -reach};
+        s.radius = 0.004 + 0.001 * (k % 5);
+        scene.spheres.push_back(s);
+    }
+    Sphere far_ground = ground;
+    far_ground.center = {0, 0, -1e4 - 1e5};
+    far_ground.radius = 1e5;
+    scene.spheres.push_back(far_ground);
+    scene.lights = {ambient, PointLight{light, {1, 1, 1}, true}};
+    expectSame(device, scene, "spheres by the light, ground 1e4 away");
+    expectSame(device, scene, "spheres by the light, ground 1e4 away, BVH", 16, SecondaryRays::Bvh);
 }
 
 // Spheres all around the light fill every cell, past the budget: the light has no lists,
