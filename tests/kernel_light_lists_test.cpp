@@ -127,8 +127,10 @@ TEST(KernelLightLists, FarReceiversOfSpheresByTheLight)
     far_ground.radius = 1e5;
     scene.spheres.push_back(far_ground);
     scene.lights = {ambient, PointLight{light, {1, 1, 1}, true}};
-    expectSame(device, scene, "spheres by the light, ground 1e4 away");
-    expectSame(device, scene, "spheres by the light, ground 1e4 away, BVH", 16, SecondaryRays::Bvh);
+    const unsigned lanes = test::compilesSlowly(device) ? test::kSlowCompilerLanes : 16;
+    expectSame(device, scene, "spheres by the light, ground 1e4 away", lanes);
+    expectSame(device, scene, "spheres by the light, ground 1e4 away, BVH", lanes,
+               SecondaryRays::Bvh);
 }
 
 // Spheres all around the light fill every cell, past the budget: the light has no lists,
