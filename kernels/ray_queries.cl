@@ -11,8 +11,8 @@
 
 /* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none); for a
  * shadow ray towards a point light, that light's position, the same in every lane, where
- * `towards_point` is not 0 (occlusion_test tests each sphere from the segment's end nearer
- * to it). */
+ * `towards_point` is not 0 (occlusion_test tests a sphere near the light from the light,
+ * RC_FROM_LIGHT_RATIO). */
 typedef struct {
     lvec3 origin;
     lvec3 dir;
