@@ -110,7 +110,8 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
             }
             for (uint j = node->first; j < node->first + node->count; ++j) {
                 if (blocked)
-                    occlusion_test(spheres, (int)order[j], ray, t_max, asking, blocked);
+                    occlusion_test(spheres, (int)order[j], ray, t_max, asking,
+                                   ray->longest_squared > (real_t)0, blocked);
                 else
                     closest_hit_test(spheres, (int)order[j], ray, asking, best);
             }

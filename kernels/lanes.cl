@@ -255,11 +255,19 @@ real_t lanes_sum(vreal v)
     const RC_CAT(RC_REAL, 2) v2 = RC_FOLD_TO_2(v, RC_ADD);
     return v2.x + v2.y;
 }
+
+/* The largest lane of `v`, NaN only where every lane is. */
+real_t lanes_largest(vreal v)
+{
+    const RC_CAT(RC_REAL, 2) v2 = RC_FOLD_TO_2(v, fmax);
+    return fmax(v2.x, v2.y);
+}
 #define RC_ALL(mask) lanes_all(mask)
 #else
 #define RC_ALL(mask) ((mask) != 0)
 #define lanes_max(m) (m)
 #define lanes_sum(v) (v)
+#define lanes_largest(v) (v)
 #endif
 
 /* 1/sqrt(x) without a division. PoCL's rsqrt and native_rsqrt are both a square root and

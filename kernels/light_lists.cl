@@ -47,6 +47,26 @@ int light_cells_of(__global const uint* offsets, int point)
     return (int)offsets[RC_LIGHT_HEADER_WORDS * point];
 }
 
+/* Tests a cell's entries [j, end) for the lanes `here`, in order, until one lies farther
+ * from the light than every such lane's hit; where `near_light`, also until one lies
+ * `reach` or farther from it, and returns that one's index (else `end`). */
+RC_ALWAYS_INLINE uint test_cell_entries(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                        __global const rc_tile_entry* entries, uint j, uint end,
+                                        real_t reach, int near_light, const lane_ray* ray,
+                                        vreal t_max, vmask here, vmask* blocked)
+{
+    for (; j < end; ++j) {
+        const rc_tile_entry e = entries[j];
+        if (near_light && (real_t)e.nearest_t >= reach)
+            return j;
+        const vmask open = here & ~*blocked & (t_max > (real_t)e.nearest_t);
+        if (!RC_ANY(open))
+            return end;
+        occlusion_test(spheres, (int)e.sphere, ray, t_max, open, near_light, blocked);
+    }
+    return end;
+}
+
 /* Whether some sphere's surface lies at a t in (0, t_max) along each lane's ray towards
  * point light `point`, whose map has n cells a side (n > 0), in the lanes `asking`;
  * `from_light` is each lane's direction from the light towards its ray's origin. One pass
@@ -57,19 +77,19 @@ vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global con
 {
     __global const uint* light = offsets + offsets[RC_LIGHT_HEADER_WORDS * point + 1];
     const vmask cell = light_cell(from_light, n);
+    /* past this from the light, no lane's test of a sphere takes the light's end: below 1/17
+     * of the longest segment (RC_FROM_LIGHT_RATIO) with room for rounding, since an entry's
+     * nearest_t lies below its sphere's distance from the light (light_lists.h) */
+    const real_t light_end_reach = sqrt(ray->longest_squared) * (real_t)(1.0 / 16);
     vmask blocked = (vmask)(0);
     vmask pending = asking != (vmask)(0);
     while (RC_ANY(pending)) {
         const RC_MASK c = lanes_max(select((vmask)(-1), cell, pending));
         const vmask here = pending & (cell == (vmask)(c));
         const uint end = light[c + 1];
-        for (uint j = light[c]; j < end; ++j) {
-            const rc_tile_entry e = entries[j];
-            const vmask open = here & ~blocked & (t_max > (real_t)e.nearest_t);
-            if (!RC_ANY(open))
-                break;
-            occlusion_test(spheres, (int)e.sphere, ray, t_max, open, &blocked);
-        }
+        const uint far = test_cell_entries(spheres, entries, light[c], end, light_end_reach, 1,
+                                           ray, t_max, here, &blocked);
+        test_cell_entries(spheres, entries, far, end, 0, 0, ray, t_max, here, &blocked);
         pending &= ~here;
     }
     return blocked;

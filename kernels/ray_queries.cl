@@ -10,16 +10,24 @@
 #if RC_TRACE
 
 /* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none); for a
- * shadow ray towards a point light, that light's position, the same in every lane, where
- * `towards_point` is not 0 (occlusion_test tests a sphere near the light from the light,
- * RC_FROM_LIGHT_RATIO). */
+ * shadow ray towards a point light, that light's position, the same in every lane, and the
+ * largest square of the lanes' distances to it (shadow_segment_longest), else 0: with them
+ * occlusion_test tests a sphere near the light from the light (RC_FROM_LIGHT_RATIO). */
 typedef struct {
     lvec3 origin;
     lvec3 dir;
     vmask leaving;
     uvec3 light;
-    int towards_point;
+    real_t longest_squared;
 } lane_ray;
+
+/* A shadow ray's longest_squared: the largest t_max^2 of the lanes towards a point light at
+ * t_max, so that one scalar compare a sphere tells whether any lane's test of it takes the
+ * light's end (a NaN lane's compare is false either way). */
+real_t shadow_segment_longest(vreal t_max)
+{
+    return lanes_largest(t_max * t_max);
+}
 
 /* The roots along each lane's ray that count for one sphere, ascending, and whether
  * there are any. The well-conditioned form of kernels/intersection.cl, with lane origins. */
@@ -158,24 +166,27 @@ vreal before_light(vreal t_max, vreal scale)
 /* Whether sphere k's surface lies at a t in (0, t_max) along each lane's ray, in the lanes
  * `asking` that `blocked` does not hold yet and that do not leave sphere k; adds them to
  * it. The sphere a shadow ray leaves is own_sphere_hides's. Towards a point light a lane far
- * from the sphere tests from the light (RC_FROM_LIGHT_RATIO), and a root within the endpoint
+ * from the sphere tests from the light (RC_FROM_LIGHT_RATIO), unless `near_light` is 0: the
+ * caller knows the sphere too far from the light for that (kernels/light_lists.cl), or
+ * the ray is not towards a point light. A root within the endpoint
  * margin of the light's end is the light's own point. The margin's square root only where
  * some root lies in (0, t_max): most tests (every one towards a directional light that
  * nothing blocks) have none. */
 RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
                                      const lane_ray* ray, vreal t_max, vmask asking,
-                                     vmask* blocked)
+                                     int near_light, vmask* blocked)
 {
     const uvec3 c = sphere_vec3(spheres[k].center);
     lvec3 from_center = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
     lvec3 dir = ray->dir;
     vmask from_light = (vmask)(0);
-    if (ray->towards_point) {
+    if (near_light) {
         const uvec3 light = uvec3_sub(ray->light, c);
         const real_t far = (real_t)(RC_FROM_LIGHT_RATIO * RC_FROM_LIGHT_RATIO) *
                            (light.x * light.x + light.y * light.y + light.z * light.z);
-        from_light = t_max * t_max > (vreal)(far);
-        if (RC_ANY(from_light)) {
+        /* whether some lane's t_max^2 passes far, in one scalar compare (lane_ray) */
+        if (ray->longest_squared > far) {
+            from_light = t_max * t_max > (vreal)(far);
             from_center = lvec3_select(from_center, lvec3_uniform(light), from_light);
             dir = lvec3_select(dir, lvec3_scale(dir, (vreal)(-1)), from_light);
         }

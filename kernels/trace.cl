@@ -109,6 +109,18 @@ RC_QUERY nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres,
     return best;
 }
 
+/* Shadow ray `ray` towards light k, t_max away, as the sphere tests take it: with its
+ * longest_squared where k is a point light (lane_ray). Made by the queries, once they have
+ * a sphere to test: the lanes' largest is a dozen instructions, and in the AS4 scene the
+ * point light's rays test none (host/accel/shadow_casters.h). */
+lane_ray segment_to_light(const lane_ray* ray, int k, vreal t_max)
+{
+    lane_ray r = *ray;
+    if (k >= RC_DIRECTIONAL_COUNT)
+        r.longest_squared = shadow_segment_longest(t_max);
+    return r;
+}
+
 /* Whether a sphere other than the one each lane's ray leaves has its surface at a t in
  * (0, t_max) along the ray towards light k, in the lanes `asking`: through the BVH where
  * the program has one, else testing the spheres that can hide light k from another
@@ -119,11 +131,17 @@ RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_in
 {
     vmask blocked = (vmask)(0);
 #if RC_BVH
-    bvh_occluded(spheres, in->bvh_nodes, in->bvh_spheres, ray, t_max, asking, &blocked);
+    const lane_ray segment = segment_to_light(ray, light, t_max);
+    bvh_occluded(spheres, in->bvh_nodes, in->bvh_spheres, &segment, t_max, asking, &blocked);
 #else
-    const uint end = in->caster_offsets[light + 1];
-    for (uint j = in->caster_offsets[light]; j < end; ++j) {
-        occlusion_test(spheres, (int)in->casters[j], ray, t_max, asking, &blocked);
+    const uint begin = in->caster_offsets[light], end = in->caster_offsets[light + 1];
+    if (begin == end)
+        return blocked;
+    const lane_ray segment = segment_to_light(ray, light, t_max);
+    const int towards_point = light >= RC_DIRECTIONAL_COUNT;
+    for (uint j = begin; j < end; ++j) {
+        occlusion_test(spheres, (int)in->casters[j], &segment, t_max, asking, towards_point,
+                       &blocked);
         if (!RC_ANY(asking & ~blocked))
             break;
     }
@@ -140,8 +158,9 @@ RC_QUERY vmask light_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const tr
     const int n = point >= 0 ? light_cells_of(in->light_offsets, point) : 0;
     if (n != 0) {
         const lvec3 from_light = lvec3_scale(ray->dir, (vreal)(-1));
-        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, n, ray,
-                                   t_max, from_light, asking);
+        const lane_ray segment = segment_to_light(ray, k, t_max);
+        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, n,
+                                   &segment, t_max, from_light, asking);
     }
 #endif
     return occluded(spheres, in, k, ray, t_max, asking);
@@ -234,7 +253,7 @@ RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
 #if RC_SHADOWS
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
             const lane_ray shadow = {hit->point, path.l, hit->sphere, light_vec3(lights[k].vec),
-                                     k >= RC_DIRECTIONAL_COUNT};
+                                     (real_t)0};
             hidden = lit & own_sphere_hides(own_radius, g.l_dot_n, path.distance);
             if (RC_ANY(lit & ~hidden))
                 hidden |= light_occluded(spheres, in, k, &shadow, path.distance, lit & ~hidden);

@@ -162,6 +162,32 @@ TEST(LightLists, EachCellAscendsByDistanceThenIndex)
         }
 }
 
+// The kernel meets the scene at float positions; an entry's nearest distance lies below
+// its sphere's nearest distance from the light between those, also near a far light, where
+// rounding moves a small sphere's distance by more than its size (light_list_occluded takes
+// it as a bound when it tests from the light's end).
+TEST(LightLists, NearestDistancesHoldAtTheKernelsFloatPositions)
+{
+    const auto rounded = [](Vec3 v) { return Vec3{float(v.x), float(v.y), float(v.z)}; };
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    const Vec3 light{1.3e5 + 0.3, -7.1e4 + 0.7, 2.2e5 + 0.1};
+    Scene scene = sceneWithLight(light);
+    for (int k = 0; k < 300; ++k) {
+        const double size = std::pow(10.0, -3 + 2 * (unit(rng) + 1)); // 1e-3 to 10
+        const Vec3 offset{size * unit(rng), size * unit(rng), size * unit(rng)};
+        scene.spheres.push_back({light + 3 * offset, size / 4, {1, 1, 1}, {}});
+    }
+    const LightLists lists = buildLightLists(scene, SIZE_MAX, kCells);
+    ASSERT_EQ(cellsOf(lists, 0), std::uint32_t(kCells));
+    for (std::size_t j = 0; j < lists.entries.size(); ++j) {
+        const Sphere& s = scene.spheres[lists.entries[j].sphere];
+        const double nearest = length(rounded(s.center) - rounded(light)) - float(s.radius);
+        EXPECT_LE(double(lists.entries[j].nearest_t), std::max(nearest, 0.0))
+            << "sphere " << lists.entries[j].sphere;
+    }
+}
+
 // A light that casts no shadows has no lists; one whose lists would pass the budget at
 // its finest map takes a coarser one (here its spheres are all around the light, so each
 // fills every cell, and only the coarsest map holds them); one that no map holds, none;

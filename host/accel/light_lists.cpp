@@ -20,6 +20,12 @@ namespace {
 constexpr double kRadiusSlack = 1e-4;
 constexpr double kCellSlack = 1e-4;
 
+// The kernel's positions are the scene's rounded to float, each coordinate within 2^-24 of
+// its size: a sphere's distance from the light moves by at most 2^-24 (|c| + |L|), counted
+// four times over. The kernel takes an entry's nearest distance as a bound on the float
+// positions' distance (light_list_occluded's light_end_reach).
+constexpr double kPositionRounding = 0x1p-22;
+
 // The direction of point (s, t) of face `face` (2 axis + 1 where negative): the major
 // component +-1, the other two s and t in the kernel's order (light_cell: x's face takes
 // y, z; y's x, z; z's x, y).
@@ -138,7 +144,9 @@ bool lightEntries(const Scene& scene, Vec3 light, const FaceTrees& trees, int ce
         // its silhouette's cone, sin = r / d; around the light (or at it): every direction
         const Cone cone = d > r ? Cone{(1 / d) * to_centre, std::sqrt((d - r) * (d + r)) / d, r / d}
                                 : Cone{{0, 0, 1}, -1, 0};
-        const rc_tile_entry entry{std::uint32_t(k), floatBelow(std::max(0.0, d - r - slack))};
+        const double moved = kPositionRounding * (length(s.center) + length(light));
+        const rc_tile_entry entry{std::uint32_t(k),
+                                  floatBelow(std::max(0.0, d - r - slack - moved))};
         for (int face = 0; face < kCubeFaces; ++face)
             coverFace(trees, cone, face, 0, 0, 0, cells_per_side, entry, out);
         if (out.size() > budget)

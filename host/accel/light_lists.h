@@ -2,7 +2,8 @@
 // (kernels/light_lists.cl): a cube map around each point light, n cells a side on each
 // of its six faces, each cell listing every sphere whose cone seen from the
 // light, widened for the kernel's rounding, meets the cell's, ascending by the sphere's
-// nearest distance from the light (rounded down), then by index. A shadow ray from a hit p
+// nearest distance from the light (rounded down, below the distance between the float
+// positions the kernel takes too), then by index. A shadow ray from a hit p
 // can only be blocked by a sphere that meets the segment from the light to p, so by one in
 // the cell of p's direction from the light, no farther from the light than p: the lists
 // give the every-sphere loop's answer, bit for bit. Camera-independent, built once per
