@@ -216,10 +216,10 @@ RC_ALWAYS_INLINE lane_surface gather_surface(RC_SPHERE_SPACE const rc_sphere* sp
         radius = select(radius, (vreal)((real_t)spheres[k].radius), here);
 #endif
 #if RC_MAX_DEPTH > 0
-        __global const RC_REAL* m = mirrors + RC_MIRROR_REALS * k;
-        kr.x = select(kr.x, (vreal)((real_t)m[0]), here);
-        kr.y = select(kr.y, (vreal)((real_t)m[1]), here);
-        kr.z = select(kr.z, (vreal)((real_t)m[2]), here);
+        __global const RC_REAL* sphere_kr = mirrors + RC_MIRROR_REALS * k;
+        kr.x = select(kr.x, (vreal)((real_t)sphere_kr[0]), here);
+        kr.y = select(kr.y, (vreal)((real_t)sphere_kr[1]), here);
+        kr.z = select(kr.z, (vreal)((real_t)sphere_kr[2]), here);
 #endif
         pending &= ~here;
     }

@@ -26,4 +26,10 @@ struct PixelRect {
     bool operator==(const PixelRect&) const = default;
 };
 
+// Every pixel of a width x height frame.
+inline PixelRect wholeFrame(int width, int height)
+{
+    return {0, 0, width, height};
+}
+
 } // namespace rc

@@ -132,7 +132,7 @@ void Renderer::render(int width, int height, Image& out)
     stages_ = {};
     prepareFrame(width, height, out);
     const Clock::time_point launched = Clock::now();
-    launchFrame({0, 0, int(memory_.rowPitch()), height});
+    launchFrame(wholeFrame(width, height));
     queue_.finish();
     stages_.kernel_ms = millisecondsSince(launched);
     const Clock::time_point finished = Clock::now();
@@ -154,7 +154,7 @@ PixelRect Renderer::renderChanges(int width, int height, Image& out)
     const bool incremental = traced ? options_.reshade_drags : tiles_.tiled();
     if (!frame_kept || !incremental) {
         render(width, height, out);
-        return {0, 0, width, height};
+        return wholeFrame(width, height);
     }
     if (!material_changed_)
         return {};

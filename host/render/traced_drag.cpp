@@ -38,7 +38,7 @@ void TracedDrag::setPass(cl_uint pass, FrameKernels& kernels)
 
 PixelRect TracedDrag::passPixels() const
 {
-    return pass_ == RC_PASS_RESHADE ? changed_ : PixelRect{0, 0, width_, height_};
+    return pass_ == RC_PASS_RESHADE ? changed_ : wholeFrame(width_, height_);
 }
 
 // An index entry for each of `items` work-items, and as many slots as fit the bound; one
@@ -116,7 +116,7 @@ PixelRect TracedDrag::end(const cl::CommandQueue& queue, FrameKernels& kernels)
     if (changed_.empty())
         changed_ = {};
     recorded_ = true;
-    return {0, 0, width_, height_}; // the record pass renders every pixel
+    return wholeFrame(width_, height_); // the record pass renders every pixel
 }
 
 } // namespace rc
