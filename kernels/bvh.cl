@@ -30,8 +30,10 @@ vreal lane_max(vreal a, vreal b)
 }
 
 /* Whether each lane's ray, from `origin` with reciprocal direction `inverse`
- * (lane_inverse), meets the box of `node` at a t in [0, t_max]. */
-vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin, lvec3 inverse, vreal t_max)
+ * (lane_inverse), meets the box of `node` at a t in [0, t_max]. Inlined: as PoCL's call it
+ * took its vectors through memory, and the walk was slower (docs/experiments.md). */
+RC_ALWAYS_INLINE vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin,
+                                      lvec3 inverse, vreal t_max)
 {
     const vreal tx0 = ((real_t)node->lo[0] - origin.x) * inverse.x;
     const vreal tx1 = ((real_t)node->hi[0] - origin.x) * inverse.x;

@@ -66,9 +66,10 @@ lvec3 closest_to_center(uvec3 f, vreal b, lvec3 dir)
 /* Folds sphere `index` into `best` for the rays from `eye` along unit `dir`. The nearest
  * hit wins, and of equal ones the lowest index: so the spheres may be visited in any
  * order (the tile lists go front to back) and give the pixels of the all-spheres loop in
- * index order with a strict "nearer" test. */
-void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, uvec3 eye, lvec3 dir,
-                      nearest_hit* best)
+ * index order with a strict "nearer" test. Inlined: PoCL made it a call taking `best`
+ * through memory, and every frame was slower (docs/experiments.md). */
+RC_ALWAYS_INLINE void intersect_sphere(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
+                                       uvec3 eye, lvec3 dir, nearest_hit* best)
 {
     const uvec3 center = sphere_vec3(s->center);
     const uvec3 f = uvec3_sub(eye, center);

@@ -22,8 +22,9 @@ vmask light_cell_column(vreal s, int n)
 
 /* The cell each lane's direction `d` from the light falls in: the face of its largest
  * component (x before y before z where they are equal; 2 axis + 1 where negative), then
- * the other two components over that one's magnitude, as the host's faceDirection. */
-vmask light_cell(lvec3 d, int n)
+ * the other two components over that one's magnitude, as the host's faceDirection.
+ * Inlined, as the sphere and box tests: PoCL's calls take their vectors through memory. */
+RC_ALWAYS_INLINE vmask light_cell(lvec3 d, int n)
 {
     const vreal ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
     const vmask on_x = (ax >= ay) & (ax >= az);
