@@ -61,12 +61,18 @@ lane_crossing crossing_from(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, l
     return x;
 }
 
+/* o - c, from a centre c to each lane's ray origin. */
+lvec3 origin_from_center(const lane_ray* ray, uvec3 c)
+{
+    const lvec3 f = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+    return f;
+}
+
 lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
                                    const lane_ray* ray)
 {
-    const uvec3 c = sphere_vec3(s->center);
-    const lvec3 from_center = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
-    return crossing_from(s, index, from_center, ray->dir, ray->leaving);
+    return crossing_from(s, index, origin_from_center(ray, sphere_vec3(s->center)), ray->dir,
+                         ray->leaving);
 }
 
 /* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
@@ -167,17 +173,16 @@ vreal before_light(vreal t_max, vreal scale)
  * `asking` that `blocked` does not hold yet and that do not leave sphere k; adds them to
  * it. The sphere a shadow ray leaves is own_sphere_hides's. Towards a point light a lane far
  * from the sphere tests from the light (RC_FROM_LIGHT_RATIO), unless `near_light` is 0: the
- * caller knows the sphere too far from the light for that (kernels/light_lists.cl), or
- * the ray is not towards a point light. A root within the endpoint
- * margin of the light's end is the light's own point. The margin's square root only where
- * some root lies in (0, t_max): most tests (every one towards a directional light that
- * nothing blocks) have none. */
+ * caller knows the sphere too far from the light for that (kernels/light_lists.cl), or the
+ * ray is not towards a point light. A root within the endpoint margin of the light's end is
+ * the light's own point. The margin's square root only where some root lies in (0, t_max):
+ * most tests (every one towards a directional light that nothing blocks) have none. */
 RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
                                      const lane_ray* ray, vreal t_max, vmask asking,
                                      int near_light, vmask* blocked)
 {
     const uvec3 c = sphere_vec3(spheres[k].center);
-    lvec3 from_center = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+    lvec3 from_center = origin_from_center(ray, c);
     lvec3 dir = ray->dir;
     vmask from_light = (vmask)(0);
     if (near_light) {
