@@ -5,6 +5,7 @@
 // and where a light's lists would pass the budget (it keeps the loop), at 16 lanes and one,
 // with the BVH for the other rays too.
 #include "bench/raytrace_scenes.h"
+#include "far_receiver_scenes.h"
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
 #include "host/render/renderer.h"
@@ -109,24 +110,14 @@ TEST(KernelLightLists, LightsInsideAndOnSpheres)
 TEST(KernelLightLists, FarReceiversOfSpheresByTheLight)
 {
     RC_REQUIRE_DEVICE(device);
-    Scene scene = scenes::as4Shadows();
-    const Light ambient = scene.lights.front();
-    const Vec3 light{0, 0, -5};
-    const Sphere small = scene.spheres[2], ground = scene.spheres[1];
-    scene.spheres.clear();
     constexpr int kSmallSpheres = 24;
+    std::vector<test::ByTheLight> small;
     for (int k = 0; k < kSmallSpheres; ++k) { // a spiral of spheres, 0.03 to 0.5 away
         const double angle = 2.4 * k, reach = 0.03 + 0.02 * k, lean = 0.04 * (k % 7);
-        Sphere s = small;
-        s.center = light + Vec3{lean * std::cos(angle), lean * std::sin(angle), -reach};
-        s.radius = 0.004 + 0.001 * (k % 5);
-        scene.spheres.push_back(s);
+        small.push_back(
+            {{lean * std::cos(angle), lean * std::sin(angle), -reach}, 0.004 + 0.001 * (k % 5)});
     }
-    Sphere far_ground = ground;
-    far_ground.center = {0, 0, -1e4 - 1e5};
-    far_ground.radius = 1e5;
-    scene.spheres.push_back(far_ground);
-    scene.lights = {ambient, PointLight{light, {1, 1, 1}, true}};
+    const Scene scene = test::byALightOverAFarGround(small);
     const unsigned lanes = test::compilesSlowly(device) ? test::kSlowCompilerLanes : 16;
     expectSame(device, scene, "spheres by the light, ground 1e4 away", lanes);
     expectSame(device, scene, "spheres by the light, ground 1e4 away, BVH", lanes,

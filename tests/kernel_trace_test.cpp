@@ -7,6 +7,7 @@
 // path crosses several float intersections, and a reflected ray that grazes a silhouette may
 // hit in float and miss in double (or the other way): those pixels may be far off, and few.
 #include "bench/raytrace_scenes.h"
+#include "far_receiver_scenes.h"
 #include "host/errors.h"
 #include "host/opencl/device.h"
 #include "host/reference/reference.h"
@@ -192,19 +193,10 @@ TEST(KernelTrace, HardCasesMatchTheReference)
         s.lights.push_back(PointLight{{0, 2, -8}, {1, 1, 1}, true});
         cases.emplace_back("tiny over a huge ground", s);
     }
-    { // a small sphere just by a point light shadowing a ground 1e4 away: from the ground the
-      // sphere lies within the shadow ray's endpoint margin, and is tested from the light
-        Scene s = scenes::as4Shadows();
-        const Light ambient = s.lights.front();
-        const Vec3 light{0, 0, -5};
-        s.spheres = {s.spheres[2], s.spheres[1]};
-        s.spheres[0].center = light + Vec3{0, 0, -0.05};
-        s.spheres[0].radius = 0.01;
-        s.spheres[1].center = {0, 0, -1e4 - 1e5};
-        s.spheres[1].radius = 1e5;
-        s.lights = {ambient, PointLight{light, {1, 1, 1}, true}};
-        cases.emplace_back("small by a light over a far ground", s);
-    }
+    // a small sphere just by a point light shadowing a ground 1e4 away: from the ground the
+    // sphere lies within the shadow ray's endpoint margin, and is tested from the light
+    cases.emplace_back("small by a light over a far ground",
+                       test::byALightOverAFarGround({{{0, 0, -0.05}, 0.01}}));
     { // a point light inside a sphere, and one on another's surface
         Scene s = scenes::as4Shadows();
         s.lights.push_back(PointLight{s.spheres[1].center, {1, 1, 1}, true});
