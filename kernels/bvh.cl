@@ -29,18 +29,33 @@ vreal lane_max(vreal a, vreal b)
     return select(b, a, a > b);
 }
 
-/* Whether each lane's ray, from `origin` with reciprocal direction `inverse`
- * (lane_inverse), meets the box of `node` at a t in [0, t_max]. Inlined: as PoCL's call it
- * took its vectors through memory, and the walk was slower (docs/experiments.md). */
-RC_ALWAYS_INLINE vmask lane_box_meets(__global const rc_bvh_node* node, lvec3 origin,
+/* A box plane's offset `plane` - o along one axis, from the origin's high part `o` and,
+ * with the extended path, its remainder `o_lo`: then near a far origin the offset is
+ * within float's rounding of its own size, as the sphere tests' o - c is, and the slack
+ * covers it. */
+#if RC_EXTENDED
+#define RC_PLANE_OFFSET(plane, o, o_lo) (((real_t)(plane) - (o)) - (o_lo))
+#else
+#define RC_PLANE_OFFSET(plane, o, o_lo) ((real_t)(plane) - (o))
+#endif
+
+/* Whether each lane's ray, from `origin` (and its remainder `origin_lo` with the extended
+ * path) with reciprocal direction `inverse` (lane_inverse), meets the box of `node` at a t
+ * in [0, t_max]. Inlined: as PoCL's call it took its vectors through memory, and the walk
+ * was slower (docs/experiments.md). */
+RC_ALWAYS_INLINE vmask lane_box_meets(__global const rc_bvh_node* node, const lane_ray* ray,
                                       lvec3 inverse, vreal t_max)
 {
-    const vreal tx0 = ((real_t)node->lo[0] - origin.x) * inverse.x;
-    const vreal tx1 = ((real_t)node->hi[0] - origin.x) * inverse.x;
-    const vreal ty0 = ((real_t)node->lo[1] - origin.y) * inverse.y;
-    const vreal ty1 = ((real_t)node->hi[1] - origin.y) * inverse.y;
-    const vreal tz0 = ((real_t)node->lo[2] - origin.z) * inverse.z;
-    const vreal tz1 = ((real_t)node->hi[2] - origin.z) * inverse.z;
+    const lvec3 o = ray->origin;
+#if RC_EXTENDED
+    const lvec3 o_lo = ray->origin_lo;
+#endif
+    const vreal tx0 = RC_PLANE_OFFSET(node->lo[0], o.x, o_lo.x) * inverse.x;
+    const vreal tx1 = RC_PLANE_OFFSET(node->hi[0], o.x, o_lo.x) * inverse.x;
+    const vreal ty0 = RC_PLANE_OFFSET(node->lo[1], o.y, o_lo.y) * inverse.y;
+    const vreal ty1 = RC_PLANE_OFFSET(node->hi[1], o.y, o_lo.y) * inverse.y;
+    const vreal tz0 = RC_PLANE_OFFSET(node->lo[2], o.z, o_lo.z) * inverse.z;
+    const vreal tz1 = RC_PLANE_OFFSET(node->hi[2], o.z, o_lo.z) * inverse.z;
     const vreal enter = lane_max(lane_max(lane_min(tx0, tx1), lane_min(ty0, ty1)),
                                  lane_max(lane_min(tz0, tz1), (vreal)(0)));
     const vreal leave = lane_min(lane_min(lane_max(tx0, tx1), lane_max(ty0, ty1)),
@@ -87,6 +102,7 @@ uint negative_axes(const lane_ray* ray, vmask asking)
  * blocked. Each query calls it with a constant null, so each compiles to its own walk.
  * The queries that call it are calls themselves (RC_QUERY, kernels/trace.cl). */
 RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
+                               __global const rc_sphere_lo* spheres_lo,
                                __global const rc_bvh_node* nodes, __global const uint* order,
                                const lane_ray* ray, vmask asking, vreal t_max, nearest_hit* best,
                                vmask* blocked)
@@ -103,7 +119,7 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
     for (;;) {
         __global const rc_bvh_node* node = &nodes[at];
         const vmask open = blocked ? asking & ~*blocked : asking;
-        if (RC_ANY(open & lane_box_meets(node, ray->origin, inverse, blocked ? t_max : best->t))) {
+        if (RC_ANY(open & lane_box_meets(node, ray, inverse, blocked ? t_max : best->t))) {
             if (node->count == 0u) { /* the left child is the next node */
                 const int upper = (upper_first >> node->axis) & 1u;
                 stack[top++] = upper ? at + 1u : node->first;
@@ -112,10 +128,10 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
             }
             for (uint j = node->first; j < node->first + node->count; ++j) {
                 if (blocked)
-                    occlusion_test(spheres, (int)order[j], ray, t_max, asking,
+                    occlusion_test(spheres, spheres_lo, (int)order[j], ray, t_max, asking,
                                    ray->longest_squared > (real_t)0, blocked);
                 else
-                    closest_hit_test(spheres, (int)order[j], ray, asking, best);
+                    closest_hit_test(spheres, spheres_lo, (int)order[j], ray, asking, best);
             }
             if (blocked && !RC_ANY(asking & ~*blocked))
                 return;
@@ -126,18 +142,20 @@ RC_ALWAYS_INLINE void bvh_walk(RC_SPHERE_SPACE const rc_sphere* spheres,
     }
 }
 
-void bvh_closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+void bvh_closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres,
+                     __global const rc_sphere_lo* spheres_lo, __global const rc_bvh_node* nodes,
                      __global const uint* order, const lane_ray* ray, vmask asking,
                      nearest_hit* best)
 {
-    bvh_walk(spheres, nodes, order, ray, asking, best->t, best, 0);
+    bvh_walk(spheres, spheres_lo, nodes, order, ray, asking, best->t, best, 0);
 }
 
-void bvh_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const rc_bvh_node* nodes,
+void bvh_occluded(RC_SPHERE_SPACE const rc_sphere* spheres,
+                  __global const rc_sphere_lo* spheres_lo, __global const rc_bvh_node* nodes,
                   __global const uint* order, const lane_ray* ray, vreal t_max, vmask asking,
                   vmask* blocked)
 {
-    bvh_walk(spheres, nodes, order, ray, asking, t_max, 0, blocked);
+    bvh_walk(spheres, spheres_lo, nodes, order, ray, asking, t_max, 0, blocked);
 }
 
 #endif

@@ -114,6 +114,21 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
 
 #endif
 
+/* The direction a traced path takes from the eye: each lane's eye ray's, and with the
+ * extended path as extended_ray_for forms it, rounded to float. The path reflects it and
+ * shades with it; float's own, formed from the viewport's corners less the eye, keeps only
+ * float's spacing at the eye's distance from 0 (with the eye at 1e5 and the viewport 0.2
+ * from it, a few per cent). */
+lvec3 path_direction(const primary_ray* ray, __constant const rc_camera* cam,
+                     __constant const rc_camera_lo* cam_lo)
+{
+#if RC_EXTENDED
+    return xvec3_round(extended_ray_for(ray, cam, cam_lo).dir);
+#else
+    return ray->dir;
+#endif
+}
+
 /* Sphere k, which the host flagged for the extended path, for the work-item's rays. The
  * kernels call it from a loop over the flagged spheres alone (the all-spheres loop skips
  * them, the tile lists hold them apart): llvmpipe, which runs 8 work-items in one SIMD

@@ -45,8 +45,8 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
                                  &ray, &hit);
 
 #if RC_TRACE
-    trace_work_item(cam, spheres, lights, &traced, &hit, ray.dir, edited_ksm, edited_ksp, width,
-                    row_pitch, column0, row, out);
+    trace_work_item(cam, spheres, lights, &traced, &hit, path_direction(&ray, cam, cam_lo),
+                    edited_ksm, edited_ksp, width, row_pitch, column0, row, out);
 #else
     store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, edited_ksm, edited_ksp),
                  out);

@@ -52,6 +52,7 @@ int light_cells_of(__global const uint* offsets, int point)
  * from the light than every such lane's hit; where `near_light`, also until one lies
  * `reach` or farther from it, and returns that one's index (else `end`). */
 RC_ALWAYS_INLINE uint test_cell_entries(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                        __global const rc_sphere_lo* spheres_lo,
                                         __global const rc_tile_entry* entries, uint j, uint end,
                                         real_t reach, int near_light, const lane_ray* ray,
                                         vreal t_max, vmask here, vmask* blocked)
@@ -63,7 +64,7 @@ RC_ALWAYS_INLINE uint test_cell_entries(RC_SPHERE_SPACE const rc_sphere* spheres
         const vmask open = here & ~*blocked & (t_max > (real_t)e.nearest_t);
         if (!RC_ANY(open))
             return end;
-        occlusion_test(spheres, (int)e.sphere, ray, t_max, open, near_light, blocked);
+        occlusion_test(spheres, spheres_lo, (int)e.sphere, ray, t_max, open, near_light, blocked);
     }
     return end;
 }
@@ -72,7 +73,8 @@ RC_ALWAYS_INLINE uint test_cell_entries(RC_SPHERE_SPACE const rc_sphere* spheres
  * point light `point`, whose map has n cells a side (n > 0), in the lanes `asking`;
  * `from_light` is each lane's direction from the light towards its ray's origin. One pass
  * per distinct cell among the lanes. */
-vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global const uint* offsets,
+vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres,
+                          __global const rc_sphere_lo* spheres_lo, __global const uint* offsets,
                           __global const rc_tile_entry* entries, int point, int n,
                           const lane_ray* ray, vreal t_max, lvec3 from_light, vmask asking)
 {
@@ -88,9 +90,10 @@ vmask light_list_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, __global con
         const RC_MASK c = lanes_max(select((vmask)(-1), cell, pending));
         const vmask here = pending & (cell == (vmask)(c));
         const uint end = light[c + 1];
-        const uint far = test_cell_entries(spheres, entries, light[c], end, light_end_reach, 1,
-                                           ray, t_max, here, &blocked);
-        test_cell_entries(spheres, entries, far, end, 0, 0, ray, t_max, here, &blocked);
+        const uint far = test_cell_entries(spheres, spheres_lo, entries, light[c], end,
+                                           light_end_reach, 1, ray, t_max, here, &blocked);
+        test_cell_entries(spheres, spheres_lo, entries, far, end, 0, 0, ray, t_max, here,
+                          &blocked);
         pending &= ~here;
     }
     return blocked;

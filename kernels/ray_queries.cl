@@ -12,13 +12,21 @@
 /* One ray per lane: origin, unit direction, and the sphere it leaves (-1: none); for a
  * shadow ray towards a point light, that light's position, the same in every lane, and the
  * largest square of the lanes' distances to it (shadow_segment_longest), else 0: with them
- * occlusion_test tests a sphere near the light from the light (RC_FROM_LIGHT_RATIO). */
+ * occlusion_test tests a sphere near the light from the light (RC_FROM_LIGHT_RATIO).
+ * With the extended path (RC_EXTENDED) the origin and the light are float-float positions,
+ * hi + lo: a ray leaving a sphere far from 0 then starts where the sphere is, not a float's
+ * spacing there away, and every vector from a centre (origin_from_center) is accurate to
+ * float's rounding of its own length, as an eye ray's is from an eye at 0. */
 typedef struct {
     lvec3 origin;
     lvec3 dir;
     vmask leaving;
     uvec3 light;
     real_t longest_squared;
+#if RC_EXTENDED
+    lvec3 origin_lo; /* what rounding `origin` to float dropped (nearest_hit.point_lo) */
+    uvec3 light_lo;
+#endif
 } lane_ray;
 
 /* A shadow ray's longest_squared: the largest t_max^2 of the lanes towards a point light at
@@ -61,18 +69,48 @@ lane_crossing crossing_from(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index, l
     return x;
 }
 
-/* o - c, from a centre c to each lane's ray origin. */
-lvec3 origin_from_center(const lane_ray* ray, uvec3 c)
+/* o - c, from a centre c (its remainder `c_lo` with the extended path) to each lane's ray
+ * origin. */
+lvec3 origin_from_center(const lane_ray* ray, uvec3 c, uvec3 c_lo)
 {
-    const lvec3 f = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+    lvec3 f = {ray->origin.x - c.x, ray->origin.y - c.y, ray->origin.z - c.z};
+#if RC_EXTENDED
+    /* an origin by a sphere far from 0: the high parts cancel, the remainders are what is
+     * left (towards_light of kernels/shading.cl does the same for a light) */
+    f.x += ray->origin_lo.x - c_lo.x;
+    f.y += ray->origin_lo.y - c_lo.y;
+    f.z += ray->origin_lo.z - c_lo.z;
+#endif
     return f;
 }
 
-lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, RC_MASK index,
-                                   const lane_ray* ray)
+#if RC_EXTENDED
+/* What rounding a + b to `sum` dropped, exactly (Knuth's two-sum, which needs no order of
+ * a and b; FP_CONTRACT cannot fuse it, having no product). */
+vreal sum_error(real_t a, vreal b, vreal sum)
 {
-    return crossing_from(s, index, origin_from_center(ray, sphere_vec3(s->center)), ray->dir,
-                         ray->leaving);
+    const vreal b_part = sum - a;
+    const vreal a_part = sum - b_part;
+    return ((vreal)(a) - a_part) + (b - b_part);
+}
+#endif
+
+/* Sphere k's centre remainder where the extended path needs it, else zeros (unread). */
+uvec3 center_lo_of(__global const rc_sphere_lo* spheres_lo, int k)
+{
+#if RC_EXTENDED
+    return remainder_vec3(spheres_lo[k].center);
+#else
+    const uvec3 none = {(real_t)0, (real_t)0, (real_t)0};
+    return none;
+#endif
+}
+
+lane_crossing lane_sphere_crossing(RC_SPHERE_SPACE const rc_sphere* s, uvec3 c_lo,
+                                   RC_MASK index, const lane_ray* ray)
+{
+    return crossing_from(s, index, origin_from_center(ray, sphere_vec3(s->center), c_lo),
+                         ray->dir, ray->leaving);
 }
 
 /* The roots along each lane's ray that count, ascending, where `x` crosses, for the lanes
@@ -110,10 +148,12 @@ lane_roots lane_sphere_roots(RC_SPHERE_SPACE const rc_sphere* s, const lane_cros
 /* Sphere k's hit with t > 0 along each lane's ray, in the lanes `asking`, where it is
  * nearer than `best`'s; of equal ones the lower sphere index, whatever order the spheres
  * come in (the all-spheres loop's or a BVH's). */
-RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
+RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                       __global const rc_sphere_lo* spheres_lo, int k,
                                        const lane_ray* ray, vmask asking, nearest_hit* best)
 {
-    const lane_crossing x = lane_sphere_crossing(&spheres[k], k, ray);
+    const uvec3 c_lo = center_lo_of(spheres_lo, k);
+    const lane_crossing x = lane_sphere_crossing(&spheres[k], c_lo, k, ray);
     if (!RC_ANY(asking & x.crosses))
         return;
     const lane_roots r = lane_sphere_roots(&spheres[k], &x, asking);
@@ -131,6 +171,14 @@ RC_ALWAYS_INLINE void closest_hit_test(RC_SPHERE_SPACE const rc_sphere* spheres,
         best->normal, lvec3_scale(from_center, (vreal)((real_t)1 / (real_t)spheres[k].radius)),
         nearer);
     best->point = lvec3_select(best->point, point, nearer);
+#if RC_EXTENDED
+    /* the point's remainder: the error of c + from_center's rounding (Knuth's two-sum,
+     * exact), plus the centre's own */
+    const lvec3 point_lo = {sum_error(c.x, from_center.x, point.x) + c_lo.x,
+                            sum_error(c.y, from_center.y, point.y) + c_lo.y,
+                            sum_error(c.z, from_center.z, point.z) + c_lo.z};
+    best->point_lo = lvec3_select(best->point_lo, point_lo, nearer);
+#endif
     best->sphere = select(best->sphere, (vmask)(k), nearer);
 }
 
@@ -177,16 +225,23 @@ vreal before_light(vreal t_max, vreal scale)
  * ray is not towards a point light. A root within the endpoint margin of the light's end is
  * the light's own point. The margin's square root only where some root lies in (0, t_max):
  * most tests (every one towards a directional light that nothing blocks) have none. */
-RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres, int k,
+RC_ALWAYS_INLINE void occlusion_test(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                     __global const rc_sphere_lo* spheres_lo, int k,
                                      const lane_ray* ray, vreal t_max, vmask asking,
                                      int near_light, vmask* blocked)
 {
     const uvec3 c = sphere_vec3(spheres[k].center);
-    lvec3 from_center = origin_from_center(ray, c);
+    const uvec3 c_lo = center_lo_of(spheres_lo, k);
+    lvec3 from_center = origin_from_center(ray, c, c_lo);
     lvec3 dir = ray->dir;
     vmask from_light = (vmask)(0);
     if (near_light) {
-        const uvec3 light = uvec3_sub(ray->light, c);
+        uvec3 light = uvec3_sub(ray->light, c);
+#if RC_EXTENDED
+        light.x += ray->light_lo.x - c_lo.x;
+        light.y += ray->light_lo.y - c_lo.y;
+        light.z += ray->light_lo.z - c_lo.z;
+#endif
         const real_t far = (real_t)(RC_FROM_LIGHT_RATIO * RC_FROM_LIGHT_RATIO) *
                            (light.x * light.x + light.y * light.y + light.z * light.z);
         /* whether some lane's t_max^2 passes far, in one scalar compare (lane_ray) */

@@ -77,8 +77,8 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
 
 #if RC_TRACE
     if (traced) {
-        trace_work_item(cam, spheres, lights, traced, &hit, ray.dir, edited_ksm, edited_ksp, width,
-                        row_pitch, column0, row, out);
+        trace_work_item(cam, spheres, lights, traced, &hit, path_direction(&ray, cam, cam_lo),
+                        edited_ksm, edited_ksp, width, row_pitch, column0, row, out);
         return;
     }
 #endif

@@ -24,6 +24,8 @@
  * where a kernel does not trace. */
 typedef struct {
     int sphere_count;
+    __global const rc_sphere_lo* spheres_lo; /* the remainders, read with the extended path */
+    __global const rc_light_lo* lights_lo;
     __global const RC_REAL* mirrors;
     __global const rc_bvh_node* bvh_nodes; /* host/accel/bvh.h, where RC_BVH */
     __global const uint* bvh_spheres;
@@ -39,7 +41,7 @@ typedef struct {
 /* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
 #define RC_TRACE_INPUTS_OF_ENTRY                                                                   \
     {                                                                                              \
-        scene_sphere_count(sphere_count), mirrors, bvh_nodes, bvh_spheres, light_offsets,         \
+        scene_sphere_count(sphere_count), spheres_lo, lights_lo, mirrors, bvh_nodes, bvh_spheres, light_offsets,         \
             light_entries, caster_offsets, casters, ray_counts, count_rays,                       \
         {                                                                                          \
             drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass     \
@@ -101,10 +103,10 @@ RC_QUERY nearest_hit closest_hit(RC_SPHERE_SPACE const rc_sphere* spheres,
 {
     nearest_hit best = nearest_hit_none();
 #if RC_BVH
-    bvh_closest_hit(spheres, in->bvh_nodes, in->bvh_spheres, ray, asking, &best);
+    bvh_closest_hit(spheres, in->spheres_lo, in->bvh_nodes, in->bvh_spheres, ray, asking, &best);
 #else
     for (int k = 0; k < in->sphere_count; ++k)
-        closest_hit_test(spheres, k, ray, asking, &best);
+        closest_hit_test(spheres, in->spheres_lo, k, ray, asking, &best);
 #endif
     return best;
 }
@@ -132,7 +134,8 @@ RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_in
     vmask blocked = (vmask)(0);
 #if RC_BVH
     const lane_ray segment = segment_to_light(ray, light, t_max);
-    bvh_occluded(spheres, in->bvh_nodes, in->bvh_spheres, &segment, t_max, asking, &blocked);
+    bvh_occluded(spheres, in->spheres_lo, in->bvh_nodes, in->bvh_spheres, &segment, t_max, asking,
+                 &blocked);
 #else
     const uint begin = in->caster_offsets[light], end = in->caster_offsets[light + 1];
     if (begin == end)
@@ -140,8 +143,8 @@ RC_QUERY vmask occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const trace_in
     const lane_ray segment = segment_to_light(ray, light, t_max);
     const int towards_point = light >= RC_DIRECTIONAL_COUNT;
     for (uint j = begin; j < end; ++j) {
-        occlusion_test(spheres, (int)in->casters[j], &segment, t_max, asking, towards_point,
-                       &blocked);
+        occlusion_test(spheres, in->spheres_lo, (int)in->casters[j], &segment, t_max, asking,
+                       towards_point, &blocked);
         if (!RC_ANY(asking & ~blocked))
             break;
     }
@@ -159,8 +162,8 @@ RC_QUERY vmask light_occluded(RC_SPHERE_SPACE const rc_sphere* spheres, const tr
     if (n != 0) {
         const lvec3 from_light = lvec3_scale(ray->dir, (vreal)(-1));
         const lane_ray segment = segment_to_light(ray, k, t_max);
-        return light_list_occluded(spheres, in->light_offsets, in->light_entries, point, n,
-                                   &segment, t_max, from_light, asking);
+        return light_list_occluded(spheres, in->spheres_lo, in->light_offsets, in->light_entries,
+                                   point, n, &segment, t_max, from_light, asking);
     }
 #endif
     return occluded(spheres, in, k, ray, t_max, asking);
@@ -173,7 +176,8 @@ typedef struct {
     vreal distance;
 } light_path;
 
-light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nearest_hit* hit)
+light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights,
+                         __global const rc_light_lo* lights_lo, int k, const nearest_hit* hit)
 {
     light_path p;
     if (k < RC_DIRECTIONAL_COUNT) {
@@ -182,7 +186,14 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights, int k, const nea
         return p;
     }
     const uvec3 q = light_vec3(lights[k].vec);
-    const lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+    lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
+#if RC_EXTENDED
+    /* as towards_light (kernels/shading.cl): the remainders are what is left near the light */
+    const uvec3 q_lo = remainder_vec3(lights_lo[k].vec);
+    to_light.x += q_lo.x - hit->point_lo.x;
+    to_light.y += q_lo.y - hit->point_lo.y;
+    to_light.z += q_lo.z - hit->point_lo.z;
+#endif
     const vreal length2 = lvec3_dot(to_light, to_light);
     const vreal inverse = rsqrt_without_division(length2);
     p.l = lvec3_scale(to_light, inverse);
@@ -228,6 +239,34 @@ RC_ALWAYS_INLINE lane_surface gather_surface(RC_SPHERE_SPACE const rc_sphere* sp
     return s;
 }
 
+/* A ray from each lane's hit along `dir`, leaving its sphere. */
+lane_ray ray_leaving(const nearest_hit* hit, lvec3 dir)
+{
+    lane_ray r;
+    r.origin = hit->point;
+    r.dir = dir;
+    r.leaving = hit->sphere;
+    r.light.x = r.light.y = r.light.z = (real_t)0;
+    r.longest_squared = (real_t)0;
+#if RC_EXTENDED
+    r.origin_lo = hit->point_lo;
+    r.light_lo = r.light;
+#endif
+    return r;
+}
+
+/* The shadow ray from each lane's hit towards light k, along unit `l`. */
+lane_ray shadow_ray_of(const nearest_hit* hit, lvec3 l, RC_LIGHT_SPACE const rc_light* lights,
+                       __global const rc_light_lo* lights_lo, int k)
+{
+    lane_ray r = ray_leaving(hit, l);
+    r.light = light_vec3(lights[k].vec);
+#if RC_EXTENDED
+    r.light_lo = remainder_vec3(lights_lo[k].vec);
+#endif
+    return r;
+}
+
 /* shade() of kernels/shading.cl, with each shadowing light's rays: a light that some
  * sphere hides from a lane adds nothing there. The lanes `every_light` cast a shadow ray
  * to every shadowing light, whether or not it lights them, and where `seen` is not null
@@ -244,7 +283,7 @@ RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
     const surface_view s = surface_view_of(hit, dir);
     light_sums sums = light_sums_zero();
     for (int k = 0; k < RC_LIGHT_COUNT; ++k) {
-        const light_path path = light_path_of(lights, k, hit);
+        const light_path path = light_path_of(lights, in->lights_lo, k, hit);
         light_geometry g = light_geometry_of(path.l, &s);
         vreal spec = specular_power_inline(g.r_dot_v, m->ksp);
         /* only where the light adds something: a ray per lane that it lights */
@@ -252,8 +291,7 @@ RC_ALWAYS_INLINE lvec3 shade_traced(__constant const rc_camera* cam,
         vmask hidden = (vmask)(0);
 #if RC_SHADOWS
         if (lights[k].shadows != (real_t)0 && RC_ANY(lit)) {
-            const lane_ray shadow = {hit->point, path.l, hit->sphere, light_vec3(lights[k].vec),
-                                     (real_t)0};
+            const lane_ray shadow = shadow_ray_of(hit, path.l, lights, in->lights_lo, k);
             hidden = lit & own_sphere_hides(own_radius, g.l_dot_n, path.distance);
             if (RC_ANY(lit & ~hidden))
                 hidden |= light_occluded(spheres, in, k, &shadow, path.distance, lit & ~hidden);
@@ -324,7 +362,7 @@ RC_ALWAYS_INLINE lvec3 trace_paths(__constant const rc_camera* cam,
         alive &= (kr.x != (real_t)0) | (kr.y != (real_t)0) | (kr.z != (real_t)0);
         if (!RC_ANY(alive))
             break;
-        const lane_ray mirror = {hit.point, reflected(dir, hit.normal), hit.sphere};
+        const lane_ray mirror = ray_leaving(&hit, reflected(dir, hit.normal));
         const nearest_hit next = closest_hit(spheres, in, &mirror, alive);
         tally->reflected += lanes_set(alive);
         const vmask escaped = alive & (next.sphere < (vmask)(0));

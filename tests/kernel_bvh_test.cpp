@@ -3,6 +3,7 @@
 // (every shadow and reflected ray starts on a sphere's surface), at every lane count, with
 // the eye rays tiled and not, in float and fp64 where the device has it. That the BVH's
 // scenes match the double reference is kernel_trace_test's (its random scenes take it).
+#include "far_cluster_scenes.h"
 #include "host/accel/bvh.h"
 #include "host/errors.h"
 #include "host/opencl/device.h"
@@ -81,6 +82,20 @@ TEST(KernelBvh, SameBytesInFp64)
     RendererOptions options;
     options.arithmetic = KernelArithmetic::Double;
     expectSame(device, test::randomTracedScene(3, 16, shape), options, "fp64, depth 16");
+}
+
+// A random scene moved 1e5 from 0 on the float-float path (every sphere on it): the rays
+// start from float-float positions, and the box tests take the origins' remainders too.
+TEST(KernelBvh, SameBytesOnTheExtendedPath)
+{
+    RC_REQUIRE_DEVICE(device);
+    test::RandomSceneShape shape;
+    shape.spheres = 60;
+    RendererOptions options;
+    options.extended = ExtendedPath::FloatFloat;
+    options.extended_spheres = ExtendedSpheres::Every;
+    expectSame(device, test::shrunkAndMovedFar(test::randomTracedScene(3, 5, shape), 0.01), options,
+               "moved far, float-float");
 }
 
 // The eye inside a mirror sphere that holds the others: every box is entered from inside.

@@ -5,6 +5,7 @@
 // and where a light's lists would pass the budget (it keeps the loop), at 16 lanes and one,
 // with the BVH for the other rays too.
 #include "bench/raytrace_scenes.h"
+#include "far_cluster_scenes.h"
 #include "far_receiver_scenes.h"
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
@@ -36,9 +37,9 @@ test::TracedFrame renderWith(const cl::Device& device, const Scene& scene, Rende
 }
 
 void expectSame(const cl::Device& device, const Scene& scene, const std::string& what,
-                unsigned lanes = 16, SecondaryRays secondary = SecondaryRays::AllSpheres)
+                unsigned lanes = 16, SecondaryRays secondary = SecondaryRays::AllSpheres,
+                RendererOptions options = {})
 {
-    RendererOptions options;
     options.lanes = lanes;
     const auto loop =
         renderWith(device, scene, options, ShadowLists::Off, SecondaryRays::AllSpheres);
@@ -69,6 +70,20 @@ TEST(KernelLightLists, SameBytesAsTheAllSpheresLoop)
             expectSame(device, test::randomTracedScene(1, 5, shape),
                        std::to_string(spheres) + " spheres, lanes " + std::to_string(lanes), lanes);
         }
+}
+
+// A random scene moved 1e5 from 0 on the float-float path (every sphere on it): the shadow
+// rays start from float-float positions, and the lights are float-float too.
+TEST(KernelLightLists, SameBytesOnTheExtendedPath)
+{
+    RC_REQUIRE_DEVICE(device);
+    test::RandomSceneShape shape;
+    shape.spheres = 200;
+    RendererOptions options;
+    options.extended = ExtendedPath::FloatFloat;
+    options.extended_spheres = ExtendedSpheres::Every;
+    expectSame(device, test::shrunkAndMovedFar(test::randomTracedScene(1, 5, shape), 1),
+               "moved far, float-float", 16, SecondaryRays::AllSpheres, options);
 }
 
 TEST(KernelLightLists, TheTracedClutterAndTheShadowedField)

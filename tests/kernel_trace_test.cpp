@@ -7,6 +7,7 @@
 // path crosses several float intersections, and a reflected ray that grazes a silhouette may
 // hit in float and miss in double (or the other way): those pixels may be far off, and few.
 #include "bench/raytrace_scenes.h"
+#include "far_cluster_scenes.h"
 #include "far_receiver_scenes.h"
 #include "host/errors.h"
 #include "host/opencl/device.h"
@@ -28,6 +29,8 @@ namespace rc {
 namespace {
 
 constexpr int kTracedTolerance = 2;
+// how much tracedScenesBeyondFloat shrinks the AS4 mirrors scene before moving it far
+constexpr double kFarClusterShrink = 0.01;
 constexpr double kMostPixelsOff = 0.005;
 
 void expectTracedMatchesReference(const Image& kernel_image, const Scene& scene,
@@ -224,35 +227,93 @@ TEST(KernelTrace, HardCasesMatchTheReference)
         expectTracedMatchesReference(renderTraced(device, scene, 192, 144), scene, name);
 }
 
-// Spheres beyond float in a traced scene: the precise mode renders it in fp64 where the
-// device has it (the traced kernels have no extended path), and plain float with a
-// warning where it does not; in fp64 it matches the reference.
-TEST(KernelTrace, SpheresBeyondFloatTraceInFp64)
+// The oblique far sphere of tests/scenes with mirrors and shadows, and the AS4 mirrors
+// scene shrunk 100 times and moved 1e5 from 0 (tests/far_cluster_scenes.h): every sphere is
+// beyond float for the eye, and the shadow and reflected rays meet the other spheres.
+std::vector<std::pair<std::string, Scene>> tracedScenesBeyondFloat()
 {
-    RC_REQUIRE_DEVICE(device);
-    Scene scene = loadSceneFile(std::string(RAYCASTER_SOURCE_DIR) +
-                                "/tests/scenes/far_sphere_1e5_oblique.json")
-                      .scene;
-    for (Sphere& sphere : scene.spheres)
+    Scene oblique = loadSceneFile(std::string(RAYCASTER_SOURCE_DIR) +
+                                  "/tests/scenes/far_sphere_1e5_oblique.json")
+                        .scene;
+    for (Sphere& sphere : oblique.spheres)
         sphere.material.kr = {0.5, 0.5, 0.5};
-    for (Light& light : scene.lights)
+    for (Light& light : oblique.lights)
         if (auto* p = std::get_if<PointLight>(&light))
             p->shadows = true;
-    constexpr int kSize = 160;
-    const ArithmeticChoice choice = chooseArithmetic(Precision::Precise, scene, kSize, kSize,
-                                                     EditedSphereExponent::AsGiven, device);
-    EXPECT_EQ(choice.extended, ExtendedPath::None);
+    return {{"far_sphere_1e5_oblique with mirrors", oblique},
+            {"as4_mirrors shrunk and moved far",
+             test::shrunkAndMovedFar(scenes::as4Mirrors(), kFarClusterShrink)}};
+}
+
+constexpr int kBeyondFloatSize = 160;
+
+Image renderChoice(const cl::Device& device, const Scene& scene, const ArithmeticChoice& choice)
+{
+    Renderer renderer(device, scene, rendererOptionsFor(choice));
+    Image image;
+    renderer.render(kBeyondFloatSize, kBeyondFloatSize, image);
+    return image;
+}
+
+// Spheres beyond float in a traced scene: the precise mode gives them the extended path
+// (fp64 or float-float, as for an untraced scene), where the secondary rays' model holds,
+// on a device with fp64 or without, and the shadow and reflected rays start from float-float
+// positions. Without those positions (the origins' remainders dropped) the cluster has 0.7%
+// of its pixels more than 2/255 off.
+TEST(KernelTrace, SpheresBeyondFloatTakeTheExtendedPath)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (const auto& [name, scene] : tracedScenesBeyondFloat()) {
+        const ArithmeticChoice choice =
+            chooseArithmetic(Precision::Precise, scene, kBeyondFloatSize, kBeyondFloatSize,
+                             EditedSphereExponent::AsGiven, device);
+        EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float) << name << ": " << choice.note;
+        EXPECT_NE(choice.extended, ExtendedPath::None) << name << ": " << choice.note;
+        EXPECT_NE(choice.note.find("float-float positions"), std::string::npos) << choice.note;
+        expectTracedMatchesReference(renderChoice(device, scene, choice), scene, name);
+    }
+}
+
+// --precision float-float, every sphere on the float-float path, on every device.
+TEST(KernelTrace, SpheresBeyondFloatTraceInFloatFloat)
+{
+    RC_REQUIRE_DEVICE(device);
+    for (const auto& [name, scene] : tracedScenesBeyondFloat()) {
+        const ArithmeticChoice choice =
+            chooseArithmetic(Precision::FloatFloat, scene, kBeyondFloatSize, kBeyondFloatSize,
+                             EditedSphereExponent::AsGiven, device);
+        ASSERT_EQ(choice.extended, ExtendedPath::FloatFloat);
+        expectTracedMatchesReference(renderChoice(device, scene, choice), scene,
+                                     name + ", float-float");
+    }
+}
+
+// Where a sphere is small against the scene's extent (a ground of radius 1e5 under the far
+// cluster), float from float-float origins is not enough for its shadows and reflections:
+// fp64 throughout where the device has it, else float-float with a warning.
+TEST(KernelTrace, WhereSecondaryRaysNeedMoreItIsFp64)
+{
+    RC_REQUIRE_DEVICE(device);
+    Scene scene = test::shrunkAndMovedFar(scenes::as4Mirrors(), kFarClusterShrink);
+    Sphere ground = scene.spheres.front();
+    ground.radius = 1e5;
+    ground.center = scene.spheres.front().center - Vec3{0, ground.radius + 1, 0};
+    scene.spheres.push_back(ground);
+    const SecondaryConditioning secondary =
+        assessSecondaryConditioning(scene, EditedSphereExponent::AsGiven);
+    EXPECT_TRUE(secondary.beyond_float);
+    EXPECT_LT(secondary.worst_sphere, 3u); // one of the cluster's, not the ground
+    const ArithmeticChoice choice =
+        chooseArithmetic(Precision::Precise, scene, kBeyondFloatSize, kBeyondFloatSize,
+                         EditedSphereExponent::AsGiven, device);
     if (!deviceSupportsDouble(device)) {
-        EXPECT_EQ(choice.arithmetic, KernelArithmetic::Float);
+        EXPECT_EQ(choice.extended, ExtendedPath::FloatFloat);
         EXPECT_NE(choice.note.find("warning"), std::string::npos) << choice.note;
         return;
     }
-    EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double);
-    EXPECT_NE(choice.note.find("fp64"), std::string::npos) << choice.note;
-    Renderer renderer(device, scene, rendererOptionsFor(choice));
-    Image image;
-    renderer.render(kSize, kSize, image);
-    expectTracedMatchesReference(image, scene, "far_sphere_1e5_oblique with mirrors");
+    EXPECT_EQ(choice.arithmetic, KernelArithmetic::Double) << choice.note;
+    EXPECT_NE(choice.note.find("shadow and reflected rays"), std::string::npos) << choice.note;
+    expectTracedMatchesReference(renderChoice(device, scene, choice), scene, "over a far ground");
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 // rather than renders; and where the slots run out or a path meets the edited sphere
 // more often than a slot keeps, the work-items that trace again are exact too.
 #include "bench/raytrace_scenes.h"
+#include "far_cluster_scenes.h"
 #include "host/render/renderer.h"
 #include "image_compare.h"
 #include "opencl_test_device.h"
@@ -104,6 +105,21 @@ TEST(TracedDrag, EveryFrameEqualsAFullRender)
                 expectDragExact(device, scene, withLanes(lanes, tiles),
                                 std::string(name) + " lanes " + std::to_string(lanes) +
                                     (tiles == TileMode::Always ? " tiled" : " all spheres"));
+}
+
+// The AS4 mirrors scene shrunk and moved 1e5 from 0, every sphere on the float-float path,
+// its shadow and reflected rays from float-float positions: tiled and not.
+TEST(TracedDrag, FarFromZeroOnTheExtendedPath)
+{
+    RC_REQUIRE_DEVICE(device);
+    const Scene scene = test::shrunkAndMovedFar(scenes::as4Mirrors(), 0.01);
+    for (TileMode tiles : {TileMode::Always, TileMode::Never}) {
+        RendererOptions options = withLanes(16, tiles);
+        options.extended = ExtendedPath::FloatFloat;
+        options.extended_spheres = ExtendedSpheres::Every;
+        expectDragExact(device, scene, options,
+                        tiles == TileMode::Always ? "far, tiled" : "far, all spheres");
+    }
 }
 
 // The AS4 mirrors scene: after the record frame, a drag reshades the work-items that meet

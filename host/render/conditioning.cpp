@@ -64,6 +64,16 @@ struct SphereErrors {
     double normal = 0, silhouette = 0, clearance = 0, ratio = 0;
 };
 
+// How much a highlight sharpens a normal's error on sphere k: 1 + sqrt(ksp), with the
+// exponent a drag can give the edited sphere where `exponent` asks for it.
+double highlightGain(const Scene& scene, std::size_t k, EditedSphereExponent exponent)
+{
+    const Sphere& s = scene.spheres[k];
+    const bool draggable = k == scene.edited_sphere && exponent == EditedSphereExponent::Draggable;
+    const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
+    return 1 + std::sqrt(ksp);
+}
+
 SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
                           EditedSphereExponent exponent, double unit_roundoff)
 {
@@ -72,10 +82,8 @@ SphereErrors sphereErrors(const Scene& scene, std::size_t k, double pixel_angle,
     const double distance = length(e - s.center);
     const double scale = std::max({length(e), length(s.center), distance});
     const double position_error = unit_roundoff * kRoundings * scale;
-    const bool draggable = k == scene.edited_sphere && exponent == EditedSphereExponent::Draggable;
-    const double ksp = draggable ? std::max(s.material.ksp, kDraggableKsp) : s.material.ksp;
     SphereErrors out;
-    out.normal = position_error / s.radius * (1 + std::sqrt(ksp));
+    out.normal = position_error / s.radius * highlightGain(scene, k, exponent);
     const double silhouette_distance =
         distance > s.radius ? std::sqrt(distance * distance - s.radius * s.radius) : distance;
     const double footprint = pixel_angle * std::max(silhouette_distance, s.radius);
@@ -116,6 +124,42 @@ FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int 
                                              EditedSphereExponent exponent)
 {
     return assessConditioning(scene, width, height, exponent, kExtendedUnitRoundoff);
+}
+
+namespace {
+
+// The diagonal of the box around every sphere and point light: no secondary ray's origin
+// (on a sphere) or light lies farther than that from a centre.
+double sceneExtent(const Scene& scene)
+{
+    Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    const auto take = [&](Vec3 low, Vec3 high) {
+        lo = {std::min(lo.x, low.x), std::min(lo.y, low.y), std::min(lo.z, low.z)};
+        hi = {std::max(hi.x, high.x), std::max(hi.y, high.y), std::max(hi.z, high.z)};
+    };
+    for (const Sphere& s : scene.spheres) {
+        const Vec3 r{s.radius, s.radius, s.radius};
+        take(s.center - r, s.center + r);
+    }
+    for (const PointLight& l : lightsOf<PointLight>(scene))
+        take(l.position, l.position);
+    return scene.spheres.empty() ? 0 : length(hi - lo);
+}
+
+} // namespace
+
+SecondaryConditioning assessSecondaryConditioning(const Scene& scene, EditedSphereExponent exponent)
+{
+    const double position_error = kFloatEpsilon * kRoundings * sceneExtent(scene);
+    const bool mirrors = reflects(scene);
+    SecondaryConditioning worst;
+    for (std::size_t k = 0; k < scene.spheres.size(); ++k) {
+        const double gain = mirrors ? highlightGain(scene, k, exponent) : 1;
+        const double normal = position_error / scene.spheres[k].radius * gain;
+        if (normal > worst.normal_error)
+            worst = {normal, k, normal > kNormalErrorLimit};
+    }
+    return worst;
 }
 
 namespace {
@@ -180,6 +224,39 @@ std::size_t countOf(const std::vector<bool>& marks)
     return std::size_t(std::count(marks.begin(), marks.end(), true));
 }
 
+// The precise mode for a traced scene within float's range with `beyond` spheres beyond
+// float at width x height: the device's extended path where it covers the eye rays and the
+// secondary rays' model holds (assessSecondaryConditioning), else fp64 throughout, or the
+// float-float path with a warning where there is no fp64.
+ArithmeticChoice chooseTraced(const Scene& scene, int width, int height, std::size_t beyond,
+                              EditedSphereExponent exponent, const cl::Device& device)
+{
+    const std::string count = std::to_string(beyond) + " of " +
+                              std::to_string(scene.spheres.size()) + " sphere(s) beyond float at " +
+                              std::to_string(width) + "x" + std::to_string(height);
+    const FloatConditioning x = assessExtendedConditioning(scene, width, height, exponent);
+    const SecondaryConditioning s = assessSecondaryConditioning(scene, exponent);
+    if (!x.beyond_float && !s.beyond_float) {
+        const ExtendedPath path = preferredExtendedPath(device);
+        return {KernelArithmetic::Float, path, ExtendedSpheres::BeyondFloat,
+                "note: " + count + "; they take the " + extendedPathName(path) +
+                    " path, and shadow and reflected rays start from float-float positions"};
+    }
+    const std::string why =
+        x.beyond_float ? "spheres[" + std::to_string(x.worst_sphere) + "] is beyond float-float (" +
+                             conditioningText(x) + ")"
+                       : "spheres[" + std::to_string(s.worst_sphere) +
+                             "] is beyond float for shadow and reflected rays (estimated normal "
+                             "error " +
+                             estimateText(s.normal_error) + ")";
+    if (deviceSupportsDouble(device))
+        return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
+                "note: " + count + ", and " + why + "; rendering in fp64"};
+    return {KernelArithmetic::Float, ExtendedPath::FloatFloat, ExtendedSpheres::BeyondFloat,
+            "warning: " + count + ", and " + why +
+                "; this device has no fp64: expect visible error"};
+}
+
 // The precise mode for a scene within float's range.
 ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
                                EditedSphereExponent exponent, const cl::Device& device)
@@ -188,22 +265,12 @@ ArithmeticChoice choosePrecise(const Scene& scene, int width, int height,
     const std::size_t beyond = countOf(spheresBeyondFloat(scene, width, height, exponent));
     if (beyond == 0)
         return {};
+    if (castsShadows(scene) || reflects(scene))
+        return chooseTraced(scene, width, height, beyond, exponent, device);
     const FloatConditioning c = assessFloatConditioning(scene, width, height, exponent);
     const bool has_double = deviceSupportsDouble(device);
     std::ostringstream size;
     size << width << "x" << height;
-    if (castsShadows(scene) || reflects(scene)) {
-        // The traced kernels have no extended path: fp64 throughout, where there is fp64.
-        const std::string why = std::to_string(beyond) + " of " +
-                                std::to_string(scene.spheres.size()) +
-                                " sphere(s) beyond float at " + size.str() +
-                                ", and shadows and reflections have no extended path";
-        if (has_double)
-            return {KernelArithmetic::Double, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
-                    "note: " + why + "; rendering in fp64"};
-        return {KernelArithmetic::Float, ExtendedPath::None, ExtendedSpheres::BeyondFloat,
-                "warning: " + why + ", and this device has no fp64: expect visible error"};
-    }
     const FloatConditioning x = assessExtendedConditioning(scene, width, height, exponent);
     if (x.beyond_float) {
         const std::string why = "spheres[" + std::to_string(x.worst_sphere) +

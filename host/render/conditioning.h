@@ -41,6 +41,21 @@ FloatConditioning assessFloatConditioning(const Scene& scene, int width, int hei
 FloatConditioning assessExtendedConditioning(const Scene& scene, int width, int height,
                                              EditedSphereExponent exponent);
 
+// The secondary rays' model, for a traced scene on the extended path: their origins and
+// the point lights are float-float positions (kernels/ray_queries.cl), so that a sphere test
+// forms o - c within a few float roundings of |o - c|, at most the scene's extent (the box
+// of every sphere and point light). That error, relative to the sphere's radius, tilts a
+// reflected hit's normal (sharpened by the highlight, as for the eye) and moves a shadow's
+// edge. Where it passes the normal limit for some sphere, the extended path is not enough
+// for the scene's shadows and reflections.
+struct SecondaryConditioning {
+    double normal_error = 0; // radians, amplified by the highlight where the scene reflects
+    std::size_t worst_sphere = 0;
+    bool beyond_float = false;
+};
+SecondaryConditioning assessSecondaryConditioning(const Scene& scene,
+                                                  EditedSphereExponent exponent);
+
 // Per sphere: whether it is beyond float, so that it takes the extended path; except the
 // smallest on screen, which together cover a negligible share of the pixels. Cheap (a
 // few operations per sphere, and a sort of those beyond): the renderer asks again per

@@ -107,10 +107,6 @@ ProgramConfig configureProgram(const Scene& scene, const cl::Device& device,
     const KernelArithmetic arithmetic = request.arithmetic;
     unsigned lanes = request.lanes;
     const bool traced = castsShadows(scene) || reflects(scene);
-    if (traced && request.extended != ExtendedPath::None)
-        throw RuntimeFailure("the scene has spheres beyond float, and its shadows and "
-                             "reflections are traced in plain float or fp64 only so far; "
-                             "--precision double renders it where the device has fp64");
     if (arithmetic == KernelArithmetic::Double && !deviceSupportsDouble(device))
         throw RuntimeFailure("fp64 is needed, and " + device.getInfo<CL_DEVICE_NAME>() +
                              " does not have it");
