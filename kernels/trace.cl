@@ -41,8 +41,9 @@ typedef struct {
 /* An entry kernel's trace_inputs, from the names of RC_ENTRY_PARAMETERS. */
 #define RC_TRACE_INPUTS_OF_ENTRY                                                                   \
     {                                                                                              \
-        scene_sphere_count(sphere_count), spheres_lo, lights_lo, mirrors, bvh_nodes, bvh_spheres, light_offsets,         \
-            light_entries, caster_offsets, casters, ray_counts, count_rays,                       \
+        scene_sphere_count(sphere_count), spheres_lo, lights_lo, mirrors, bvh_nodes,             \
+            bvh_spheres, light_offsets, light_entries, caster_offsets, casters, ray_counts,        \
+            count_rays,                                                                            \
         {                                                                                          \
             drag_slot_of_item, drag_slots, drag_capacity, drag_next_slot, drag_rect, drag_pass     \
         }                                                                                          \
