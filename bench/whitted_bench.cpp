@@ -5,7 +5,11 @@
 // cost against sphere count, shadows and mirrors, ours and Embree's, for the log-log plot
 // (docs/make_whitted_plot.sh); the sphereflake's shadows and mirrors apart; the drag on
 // the sphereflake; and the BVH's and the lights' lists' builds against an eye-ray frame. Counters:
-// rays per second by kind; where Embree's frame is timed, its BVH build.
+// rays per second by kind; where Embree's frame is timed, its BVH build; for ours, whether
+// the program was fp64 throughout or float with the extended path. `ours` is the float
+// program, the arithmetic Embree has; `ours_default` what the program renders by default,
+// the precise mode's choice (chooseArithmetic) at the largest size, which covers the
+// smaller: the extended path or fp64 where spheres are beyond float.
 //
 //   POCL_AFFINITY=1 build/bench/whitted_bench --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true --benchmark_format=json   (one line)
@@ -18,6 +22,7 @@
 #include "host/accel/bvh.h"
 #include "host/accel/light_lists.h"
 #include "host/opencl/device.h"
+#include "host/render/conditioning.h"
 #include "host/render/renderer.h"
 #ifdef RAYCASTER_HAVE_EMBREE
 #include "bench/embree_tracer.h"
@@ -46,6 +51,18 @@ public:
 
     Renderer& ours() { return rendererOf(ours_, scene()); }
 
+    Renderer& oursDefault()
+    {
+        if (!default_) {
+            const FrameSize largest = kSizes[std::size(kSizes) - 1];
+            const ArithmeticChoice choice =
+                chooseArithmetic(Precision::Precise, scene(), largest.width, largest.height,
+                                 EditedSphereExponent::AsGiven, device());
+            default_ = std::make_unique<Renderer>(device(), scene(), rendererOptionsFor(choice));
+        }
+        return *default_;
+    }
+
     Renderer& untraced()
     {
         if (!untraced_scene_)
@@ -64,16 +81,21 @@ public:
 #endif
 
 private:
+    static const cl::Device& device()
+    {
+        static const cl::Device d = selectDevice(DeviceRequest{}).device;
+        return d;
+    }
+
     static Renderer& rendererOf(std::unique_ptr<Renderer>& slot, const Scene& scene)
     {
-        static const cl::Device device = selectDevice(DeviceRequest{}).device;
         if (!slot)
-            slot = std::make_unique<Renderer>(device, scene);
+            slot = std::make_unique<Renderer>(device(), scene);
         return *slot;
     }
 
     std::unique_ptr<Scene> untraced_scene_;
-    std::unique_ptr<Renderer> ours_, untraced_;
+    std::unique_ptr<Renderer> ours_, untraced_, default_;
 #ifdef RAYCASTER_HAVE_EMBREE
     std::unique_ptr<EmbreeTracer> packets_, single_;
 #endif
@@ -86,6 +108,8 @@ void oursFrame(benchmark::State& state, Renderer& renderer, FrameSize size)
     Image image;
     timeCountedFrames(state, renderer, size, image);
     state.counters["bvh"] = renderer.config().bvh ? 1 : 0;
+    state.counters["fp64"] = renderer.config().arithmetic == KernelArithmetic::Double ? 1 : 0;
+    state.counters["extended"] = renderer.config().extended != ExtendedPath::None ? 1 : 0;
 }
 
 #ifdef RAYCASTER_HAVE_EMBREE
@@ -135,11 +159,16 @@ void registerSides(const std::shared_ptr<WhittedScene>& s, FrameSize size, bool 
         oursFrame(st, s->ours(), size);
         spheres(st);
     });
-    if (untraced)
+    if (untraced) {
         registerFrameBenchmark("ours_untraced" + suffix, [=](benchmark::State& st) {
             oursFrame(st, s->untraced(), size);
             spheres(st);
         });
+        registerFrameBenchmark("ours_default" + suffix, [=](benchmark::State& st) {
+            oursFrame(st, s->oursDefault(), size);
+            spheres(st);
+        });
+    }
 #ifdef RAYCASTER_HAVE_EMBREE
     registerFrameBenchmark("embree_packets" + suffix, [=](benchmark::State& st) {
         embreeFrame(st, s->embree(EmbreeSecondary::Packets), size);

@@ -509,6 +509,13 @@ def by_size_then_scene(scenes):
     return sorted(scenes.items(), key=lambda kv: (pixels(kv[0][1]), kv[0][0]))
 
 
+def arithmetic_of(b):
+    """What a whitted_bench frame of ours ran in, from its counters."""
+    if b.get("fp64"):
+        return "fp64"
+    return "float + extended" if b.get("extended") else "float"
+
+
 def kind_whitted(run):
     """whitted_bench: each Whitted scene traced, untraced and by Embree."""
     rows = []
@@ -516,13 +523,20 @@ def kind_whitted(run):
         o, u, best = by.get("ours"), by.get("ours_untraced"), best_embree(by)
         if not o or not u or not best:
             continue
+        d = by.get("ours_default")
         rows.append([scene, size, count(o["spheres"]), num(ms(o)), num(ms(u)),
                      ratio(ms(o), ms(u)), num(o["all_Mrays_per_s"]),
                      num(ms(by.get("embree_packets"))), num(ms(by.get("embree_single"))),
-                     ratio(ms(best), ms(o)), num(best["all_Mrays_per_s"])])
+                     ratio(ms(best), ms(o)), num(best["all_Mrays_per_s"]),
+                     num(ms(d)) if d else "", arithmetic_of(d) if d else "",
+                     ratio(ms(best), ms(d)) if d else ""])
     header = ["scene", "size", "spheres", "ours (ms)", "untraced (ms)", "x untraced",
               "Mrays/s", "Embree packets (ms)", "Embree single (ms)", "best Embree / ours",
-              "Embree Mrays/s"]
+              "Embree Mrays/s", "default mode (ms)", "its arithmetic",
+              "best Embree / default"]
+    # a run from before whitted_bench timed the default mode has no such columns
+    if not any(r[-3] for r in rows):
+        header, rows = header[:-3], [r[:-3] for r in rows]
     return source_line(run) + [""] + table(header, rows)
 
 
