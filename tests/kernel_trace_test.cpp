@@ -247,9 +247,12 @@ std::vector<std::pair<std::string, Scene>> tracedScenesBeyondFloat()
 
 constexpr int kBeyondFloatSize = 160;
 
-Image renderChoice(const cl::Device& device, const Scene& scene, const ArithmeticChoice& choice)
+Image renderChoice(const cl::Device& device, const Scene& scene, const ArithmeticChoice& choice,
+                   unsigned lanes = 0)
 {
-    Renderer renderer(device, scene, rendererOptionsFor(choice));
+    RendererOptions options = rendererOptionsFor(choice);
+    options.lanes = lanes;
+    Renderer renderer(device, scene, options);
     Image image;
     renderer.render(kBeyondFloatSize, kBeyondFloatSize, image);
     return image;
@@ -274,7 +277,8 @@ TEST(KernelTrace, SpheresBeyondFloatTakeTheExtendedPath)
     }
 }
 
-// --precision float-float, every sphere on the float-float path, on every device.
+// --precision float-float, every sphere on the float-float path, on every device, at a
+// vector width and at the scalar work-items a GPU runs.
 TEST(KernelTrace, SpheresBeyondFloatTraceInFloatFloat)
 {
     RC_REQUIRE_DEVICE(device);
@@ -283,8 +287,9 @@ TEST(KernelTrace, SpheresBeyondFloatTraceInFloatFloat)
             chooseArithmetic(Precision::FloatFloat, scene, kBeyondFloatSize, kBeyondFloatSize,
                              EditedSphereExponent::AsGiven, device);
         ASSERT_EQ(choice.extended, ExtendedPath::FloatFloat);
-        expectTracedMatchesReference(renderChoice(device, scene, choice), scene,
-                                     name + ", float-float");
+        for (unsigned lanes : test::lanesToTest(device, {16, 1}))
+            expectTracedMatchesReference(renderChoice(device, scene, choice, lanes), scene,
+                                         name + ", float-float, lanes " + std::to_string(lanes));
     }
 }
 
