@@ -3,7 +3,7 @@
 # uninitialised-value checks (and its memory check, which is always on), at tiny sizes:
 # every lane count, --tiles off and on (render_frame, render_tiles), every --precision
 # (float-float: the extended path, kernels/extended_*.cl), a scene of shadows and mirrors
-# (kernels/trace.cl),
+# (kernels/trace.cl; in float-float, its rays from float-float positions),
 # the built-in scene at 17x13 and 1x1 and one hard-case scene file; then a drag's record
 # and re-shade passes at lanes 1 to 8 (incremental_frames_test's TinyDragsUnderTheSimulator,
 # which checks each frame against a full render). Any line Oclgrind prints fails the case;
@@ -124,7 +124,7 @@ for lanes in 1 2 4 8 16; do
                 --width "${SCENE_SIZE%x*}" --height "${SCENE_SIZE#*x}"
         done
     done
-    for precision in precise double; do
+    for precision in precise double float-float; do
         run_case "$(basename "$TRACED_SCENE" .json)-$TRACED_SIZE-lanes$lanes-$precision" \
             "${checks[@]}" -- --lanes "$lanes" --precision "$precision" \
             --scene "$root/$TRACED_SCENE" --width "${TRACED_SIZE%x*}" --height "${TRACED_SIZE#*x}"

@@ -114,18 +114,50 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
 
 #endif
 
-/* The direction a traced path takes from the eye: each lane's eye ray's, and with the
- * extended path as extended_ray_for forms it, rounded to float. The path reflects it and
- * shades with it; float's own, formed from the viewport's corners less the eye, keeps only
- * float's spacing at the eye's distance from 0 (with the eye at 1e5 and the viewport 0.2
- * from it, a few per cent). */
-lvec3 path_direction(const primary_ray* ray, __constant const rc_camera* cam,
-                     __constant const rc_camera_lo* cam_lo)
+/* A traced work-item's eye rays as its paths start them. With the extended path, the
+ * extended rays, formed once for the flagged spheres and for the paths' direction, their
+ * rounding: float's own, formed from the viewport's corners less the eye, keeps only float's
+ * spacing at the eye's distance from 0 (with the eye at 1e5 and the viewport 0.2 from it, a
+ * few per cent), and the paths reflect it and shade with it. An untraced program forms them
+ * only where a flagged sphere may cross (intersect_flagged_sphere). */
+typedef struct {
+#if RC_EXTENDED
+    extended_ray x;
+#else
+    lvec3 dir;
+#endif
+} path_rays;
+
+path_rays path_rays_for(const primary_ray* ray, __constant const rc_camera* cam,
+                        __constant const rc_camera_lo* cam_lo)
+{
+    path_rays p;
+#if RC_EXTENDED
+    p.x = extended_ray_for(ray, cam, cam_lo);
+#else
+    p.dir = ray->dir;
+#endif
+    return p;
+}
+
+lvec3 path_direction(const path_rays* p)
 {
 #if RC_EXTENDED
-    return xvec3_round(extended_ray_for(ray, cam, cam_lo).dir);
+    return xvec3_round(p->x.dir);
 #else
-    return ray->dir;
+    return p->dir;
+#endif
+}
+
+/* intersect_flagged_sphere, along a traced work-item's rays `path`. */
+void intersect_flagged_sphere_on_path(RC_SPHERE_SPACE const rc_sphere* spheres,
+                                      __global const rc_sphere_lo* spheres_lo, RC_MASK k,
+                                      const primary_ray* ray, const path_rays* path,
+                                      nearest_hit* best)
+{
+#if RC_EXTENDED
+    if (may_cross(&spheres[k], ray))
+        intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &path->x, best);
 #endif
 }
 

@@ -65,20 +65,28 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
             break;
         intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray.eye, ray.dir, &hit);
     }
+#if RC_TRACE
+    const path_rays path = path_rays_for(&ray, cam, cam_lo);
+#endif
 #if RC_EXTENDED
     for (uint k = extended_begin; k < extended_end; ++k) {
         const rc_tile_entry entry = lists->extended_entries[k];
         if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
+#if RC_TRACE
+        intersect_flagged_sphere_on_path(spheres, spheres_lo, (RC_MASK)entry.sphere, &ray, &path,
+                                         &hit);
+#else
         intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
                                  &hit);
+#endif
     }
 #endif
 
 #if RC_TRACE
     if (traced) {
-        trace_work_item(cam, spheres, lights, traced, &hit, path_direction(&ray, cam, cam_lo),
-                        edited_ksm, edited_ksp, width, row_pitch, column0, row, out);
+        trace_work_item(cam, spheres, lights, traced, &hit, path_direction(&path), edited_ksm,
+                        edited_ksp, width, row_pitch, column0, row, out);
         return;
     }
 #endif
