@@ -130,12 +130,10 @@ light_geometry light_geometry_of(lvec3 l, const surface_view* s)
     return g;
 }
 
-/* The unit vector from each lane's hit towards light k (the directional lights first). */
-lvec3 towards_light(RC_LIGHT_SPACE const rc_light* lights, __global const rc_light_lo* lights_lo,
-                    int k, const nearest_hit* hit)
+/* The vector from each lane's hit to point light k (k >= RC_DIRECTIONAL_COUNT). */
+lvec3 hit_to_point_light(RC_LIGHT_SPACE const rc_light* lights,
+                         __global const rc_light_lo* lights_lo, int k, const nearest_hit* hit)
 {
-    if (k < RC_DIRECTIONAL_COUNT)
-        return lvec3_uniform(light_vec3(lights[k].vec));
     const uvec3 q = light_vec3(lights[k].vec);
     lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
 #if RC_EXTENDED
@@ -145,7 +143,16 @@ lvec3 towards_light(RC_LIGHT_SPACE const rc_light* lights, __global const rc_lig
     to_light.y += q_lo.y - hit->point_lo.y;
     to_light.z += q_lo.z - hit->point_lo.z;
 #endif
-    return lvec3_normalize(to_light);
+    return to_light;
+}
+
+/* The unit vector from each lane's hit towards light k (the directional lights first). */
+lvec3 towards_light(RC_LIGHT_SPACE const rc_light* lights, __global const rc_light_lo* lights_lo,
+                    int k, const nearest_hit* hit)
+{
+    if (k < RC_DIRECTIONAL_COUNT)
+        return lvec3_uniform(light_vec3(lights[k].vec));
+    return lvec3_normalize(hit_to_point_light(lights, lights_lo, k, hit));
 }
 
 void add_diffuse(light_sums* sums, vreal lambert, uvec3 intensity)

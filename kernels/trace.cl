@@ -186,15 +186,7 @@ light_path light_path_of(RC_LIGHT_SPACE const rc_light* lights,
         p.distance = (vreal)(INFINITY);
         return p;
     }
-    const uvec3 q = light_vec3(lights[k].vec);
-    lvec3 to_light = {q.x - hit->point.x, q.y - hit->point.y, q.z - hit->point.z};
-#if RC_EXTENDED
-    /* as towards_light (kernels/shading.cl): the remainders are what is left near the light */
-    const uvec3 q_lo = remainder_vec3(lights_lo[k].vec);
-    to_light.x += q_lo.x - hit->point_lo.x;
-    to_light.y += q_lo.y - hit->point_lo.y;
-    to_light.z += q_lo.z - hit->point_lo.z;
-#endif
+    const lvec3 to_light = hit_to_point_light(lights, lights_lo, k, hit);
     const vreal length2 = lvec3_dot(to_light, to_light);
     const vreal inverse = rsqrt_without_division(length2);
     p.l = lvec3_scale(to_light, inverse);

@@ -5,7 +5,9 @@
 // on it.
 #pragma once
 
+#include "host/render/renderer.h"
 #include "host/scene/scene.h"
+#include "random_scenes.h"
 
 #include <variant>
 
@@ -31,6 +33,25 @@ inline Scene shrunkAndMovedFar(Scene scene, double shrink)
         if (auto* p = std::get_if<PointLight>(&light))
             p->position = place(p->position);
     return scene;
+}
+
+// A seeded random traced scene of `spheres` spheres to depth `depth`, shrunk 100 times and
+// moved far: the BVH's and the lights' lists' bit-identity on the extended path.
+inline Scene randomSceneMovedFar(unsigned seed, int depth, int spheres)
+{
+    constexpr double kShrink = 0.01;
+    RandomSceneShape shape;
+    shape.spheres = spheres;
+    return shrunkAndMovedFar(randomTracedScene(seed, depth, shape), kShrink);
+}
+
+// --precision float-float's options: every sphere on the float-float path.
+inline RendererOptions floatFloatForEverySphere()
+{
+    RendererOptions options;
+    options.extended = ExtendedPath::FloatFloat;
+    options.extended_spheres = ExtendedSpheres::Every;
+    return options;
 }
 
 } // namespace rc::test

@@ -89,12 +89,7 @@ TEST(KernelBvh, SameBytesInFp64)
 TEST(KernelBvh, SameBytesOnTheExtendedPath)
 {
     RC_REQUIRE_DEVICE(device);
-    test::RandomSceneShape shape;
-    shape.spheres = 60;
-    RendererOptions options;
-    options.extended = ExtendedPath::FloatFloat;
-    options.extended_spheres = ExtendedSpheres::Every;
-    expectSame(device, test::shrunkAndMovedFar(test::randomTracedScene(3, 5, shape), 0.01), options,
+    expectSame(device, test::randomSceneMovedFar(3, 5, 60), test::floatFloatForEverySphere(),
                "moved far, float-float");
 }
 

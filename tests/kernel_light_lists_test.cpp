@@ -77,13 +77,8 @@ TEST(KernelLightLists, SameBytesAsTheAllSpheresLoop)
 TEST(KernelLightLists, SameBytesOnTheExtendedPath)
 {
     RC_REQUIRE_DEVICE(device);
-    test::RandomSceneShape shape;
-    shape.spheres = 200;
-    RendererOptions options;
-    options.extended = ExtendedPath::FloatFloat;
-    options.extended_spheres = ExtendedSpheres::Every;
-    expectSame(device, test::shrunkAndMovedFar(test::randomTracedScene(1, 5, shape), 1),
-               "moved far, float-float", 16, SecondaryRays::AllSpheres, options);
+    expectSame(device, test::randomSceneMovedFar(1, 5, 200), "moved far, float-float", 16,
+               SecondaryRays::AllSpheres, test::floatFloatForEverySphere());
 }
 
 TEST(KernelLightLists, TheTracedClutterAndTheShadowedField)

@@ -45,9 +45,8 @@ void expectTracedMatchesReference(const Image& kernel_image, const Scene& scene,
 }
 
 Image renderTraced(const cl::Device& device, const Scene& scene, int width, int height,
-                   unsigned lanes = 0)
+                   unsigned lanes = 0, RendererOptions options = {})
 {
-    RendererOptions options;
     options.lanes = lanes;
     Renderer renderer(device, scene, options);
     Image image;
@@ -250,12 +249,8 @@ constexpr int kBeyondFloatSize = 160;
 Image renderChoice(const cl::Device& device, const Scene& scene, const ArithmeticChoice& choice,
                    unsigned lanes = 0)
 {
-    RendererOptions options = rendererOptionsFor(choice);
-    options.lanes = lanes;
-    Renderer renderer(device, scene, options);
-    Image image;
-    renderer.render(kBeyondFloatSize, kBeyondFloatSize, image);
-    return image;
+    return renderTraced(device, scene, kBeyondFloatSize, kBeyondFloatSize, lanes,
+                        rendererOptionsFor(choice));
 }
 
 // Spheres beyond float in a traced scene: the precise mode gives them the extended path

@@ -114,9 +114,9 @@ TEST(TracedDrag, FarFromZeroOnTheExtendedPath)
     RC_REQUIRE_DEVICE(device);
     const Scene scene = test::shrunkAndMovedFar(scenes::as4Mirrors(), 0.01);
     for (TileMode tiles : {TileMode::Always, TileMode::Never}) {
-        RendererOptions options = withLanes(16, tiles);
-        options.extended = ExtendedPath::FloatFloat;
-        options.extended_spheres = ExtendedSpheres::Every;
+        RendererOptions options = test::floatFloatForEverySphere();
+        options.lanes = 16;
+        options.tiles = tiles;
         expectDragExact(device, scene, options,
                         tiles == TileMode::Always ? "far, tiled" : "far, all spheres");
     }
