@@ -114,12 +114,11 @@ void intersect_sphere_extended(RC_SPHERE_SPACE const rc_sphere* s, __global cons
 
 #endif
 
-/* A traced work-item's eye rays as its paths start them. With the extended path, the
- * extended rays, formed once for the flagged spheres and for the paths' direction, their
- * rounding: float's own, formed from the viewport's corners less the eye, keeps only float's
- * spacing at the eye's distance from 0 (with the eye at 1e5 and the viewport 0.2 from it, a
- * few per cent), and the paths reflect it and shade with it. An untraced program forms them
- * only where a flagged sphere may cross (intersect_flagged_sphere). */
+/* A work-item's eye rays as its hits are shaded and its paths start. With the extended
+ * path, the extended rays, formed once for the flagged spheres and for the direction that
+ * shading and reflection take, their rounding: float's own, formed from the viewport's
+ * corners less the eye, keeps only float's spacing at the eye's distance from 0 (with the
+ * eye at 1e5 and the viewport 0.2 from it, a few per cent, which moves highlights). */
 typedef struct {
 #if RC_EXTENDED
     extended_ray x;
@@ -149,33 +148,18 @@ lvec3 path_direction(const path_rays* p)
 #endif
 }
 
-/* intersect_flagged_sphere, along a traced work-item's rays `path`. */
-void intersect_flagged_sphere_on_path(RC_SPHERE_SPACE const rc_sphere* spheres,
-                                      __global const rc_sphere_lo* spheres_lo, RC_MASK k,
-                                      const primary_ray* ray, const path_rays* path,
-                                      nearest_hit* best)
+/* Sphere k, which the host flagged for the extended path, along the work-item's extended
+ * rays `path`. The kernels call it from a loop over the flagged spheres alone (the
+ * all-spheres loop skips them, the tile lists hold them apart): llvmpipe, which runs 8
+ * work-items in one SIMD register and both sides of a branch under a mask, would slow every
+ * sphere test of a build with the path if the two paths shared one loop
+ * (docs/experiments.md). */
+void intersect_flagged_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
+                              __global const rc_sphere_lo* spheres_lo, RC_MASK k,
+                              const primary_ray* ray, const path_rays* path, nearest_hit* best)
 {
 #if RC_EXTENDED
     if (may_cross(&spheres[k], ray))
         intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &path->x, best);
-#endif
-}
-
-/* Sphere k, which the host flagged for the extended path, for the work-item's rays. The
- * kernels call it from a loop over the flagged spheres alone (the all-spheres loop skips
- * them, the tile lists hold them apart): llvmpipe, which runs 8 work-items in one SIMD
- * register and both sides of a branch under a mask, would slow every sphere test of a
- * build with the path if the two paths shared one loop (docs/experiments.md). */
-void intersect_flagged_sphere(RC_SPHERE_SPACE const rc_sphere* spheres,
-                              __global const rc_sphere_lo* spheres_lo,
-                              __constant const rc_camera* cam,
-                              __constant const rc_camera_lo* cam_lo,
-                              RC_MASK k, const primary_ray* ray, nearest_hit* best)
-{
-#if RC_EXTENDED
-    if (!may_cross(&spheres[k], ray))
-        return;
-    const extended_ray x = extended_ray_for(ray, cam, cam_lo);
-    intersect_sphere_extended(&spheres[k], &spheres_lo[k], k, &x, best);
 #endif
 }

@@ -40,18 +40,16 @@ __kernel void render_frame(RC_ENTRY_PARAMETERS)
 #endif
         intersect_sphere(&spheres[k], k, ray.eye, ray.dir, &hit);
     }
-#if RC_TRACE
     const path_rays path = path_rays_for(&ray, cam, cam_lo);
     for (uint e = 0; e < extended_count; ++e)
-        intersect_flagged_sphere_on_path(spheres, spheres_lo, (RC_MASK)extended_spheres[e], &ray,
-                                         &path, &hit);
+        intersect_flagged_sphere(spheres, spheres_lo, (RC_MASK)extended_spheres[e], &ray, &path,
+                                 &hit);
+#if RC_TRACE
     trace_work_item(cam, spheres, lights, &traced, &hit, path_direction(&path), edited_ksm,
                     edited_ksp, width, row_pitch, column0, row, out);
 #else
-    for (uint e = 0; e < extended_count; ++e)
-        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)extended_spheres[e],
-                                 &ray, &hit);
-    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, edited_ksm, edited_ksp),
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, path_direction(&path),
+                            edited_ksm, edited_ksp),
                  out);
 #endif
 }

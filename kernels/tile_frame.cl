@@ -65,21 +65,13 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
             break;
         intersect_sphere(&spheres[entry.sphere], (RC_MASK)entry.sphere, ray.eye, ray.dir, &hit);
     }
-#if RC_TRACE
     const path_rays path = path_rays_for(&ray, cam, cam_lo);
-#endif
 #if RC_EXTENDED
     for (uint k = extended_begin; k < extended_end; ++k) {
         const rc_tile_entry entry = lists->extended_entries[k];
         if (RC_ALL(hit.t < (real_t)entry.nearest_t))
             break;
-#if RC_TRACE
-        intersect_flagged_sphere_on_path(spheres, spheres_lo, (RC_MASK)entry.sphere, &ray, &path,
-                                         &hit);
-#else
-        intersect_flagged_sphere(spheres, spheres_lo, cam, cam_lo, (RC_MASK)entry.sphere, &ray,
-                                 &hit);
-#endif
+        intersect_flagged_sphere(spheres, spheres_lo, (RC_MASK)entry.sphere, &ray, &path, &hit);
     }
 #endif
 
@@ -90,10 +82,11 @@ void tile_work_item(__constant const rc_camera* cam, RC_SPHERE_SPACE const rc_sp
         return;
     }
 #endif
-    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, ray.dir, edited_ksm, edited_ksp),
+    const lvec3 dir = path_direction(&path);
+    store_pixels(shade_hits(cam, spheres, lights, lights_lo, &hit, dir, edited_ksm, edited_ksp),
                  out);
     if (terms)
-        record_edited_sphere(lights, lights_lo, &hit, ray.dir, terms, spans);
+        record_edited_sphere(lights, lights_lo, &hit, dir, terms, spans);
 }
 
 tile_lists lists_of(__global const uint* offsets, __global const rc_tile_entry* entries,

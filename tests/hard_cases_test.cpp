@@ -76,6 +76,7 @@ std::ostream& operator<<(std::ostream& out, const Outcome& o)
 const char* const kScenes[] = {"far_sphere_1e3",
                                "far_sphere_1e4_oblique",
                                "far_sphere_1e5_oblique",
+                               "eye_far_from_zero",
                                "grazing_silhouette",
                                "tiny_sphere",
                                "huge_sphere_horizon",

@@ -73,10 +73,27 @@ def far_sphere(distance, direction):
                  [sphere(center, 1.0, [0.8, 0.6, 0.4], material(ksp=60))], lights)
 
 
+def as4_eye_far_from_zero(offset, shrink):
+    """The AS4 scene shrunk `shrink` times about its eye, then moved by `offset`: the eye
+    and every sphere far from 0, where float's spacing is larger than the spheres' detail and
+    float's ray directions, formed from the viewport's corners less the eye, are off."""
+    place = lambda p: [o + c / shrink for o, c in zip(offset, p)]
+    return scene(offset, viewport(offset, [0, 0, -1], 1 / shrink, distance=3 / shrink),
+                 [sphere(place([-2.5, -1.5, -17]), 2 / shrink, [0.4, 0.5, 0.9],
+                         material(ka=0.1, kd=0.5, ks=0.5, ksp=150, ksm=1.0)),
+                  sphere(place([0, 4, -25]), 2.5 / shrink, [0.9, 0.4, 0.5],
+                         material(ka=0.4, kd=0.2, ks=0.5, ksp=20, ksm=0.0)),
+                  sphere(place([1.5, -1.5, -10]), 1 / shrink, [0.5, 0.9, 0.4],
+                         material(ka=0.5, kd=0.5, ks=0.3, ksp=4, ksm=0.5))],
+                 [dict(AS4_LIGHTS[0]), dict(AS4_LIGHTS[1]),
+                  dict(AS4_LIGHTS[2], position=place(AS4_LIGHTS[2]["position"]))], size=192)
+
+
 CASES = {
     "far_sphere_1e3": far_sphere(1e3, [0, 0, -1]),
     "far_sphere_1e4_oblique": far_sphere(1e4, [1, 1, -1]),
     "far_sphere_1e5_oblique": far_sphere(1e5, [0.6, -0.3, -1]),
+    "eye_far_from_zero": as4_eye_far_from_zero([49827.3, -24913.6, -83045.5], 20),
     # The limb of a sphere at ten radii, magnified so that the whole image lies within
     # about a thousandth of a radius of the silhouette.
     "grazing_silhouette": scene(
